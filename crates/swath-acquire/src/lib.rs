@@ -1,0 +1,1 @@
+//! swath-acquire (being written).

@@ -1,0 +1,1 @@
+//! swath-calib (being written).

@@ -1,0 +1,1 @@
+//! Robot pose conventions ↔ rigid transforms (placeholder; being written).

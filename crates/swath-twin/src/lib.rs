@@ -1,0 +1,1 @@
+//! swath-twin (being written).
