@@ -4,7 +4,30 @@
 //! bytes in memory (sans-IO: the caller owns the file); the `*_file` helpers read or write a
 //! path. Every malformed input gives an [`Error::Malformed`] naming the source, the line or
 //! byte offset, and what was expected — never a panic.
+//!
+//! | module | format |
+//! |---|---|
+//! | [`ply`] | PLY, ASCII and binary little-endian, any attributes, faces |
+//! | [`pcd`] | PCL's PCD, ASCII and binary |
+//! | [`xyz`] | XYZ / TXT / CSV columns |
+//! | [`stl`] | STL, binary and ASCII |
+//! | [`obj`] | Wavefront OBJ (write) |
+//! | [`model`] | the 3D-modelling system's XML model file with Base64 buffers |
+//! | [`scan_yaml`] | OpenCV FileStorage YAML scan lines (real data) |
+//! | [`pose_text`] | whitespace-separated pose text files (real data) |
+//! | [`ascan`] | ultrasonic A-scan CSV (real data) |
+//! | [`recording`] | plain-text recordings: profile CSV and pose CSV |
 
+pub mod ascan;
 pub mod error;
+pub mod model;
+pub mod obj;
+pub mod pcd;
+pub mod ply;
+pub mod pose_text;
+pub mod recording;
+pub mod scan_yaml;
+pub mod stl;
+pub mod xyz;
 
 pub use error::{Error, Location, Result};

@@ -1,0 +1,1 @@
+//! ascan (being written).

@@ -1,0 +1,1 @@
+//! pcd (being written).

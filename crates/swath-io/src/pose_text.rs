@@ -1,0 +1,1 @@
+//! pose_text (being written).
