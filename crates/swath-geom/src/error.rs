@@ -67,6 +67,15 @@ pub enum Error {
         /// Allowed gap.
         max_gap_nanos: i64,
     },
+    /// Extrapolation was allowed and asked for, but the buffer holds a single pose, so there is
+    /// no motion to extrapolate.
+    #[error("stamp {stamp_nanos} ns needs extrapolation but the pose buffer holds only one pose (at {pose_stamp_nanos} ns)")]
+    CannotExtrapolate {
+        /// The queried stamp.
+        stamp_nanos: i64,
+        /// Stamp of the only pose held.
+        pose_stamp_nanos: i64,
+    },
 }
 
 /// Result with the geometry [`Error`].

@@ -23,10 +23,12 @@
 //! Poses and calibration are `f64`; bulk point storage (other crates) is `f32`.
 
 pub mod error;
+pub mod interpolate;
 pub mod pose;
 pub mod pose_buffer;
 
 pub use error::{Error, Result};
+pub use pose::Convention;
 pub use pose_buffer::{PoseBuffer, PoseBufferConfig};
 
 /// A rigid transform (rotation then translation), translation in millimetres.
