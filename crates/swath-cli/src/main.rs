@@ -1,1 +1,54 @@
-fn main() {}
+//! `swath` — glue that brings the Swath crates together: argument parsing, human tables and
+//! `--json` output, progress bars, and exit codes decided in one place.
+
+mod cmd;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Calibrated, registered 3D point clouds from 2D laser line profilers and LiDARs on robots.
+#[derive(Debug, Parser)]
+#[command(name = "swath", version, about, propagate_version = true)]
+struct Cli {
+    /// Print machine-readable JSON on stdout instead of tables.
+    #[arg(long, global = true)]
+    json: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Describe a cloud or mesh file: format, counts, bounds, attributes, organised dimensions.
+    Info(cmd::info::Args),
+    /// Convert between cloud / mesh formats, chosen by file extension.
+    Convert(cmd::convert::Args),
+    /// The steel-node scan on the built-in simulated cell: six sweeps, clouds, accuracy.
+    Demo(cmd::demo::Args),
+    /// Robot pose conventions.
+    #[command(subcommand)]
+    Pose(cmd::pose::PoseCommand),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let json = cli.json;
+    let result = match cli.command {
+        Command::Info(args) => cmd::info::run(&args, json),
+        Command::Convert(args) => cmd::convert::run(&args, json),
+        Command::Pose(command) => cmd::pose::run(&command, json),
+        Command::Demo(args) => cmd::demo::run(&args, json),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            if json {
+                println!("{}", serde_json::json!({ "error": format!("{err:#}") }));
+            }
+            eprintln!("error: {err:#}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,158 @@
+//! The steel-node scan job (the first published system, on the digital twin).
+//!
+//! 1. Six straight sweeps on a spherical family around the part centre: φ ∈ {−40°, 0°, 40°} ×
+//!    θ ∈ {−20°, 20°}, 380 mm stand-off, 150 mm each ([`swath_twin::motion::steel_node_sweeps`]).
+//! 2. Along each, the profiler takes a profile every 0.1 mm (1500 profiles × 3200 samples) while
+//!    the robot streams its TCP pose at 50 Hz with transport latency and jitter.
+//! 3. Every profile is posed by interpolating the pose stream at its stamp + the calibrated time
+//!    offset, then mapped `base_from_flange · flange_from_sensor` into an organised cloud
+//!    ([`swath_acquire::build_cloud`]).
+//! 4. Accuracy against the ground truth: the distance of every valid point to the true surface.
+//!
+//! Frames: everything is in the robot base frame, mm. The sensor is the TCP
+//! (`flange_from_tcp = flange_from_sensor`), so the sweep paths are `base_from_sensor`.
+
+use std::time::Instant;
+
+use swath_acquire::{build_cloud, AcquireConfig, AcquireReport};
+use swath_cell::CellConfig;
+use swath_cloud::PointCloud;
+use swath_geom::{Iso3, Point3};
+use swath_twin::distance::{distances_to_surface, stats, DistanceStats};
+use swath_twin::motion::{steel_node_sweeps, LinearPath, Path};
+use swath_twin::profiler::ProfilerModel;
+use swath_twin::robot::RobotStreamModel;
+use swath_twin::scanner::Surface;
+use swath_twin::scene::Scene;
+use swath_twin::sweep::{simulate_sweep_on, Stamping, SweepConfig};
+use swath_twin::Raycaster;
+
+use crate::error::{Error, Result};
+
+/// Transport latency of the demo robot's pose stream, ns: the time offset the demo's cell is
+/// calibrated for.
+pub const DEMO_LATENCY_NANOS: i64 = 12_000_000;
+
+/// Everything that defines one scan job on the twin.
+#[derive(Debug, Clone)]
+pub struct ScanJob {
+    /// The scene, base frame, mm.
+    pub scene: Scene,
+    /// Centre the sweeps look at, base frame, mm.
+    pub center_in_base: Point3,
+    /// The sweep paths (`base_from_sensor` along each).
+    pub paths: Vec<LinearPath>,
+    /// The simulated profiler.
+    pub profiler: ProfilerModel,
+    /// Robot motion and stream; its seed is varied per sweep.
+    pub sweep: SweepConfig,
+    /// How profiles are posed and mapped; its scan id is set per sweep.
+    pub acquire: AcquireConfig,
+}
+
+/// Wall-clock seconds spent in each stage of one sweep.
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct StageSeconds {
+    /// Ray casting the profiles and the pose stream.
+    pub simulate: f64,
+    /// Pose interpolation and mapping.
+    pub acquire: f64,
+    /// Point-to-true-surface distances.
+    pub accuracy: f64,
+}
+
+/// What one sweep produced.
+#[derive(Debug, Clone)]
+pub struct SweepResult {
+    /// Index of the sweep (its scan id).
+    pub index: usize,
+    /// Organised cloud, base frame, mm, with sensor positions, intensity, width and scan id.
+    pub cloud: PointCloud,
+    /// Posed / unposed rows, sequence gaps, valid points.
+    pub report: AcquireReport,
+    /// Poses the robot streamed.
+    pub pose_samples: usize,
+    /// Distance of every point of `cloud` to the true surface, mm (NaN for invalid points).
+    pub distances_mm: Vec<f32>,
+    /// Summary of `distances_mm`.
+    pub accuracy: DistanceStats,
+    /// Time per stage.
+    pub seconds: StageSeconds,
+}
+
+impl ScanJob {
+    /// The steel-node job of the first published system on `scene`, looking at `center_in_base`
+    /// (the scene's own centre when `None`), with the mount and time offset of `cell`.
+    pub fn steel_node(scene: Scene, center_in_base: Option<Point3>, cell: &CellConfig, seed: u64) -> Result<Self> {
+        let center_in_base = center_in_base.unwrap_or_else(|| Point3::from(scene.center()));
+        let paths = steel_node_sweeps(center_in_base)?;
+        let robot = RobotStreamModel { rate_hz: 50.0, latency_nanos: DEMO_LATENCY_NANOS, jitter_nanos: 100_000.0, ..RobotStreamModel::default() };
+        let sweep = SweepConfig {
+            speed_mm_s: 100.0,
+            profile_spacing_mm: 0.1,
+            flange_from_sensor: cell.flange_from_sensor,
+            flange_from_tcp: cell.flange_from_sensor,
+            robot,
+            profile_stamping: Stamping::SensorClock,
+            seed,
+            ..SweepConfig::default()
+        };
+        let acquire = AcquireConfig {
+            flange_from_sensor: cell.flange_from_sensor,
+            flange_from_tcp: cell.flange_from_sensor,
+            world_from_base: Iso3::identity(),
+            time_offset_nanos: DEMO_LATENCY_NANOS,
+            with_sensor_position: true,
+            ..AcquireConfig::default()
+        };
+        Ok(Self { scene, center_in_base, paths, profiler: ProfilerModel::lj_x8400().with_seed(seed), sweep, acquire })
+    }
+
+    /// Profiles each sweep will take (path length / spacing + 1).
+    pub fn profiles_per_sweep(&self, index: usize) -> usize {
+        self.paths.get(index).map_or(0, |p| (p.length_mm() / self.sweep.profile_spacing_mm + 1e-9).floor() as usize + 1)
+    }
+}
+
+/// The scene prepared for ray casting: BVH and per-triangle reflectance.
+pub struct PreparedScene {
+    raycaster: Raycaster,
+    reflectance: Vec<f32>,
+}
+
+impl PreparedScene {
+    /// Builds the BVH of `scene`.
+    pub fn new(scene: &Scene) -> Result<Self> {
+        Ok(Self { raycaster: scene.raycaster()?, reflectance: scene.triangle_reflectance() })
+    }
+
+    /// The ray caster over the scene (base frame, mm).
+    pub fn raycaster(&self) -> &Raycaster {
+        &self.raycaster
+    }
+}
+
+/// Runs sweep `index` of `job`: simulate, acquire, measure accuracy.
+pub fn run_sweep(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepResult> {
+    let path = job.paths.get(index).ok_or_else(|| Error::BadJob(format!("sweep {index} does not exist (the job has {})", job.paths.len())))?;
+    let surface = Surface::new(&prepared.raycaster, prepared.reflectance.clone())?;
+    let mut seconds = StageSeconds::default();
+
+    let t = Instant::now();
+    let sweep_config = SweepConfig { seed: job.sweep.seed.wrapping_add(index as u64 * 7919), start_time_nanos: index as i64 * 10_000_000_000, ..job.sweep.clone() };
+    let recording = simulate_sweep_on(&surface, &job.profiler, path, &sweep_config)?;
+    seconds.simulate = t.elapsed().as_secs_f64();
+
+    let t = Instant::now();
+    let poses: Vec<(i64, Iso3)> = recording.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)).collect();
+    let acquire = AcquireConfig { scan_id: Some(index as u16), ..job.acquire.clone() };
+    let (cloud, report) = build_cloud(&recording.profiles, &poses, &acquire)?;
+    seconds.acquire = t.elapsed().as_secs_f64();
+
+    let t = Instant::now();
+    let distances_mm = distances_to_surface(&prepared.raycaster, &cloud.positions);
+    let accuracy = stats(&distances_mm);
+    seconds.accuracy = t.elapsed().as_secs_f64();
+
+    Ok(SweepResult { index, cloud, report, pose_samples: poses.len(), distances_mm, accuracy, seconds })
+}
