@@ -27,6 +27,13 @@ enum Command {
     Convert(cmd::convert::Args),
     /// The steel-node scan on the built-in simulated cell: six sweeps, clouds, accuracy.
     Demo(cmd::demo::Args),
+    /// Simulate a capture on the digital twin and record it as an MCAP session.
+    Simulate(cmd::simulate::Args),
+    /// Build a cloud from a session or a plain-text recording.
+    Build(cmd::build::Args),
+    /// The cell configuration: frames, mount, time offset.
+    #[command(subcommand)]
+    Cell(cmd::cell::CellCommand),
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
@@ -40,12 +47,15 @@ fn main() -> ExitCode {
         Command::Convert(args) => cmd::convert::run(&args, json),
         Command::Pose(command) => cmd::pose::run(&command, json),
         Command::Demo(args) => cmd::demo::run(&args, json),
+        Command::Simulate(args) => cmd::simulate::run(&args, json),
+        Command::Build(args) => cmd::build::run(&args, json),
+        Command::Cell(command) => cmd::cell::run(&command, json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
             if json {
-                println!("{}", serde_json::json!({ "error": format!("{err:#}") }));
+                output::emit(&format!("{}\n", serde_json::json!({ "error": format!("{err:#}") })));
             }
             eprintln!("error: {err:#}");
             ExitCode::from(1)

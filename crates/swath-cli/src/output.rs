@@ -62,7 +62,7 @@ impl Table {
 
     /// Prints the table on stdout.
     pub fn print(&self) {
-        print!("{}", self.render());
+        emit(&self.render());
     }
 }
 
@@ -72,7 +72,21 @@ fn looks_numeric(s: &str) -> bool {
 
 /// Prints a JSON value on stdout, pretty.
 pub fn print_json(value: &serde_json::Value) {
-    println!("{}", serde_json::to_string_pretty(value).unwrap_or_else(|_| value.to_string()));
+    emit(&(serde_json::to_string_pretty(value).unwrap_or_else(|_| value.to_string()) + "\n"));
+}
+
+/// Writes `text` to stdout. A closed pipe (`swath … | head`) ends the program quietly, like
+/// any Unix tool, instead of panicking.
+pub fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to stdout: {e}");
+        std::process::exit(1);
+    }
 }
 
 /// A byte-progress bar for reads and writes; hidden for JSON output or when stderr is not a terminal.

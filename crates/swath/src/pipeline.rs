@@ -24,7 +24,7 @@ use swath_twin::profiler::ProfilerModel;
 use swath_twin::robot::RobotStreamModel;
 use swath_twin::scanner::Surface;
 use swath_twin::scene::Scene;
-use swath_twin::sweep::{simulate_sweep_on, Stamping, SweepConfig};
+use swath_twin::sweep::{simulate_sweep_on, Stamping, SweepConfig, SweepRecording};
 use swath_twin::Raycaster;
 
 use crate::error::{Error, Result};
@@ -132,19 +132,32 @@ impl PreparedScene {
     }
 }
 
-/// Runs sweep `index` of `job`: simulate, acquire, measure accuracy.
-pub fn run_sweep(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepResult> {
+/// Simulates sweep `index` of `job`: the profiles, the robot's pose stream and the truth.
+pub fn simulate(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepRecording> {
     let path = job.paths.get(index).ok_or_else(|| Error::BadJob(format!("sweep {index} does not exist (the job has {})", job.paths.len())))?;
     let surface = Surface::new(&prepared.raycaster, prepared.reflectance.clone())?;
-    let mut seconds = StageSeconds::default();
+    let sweep_config = SweepConfig { seed: job.sweep.seed.wrapping_add(index as u64 * 7919), start_time_nanos: index as i64 * SWEEP_START_SPACING_NANOS, ..job.sweep.clone() };
+    Ok(simulate_sweep_on(&surface, &job.profiler, path, &sweep_config)?)
+}
 
+/// Sweep `index` starts at `index ×` this true time, ns: far enough apart that no profile of
+/// one sweep can be posed from another sweep's poses.
+pub const SWEEP_START_SPACING_NANOS: i64 = 10_000_000_000;
+
+/// The robot stream of a recording as `(stamp_nanos, base_from_tcp)`.
+pub fn stamped_poses(recording: &SweepRecording) -> Vec<(i64, Iso3)> {
+    recording.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)).collect()
+}
+
+/// Runs sweep `index` of `job`: simulate, acquire, measure accuracy.
+pub fn run_sweep(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepResult> {
+    let mut seconds = StageSeconds::default();
     let t = Instant::now();
-    let sweep_config = SweepConfig { seed: job.sweep.seed.wrapping_add(index as u64 * 7919), start_time_nanos: index as i64 * 10_000_000_000, ..job.sweep.clone() };
-    let recording = simulate_sweep_on(&surface, &job.profiler, path, &sweep_config)?;
+    let recording = simulate(job, prepared, index)?;
     seconds.simulate = t.elapsed().as_secs_f64();
 
     let t = Instant::now();
-    let poses: Vec<(i64, Iso3)> = recording.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)).collect();
+    let poses = stamped_poses(&recording);
     let acquire = AcquireConfig { scan_id: Some(index as u16), ..job.acquire.clone() };
     let (cloud, report) = build_cloud(&recording.profiles, &poses, &acquire)?;
     seconds.acquire = t.elapsed().as_secs_f64();

@@ -76,7 +76,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     Ok(())
 }
 
-fn load_scene(spec: &str) -> Result<Scene> {
+pub fn load_scene(spec: &str) -> Result<Scene> {
     if builtin_scene_names().contains(&spec) {
         return Ok(builtin_scene(spec)?);
     }
@@ -90,7 +90,7 @@ fn load_scene(spec: &str) -> Result<Scene> {
 }
 
 /// Parses "X,Y,Z" (mm).
-fn parse_center(text: &str) -> Result<Point3> {
+pub fn parse_center(text: &str) -> Result<Point3> {
     let values: Vec<f64> = text
         .split(',')
         .map(|v| v.trim().parse::<f64>().with_context(|| format!("--center: '{v}' is not a number (expected X,Y,Z in mm)")))
@@ -201,8 +201,8 @@ fn print_summary(results: &[SweepResult], summary: &serde_json::Value) {
     t.row(&["all".to_string(), String::new(), summary["valid_points"].to_string(), String::new(), f(&a["mean_mm"]), f(&a["rms_mm"]), f(&a["p99_mm"]), String::new(), String::new()]);
     t.print();
     let s = &summary["seconds"];
-    println!(
-        "\n{} points from {} sweeps in {:.1} s (simulate {:.1} s, acquire {:.1} s, accuracy {:.1} s, write {:.1} s) → {}",
+    crate::output::emit(&format!(
+        "\n{} points from {} sweeps in {:.1} s (simulate {:.1} s, acquire {:.1} s, accuracy {:.1} s, write {:.1} s) → {}\n",
         summary["valid_points"],
         results.len(),
         s["total"].as_f64().unwrap_or(0.0),
@@ -211,5 +211,5 @@ fn print_summary(results: &[SweepResult], summary: &serde_json::Value) {
         s["accuracy"].as_f64().unwrap_or(0.0),
         s["merge_and_write"].as_f64().unwrap_or(0.0),
         summary["out"].as_str().unwrap_or(""),
-    );
+    ));
 }

@@ -1,0 +1,102 @@
+//! `swath simulate`: record a capture of the digital twin to an MCAP session.
+
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+use swath::pipeline::{PreparedScene, ScanJob};
+use swath::replay::{build_session_cloud, record_session, BuildOverrides};
+use swath_acquire::session::write_session;
+use swath_io::WriteOptions;
+
+use crate::cmd::demo::{load_scene, parse_center};
+use crate::output::{print_json, Table};
+
+/// Arguments of `swath simulate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The session file to write (.mcap).
+    #[arg(long)]
+    out: PathBuf,
+    /// A built-in scene name, or a mesh file in robot-base coordinates, mm.
+    #[arg(long, default_value = "steel-node")]
+    scene: String,
+    /// Centre the sweeps look at, "X,Y,Z" mm, base frame (default: the scene's scan centre).
+    #[arg(long, allow_hyphen_values = true)]
+    center: Option<String>,
+    /// Which of the six steel-node sweeps to record, e.g. "0,3" (default: all six).
+    #[arg(long, value_delimiter = ',')]
+    sweeps: Vec<usize>,
+    /// Cell configuration (TOML); default: the built-in simulated cell.
+    #[arg(long)]
+    cell: Option<PathBuf>,
+    /// Seed of all simulated noise.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Profile spacing along each sweep, mm.
+    #[arg(long, default_value_t = 0.1)]
+    spacing_mm: f64,
+    /// Samples per profile.
+    #[arg(long, default_value_t = 3200)]
+    samples: usize,
+    /// Robot speed along the sweeps, mm/s.
+    #[arg(long, default_value_t = 100.0)]
+    speed_mm_s: f64,
+    /// Transport latency of the robot's pose stream, ms (the true time offset).
+    #[arg(long, default_value_t = 12.0, allow_hyphen_values = true)]
+    latency_ms: f64,
+    /// Time offset the recorded cell claims, ms (default: the true latency, i.e. a calibrated
+    /// cell; give 0 to record an uncalibrated one for `swath calibrate time`).
+    #[arg(long, allow_hyphen_values = true)]
+    record_offset_ms: Option<f64>,
+    /// Also write the cloud built straight from the simulation (before recording), to compare
+    /// with `swath build` of the session.
+    #[arg(long)]
+    cloud_out: Option<PathBuf>,
+}
+
+/// Runs `swath simulate`.
+pub fn run(args: &Args, json: bool) -> Result<()> {
+    if !(args.latency_ms.is_finite() && args.speed_mm_s.is_finite() && args.speed_mm_s > 0.0) {
+        bail!("--latency-ms must be finite and --speed-mm-s finite and > 0");
+    }
+    let cell = crate::cmd::cell::load_cell(args.cell.as_ref())?;
+    let scene = load_scene(&args.scene)?;
+    let center = args.center.as_deref().map(parse_center).transpose()?;
+    let mut job = ScanJob::steel_node(scene, center, &cell, args.seed)?;
+    job.sweep.profile_spacing_mm = args.spacing_mm;
+    job.sweep.speed_mm_s = args.speed_mm_s;
+    job.profiler.samples = args.samples;
+    job.sweep.robot.latency_nanos = (args.latency_ms * 1e6).round() as i64;
+    job.acquire.time_offset_nanos = (args.record_offset_ms.unwrap_or(args.latency_ms) * 1e6).round() as i64;
+    let sweeps: Vec<usize> = if args.sweeps.is_empty() { (0..job.paths.len()).collect() } else { args.sweeps.clone() };
+    if let Some(bad) = sweeps.iter().find(|&&i| i >= job.paths.len()) {
+        bail!("--sweeps: there is no sweep {bad} (the job has {})", job.paths.len());
+    }
+
+    let prepared = PreparedScene::new(&job.scene)?;
+    let session = record_session(&job, &prepared, &sweeps, &cell)?;
+    write_session(&args.out, &session).with_context(|| format!("writing {}", args.out.display()))?;
+    if let Some(path) = &args.cloud_out {
+        let (cloud, _, _) = build_session_cloud(&session, &BuildOverrides::default())?;
+        swath_io::write_cloud_file(path, &cloud.compacted(), &WriteOptions::default())?;
+    }
+    let summary = serde_json::json!({
+        "session": args.out.display().to_string(),
+        "scene": job.scene.name,
+        "sweeps": sweeps,
+        "profiles": session.profiles.len(),
+        "poses": session.poses.len(),
+        "latency_ms": args.latency_ms,
+        "recorded_time_offset_ms": job.acquire.time_offset_nanos as f64 * 1e-6,
+    });
+    if json {
+        print_json(&summary);
+    } else {
+        let mut t = Table::new(&["", "value"]);
+        for key in ["session", "scene", "profiles", "poses", "latency_ms", "recorded_time_offset_ms"] {
+            t.row(&[key.to_string(), summary[key].to_string().trim_matches('"').to_string()]);
+        }
+        t.print();
+    }
+    Ok(())
+}
