@@ -34,6 +34,9 @@ enum Command {
     /// The cell configuration: frames, mount, time offset.
     #[command(subcommand)]
     Cell(cmd::cell::CellCommand),
+    /// Calibrate the profiler's mount (and clock offset) from target scans.
+    #[command(subcommand)]
+    Calibrate(cmd::calibrate::CalibrateCommand),
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
@@ -50,6 +53,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => cmd::simulate::run(&args, json),
         Command::Build(args) => cmd::build::run(&args, json),
         Command::Cell(command) => cmd::cell::run(&command, json),
+        Command::Calibrate(command) => cmd::calibrate::run(&command, json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

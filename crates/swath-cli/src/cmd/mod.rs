@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod build;
+pub mod calibrate;
 pub mod cell;
 pub mod convert;
 pub mod demo;

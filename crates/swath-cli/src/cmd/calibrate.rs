@@ -1,0 +1,248 @@
+//! `swath calibrate`: the profiler's mount (and clock offset) from target scans, with a
+//! residual table per pose, a residual plot, σ that can be trusted, and the calibration file
+//! `swath build --calib` reads.
+
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+use swath_calib::{calibrate_plane, calibrate_sphere, residual_svg, CenterSide, PlaneOptions, PlaneProblem, PoseResidual, SphereOptions, SphereProblem, Uncertainty};
+use swath_cell::{Calibration, CalibrationSigma, ResidualStats};
+use swath_cloud::Profile;
+use swath_geom::pose::Convention;
+use swath_geom::Iso3;
+
+use crate::cmd::inputs::{expand_files, read_pose_rows, read_scan_lines};
+use crate::output::{emit, print_json, Table};
+
+/// Calibration subcommands.
+#[derive(Debug, clap::Subcommand)]
+pub enum CalibrateCommand {
+    /// Mount from profiles of a fixed sphere (radius known or estimated).
+    Sphere(SphereArgs),
+    /// Mount from profiles of a flat plate of unknown position; names unobservable directions.
+    Plane(PlaneArgs),
+}
+
+/// Profiles and the robot poses they were taken at.
+#[derive(Debug, clap::Args)]
+pub struct TargetInputs {
+    /// Profile files: a quoted glob or a list (YAML scan lines), paired with the pose rows in
+    /// natural sort order.
+    #[arg(long, num_args = 1.., required = true)]
+    lines: Vec<String>,
+    /// Pose file: one `base_from_flange` per row, in --pose-format.
+    #[arg(long)]
+    poses: PathBuf,
+    /// Convention of the pose rows (kuka, fanuc, abb, ur, urdf, matrix).
+    #[arg(long, default_value = "fanuc")]
+    pose_format: String,
+    /// Write the calibration file (TOML) here, for `swath build --calib`.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Write the residual-per-pose plot (SVG) here.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+    /// Skip the leave-one-pose-out jackknife (faster; σ from the Jacobian only).
+    #[arg(long)]
+    no_jackknife: bool,
+}
+
+/// Arguments of `swath calibrate sphere`.
+#[derive(Debug, clap::Args)]
+pub struct SphereArgs {
+    #[command(flatten)]
+    inputs: TargetInputs,
+    /// Sphere radius, mm (held fixed); estimated when omitted.
+    #[arg(long)]
+    radius: Option<f64>,
+    /// Side of the laser plane the sphere centre lies on, in sensor Y.
+    #[arg(long, value_enum, default_value = "negative-y")]
+    center_side: Side,
+}
+
+/// Arguments of `swath calibrate plane`.
+#[derive(Debug, clap::Args)]
+pub struct PlaneArgs {
+    #[command(flatten)]
+    inputs: TargetInputs,
+    /// Starting mount, 16 numbers row-major (mm); default: the cell's mount.
+    #[arg(long, num_args = 16, allow_negative_numbers = true)]
+    initial: Option<Vec<f64>>,
+    /// Cell configuration whose mount is the starting guess.
+    #[arg(long)]
+    cell: Option<PathBuf>,
+}
+
+/// Sensor-Y side of the sphere centre.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum Side {
+    /// Centre at negative sensor Y.
+    NegativeY,
+    /// Centre at positive sensor Y.
+    PositiveY,
+}
+
+/// Runs a calibration subcommand.
+pub fn run(command: &CalibrateCommand, json: bool) -> Result<()> {
+    match command {
+        CalibrateCommand::Sphere(args) => sphere(args, json),
+        CalibrateCommand::Plane(args) => plane(args, json),
+    }
+}
+
+/// Profiles and poses, checked to pair one to one.
+fn load_inputs(inputs: &TargetInputs) -> Result<(Vec<PathBuf>, Vec<Profile>, Vec<Iso3>)> {
+    let convention: Convention = inputs.pose_format.parse().context("--pose-format")?;
+    let files = expand_files(&inputs.lines)?;
+    let profiles = read_scan_lines(&files)?;
+    let poses = read_pose_rows(&inputs.poses, convention)?;
+    if poses.len() != profiles.len() {
+        bail!("{} profile files but {} pose rows in {}: each profile needs the pose it was taken at", profiles.len(), poses.len(), inputs.poses.display());
+    }
+    Ok((files, profiles, poses))
+}
+
+fn sphere(args: &SphereArgs, json: bool) -> Result<()> {
+    let (files, profiles, base_from_flange) = load_inputs(&args.inputs)?;
+    if let Some(r) = args.radius {
+        if !(r.is_finite() && r > 0.0) {
+            bail!("--radius must be a positive number of mm, got {r}");
+        }
+    }
+    let center_side = match args.center_side {
+        Side::NegativeY => CenterSide::NegativeY,
+        Side::PositiveY => CenterSide::PositiveY,
+    };
+    let problem = SphereProblem { profiles, base_from_flange, radius_mm: args.radius, center_side };
+    let options = SphereOptions { jackknife: !args.inputs.no_jackknife, ..SphereOptions::default() };
+    let result = calibrate_sphere(&problem, &options)?;
+    let max_mm = result.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
+    let stats = ResidualStats { rms_mm: result.rms_mm, max_mm, count: result.points };
+    let mut value = serde_json::to_value(&result)?;
+    finish(&args.inputs, &files, &result.flange_from_sensor, &result.uncertainty, stats, &result.per_pose, &mut value)?;
+    if json {
+        print_json(&value);
+    } else {
+        let mut t = Table::new(&["", "value"]);
+        t.row(&["RMS point-to-sphere mm".to_string(), format!("{:.4}", result.rms_mm)]);
+        t.row(&["points".to_string(), result.points.to_string()]);
+        t.row(&[format!("radius mm{}", if result.radius_estimated { " (estimated)" } else { "" }), format!("{:.4}", result.radius_mm)]);
+        t.row(&["sphere centre mm".to_string(), format_xyz(&result.sphere_center_in_base)]);
+        t.print();
+        print_human(&result.flange_from_sensor, &result.uncertainty, &result.per_pose, &result.notes);
+    }
+    Ok(())
+}
+
+fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
+    let (files, profiles, base_from_flange) = load_inputs(&args.inputs)?;
+    let nominal = match &args.initial {
+        Some(values) => swath_geom::pose::iso_from_values(Convention::Matrix, values).context("--initial")?,
+        None => crate::cmd::cell::load_cell(args.cell.as_ref())?.flange_from_sensor,
+    };
+    let problem = PlaneProblem { profiles, base_from_flange, nominal_flange_from_sensor: nominal };
+    let options = PlaneOptions { jackknife: !args.inputs.no_jackknife, ..PlaneOptions::default() };
+    let result = calibrate_plane(&problem, &options)?;
+    let max_mm = result.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
+    let stats = ResidualStats { rms_mm: result.rms_mm, max_mm, count: result.points };
+    let mut value = serde_json::to_value(&result)?;
+    finish(&args.inputs, &files, &result.flange_from_sensor, &result.uncertainty, stats, &result.per_pose, &mut value)?;
+    if json {
+        print_json(&value);
+    } else {
+        let mut t = Table::new(&["", "value"]);
+        t.row(&["RMS point-to-plane mm".to_string(), format!("{:.4}", result.rms_mm)]);
+        t.row(&["points".to_string(), result.points.to_string()]);
+        t.row(&["observable".to_string(), if result.observability.unobservable.is_empty() { "all 6 mount parameters".to_string() } else { format!("{} direction(s) NOT observable", result.observability.unobservable.len()) }]);
+        t.print();
+        print_human(&result.flange_from_sensor, &result.uncertainty, &result.per_pose, &result.notes);
+    }
+    Ok(())
+}
+
+/// Writes the calibration file and the SVG when asked, and notes their paths in `value`.
+fn finish(inputs: &TargetInputs, files: &[PathBuf], mount: &Iso3, uncertainty: &Uncertainty, residuals: ResidualStats, per_pose: &[PoseResidual], value: &mut serde_json::Value) -> Result<()> {
+    if let Some(path) = &inputs.svg {
+        std::fs::write(path, residual_svg(per_pose)).with_context(|| format!("writing {}", path.display()))?;
+        value["svg"] = serde_json::json!(path.display().to_string());
+    }
+    if let Some(path) = &inputs.out {
+        let mut source: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+        source.push(inputs.poses.display().to_string());
+        let calibration = Calibration { flange_from_sensor: *mount, time_offset_ms: 0.0, sigma: sigma_of(uncertainty), source, residuals, created: now_rfc3339() };
+        calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
+        value["calibration_file"] = serde_json::json!(path.display().to_string());
+    }
+    Ok(())
+}
+
+/// The σ written to the calibration file: per parameter the larger of the Jacobian and the
+/// resampling σ (the Jacobian alone is far too optimistic on real robots).
+fn sigma_of(uncertainty: &Uncertainty) -> CalibrationSigma {
+    let pick = |name: &str| {
+        uncertainty.parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)))
+    };
+    CalibrationSigma { translation_mm: [pick("tx"), pick("ty"), pick("tz")], rotation_deg: [pick("rx"), pick("ry"), pick("rz")], time_offset_ms: 0.0 }
+}
+
+fn print_human(mount: &Iso3, uncertainty: &Uncertainty, per_pose: &[PoseResidual], notes: &[String]) {
+    emit("\nflange_from_sensor (mm):\n");
+    let mut t = Table::new(&[]);
+    for row in swath_geom::matrix_rows(mount) {
+        t.row(&row.iter().map(|v| format!("{:.6}", v + 0.0)).collect::<Vec<_>>());
+    }
+    t.print();
+    emit("\n");
+    let mut t = Table::new(&["parameter", "unit", "σ Jacobian", "σ jackknife"]);
+    for p in &uncertainty.parameters {
+        t.row(&[p.name.clone(), p.unit.to_string(), format!("{:.4}", p.jacobian_sigma), p.jackknife_sigma.map_or("—".to_string(), |s| format!("{s:.4}"))]);
+    }
+    t.print();
+    emit("\n");
+    let mut t = Table::new(&["pose", "points", "RMS mm", "mean mm", "max mm", "own fit mm", "outlier"]);
+    for p in per_pose {
+        t.row(&[p.index.to_string(), p.points.to_string(), format!("{:.4}", p.rms_mm), format!("{:+.4}", p.mean_mm), format!("{:.4}", p.max_mm), format!("{:.4}", p.circle_rms_mm), if p.outlier { "yes".to_string() } else { String::new() }]);
+    }
+    t.print();
+    for note in notes {
+        emit(&format!("\n• {note}"));
+    }
+    emit("\n");
+}
+
+fn format_xyz(v: &[f64; 3]) -> String {
+    format!("{:.3} {:.3} {:.3}", v[0], v[1], v[2])
+}
+
+/// The current UTC time as RFC 3339, e.g. `2026-12-12T11:00:00Z`.
+pub fn now_rfc3339() -> String {
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as i64;
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    let (y, m, d) = civil_from_days(days);
+    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+/// Days since 1970-01-01 → (year, month, day), proleptic Gregorian (H. Hinnant's algorithm).
+fn civil_from_days(z: i64) -> (i64, u32, u32) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    (yoe + era * 400 + i64::from(m <= 2), m, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn civil_dates_match_known_days() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29)); // leap day
+        assert_eq!(civil_from_days(20_799), (2026, 12, 12));
+    }
+}
