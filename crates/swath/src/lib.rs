@@ -8,6 +8,7 @@
 
 pub mod error;
 pub mod pipeline;
+pub mod render;
 pub mod replay;
 
 pub use error::{Error, Result};
