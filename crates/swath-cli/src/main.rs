@@ -37,6 +37,8 @@ enum Command {
     /// Calibrate the profiler's mount (and clock offset) from target scans.
     #[command(subcommand)]
     Calibrate(cmd::calibrate::CalibrateCommand),
+    /// Draw a cloud as a PNG picture (by height, intensity, width or scan; rainbow or grey).
+    Render(cmd::render::Args),
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Command::Build(args) => cmd::build::run(&args, json),
         Command::Cell(command) => cmd::cell::run(&command, json),
         Command::Calibrate(command) => cmd::calibrate::run(&command, json),
+        Command::Render(args) => cmd::render::run(&args, json),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -64,6 +64,8 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     let t = Instant::now();
     let merged = merge_sweeps(&results);
     write_cloud(&args.out.join("cloud.ply"), &merged)?;
+    let picture = crate::cmd::render::draw(&merged, crate::cmd::render::ColourBy::Height, &swath::render::View::default())?;
+    crate::cmd::render::write_png(&args.out.join("cloud.png"), &picture)?;
     let merge_seconds = t.elapsed().as_secs_f64();
 
     let summary = summarise(args, &job, &results, &merged, scene_seconds, merge_seconds, started.elapsed().as_secs_f64());
@@ -177,7 +179,7 @@ fn summarise(args: &Args, job: &ScanJob, results: &[SweepResult], merged: &Point
             "merge_and_write": merge_s,
             "total": total_s,
         },
-        "files": ["scene.stl", "cloud.ply", "summary.json"],
+        "files": ["scene.stl", "cloud.ply", "cloud.png", "summary.json"],
     })
 }
 

@@ -9,3 +9,4 @@ pub mod inputs;
 pub mod simulate;
 pub mod info;
 pub mod pose;
+pub mod render;
