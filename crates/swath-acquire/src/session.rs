@@ -231,7 +231,7 @@ fn iso_from_exact(v: &[f64]) -> Iso3 {
 // ---------- Foxglove messages (metres) ----------
 
 fn foxglove_time(nanos: u64) -> Value {
-    json!({ "sec": nanos / 1_000_000_000, "nsec": nanos % 1_000_000_000 })
+    json!({ "sec": nanos.div_euclid(1_000_000_000), "nsec": nanos.rem_euclid(1_000_000_000) })
 }
 
 fn foxglove_pose(iso: &Iso3) -> Value {

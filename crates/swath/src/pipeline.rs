@@ -136,12 +136,13 @@ impl PreparedScene {
 pub fn simulate(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepRecording> {
     let path = job.paths.get(index).ok_or_else(|| Error::BadJob(format!("sweep {index} does not exist (the job has {})", job.paths.len())))?;
     let surface = Surface::new(&prepared.raycaster, prepared.reflectance.clone())?;
-    let sweep_config = SweepConfig { seed: job.sweep.seed.wrapping_add(index as u64 * 7919), start_time_nanos: index as i64 * SWEEP_START_SPACING_NANOS, ..job.sweep.clone() };
+    let sweep_config = SweepConfig { seed: job.sweep.seed.wrapping_add(index as u64 * 7919), start_time_nanos: SWEEP_START_SPACING_NANOS / 10 + index as i64 * SWEEP_START_SPACING_NANOS, ..job.sweep.clone() };
     Ok(simulate_sweep_on(&surface, &job.profiler, path, &sweep_config)?)
 }
 
-/// Sweep `index` starts at `index ×` this true time, ns: far enough apart that no profile of
-/// one sweep can be posed from another sweep's poses.
+/// Sweep `index` starts at `(index + 0.1) ×` this true time, ns: far enough apart that no
+/// profile of one sweep can be posed from another sweep's poses, and late enough that every
+/// stamp (the pose stream starts before the first profile) is positive, as Foxglove expects.
 pub const SWEEP_START_SPACING_NANOS: i64 = 10_000_000_000;
 
 /// The robot stream of a recording as `(stamp_nanos, base_from_tcp)`.
