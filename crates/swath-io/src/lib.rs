@@ -11,15 +11,17 @@
 //! | [`pcd`] | PCL's PCD, ASCII and binary |
 //! | [`xyz`] | XYZ / TXT / CSV columns |
 //! | [`stl`] | STL, binary and ASCII |
-//! | [`obj`] | Wavefront OBJ (write) |
+//! | [`obj`] | Wavefront OBJ (write meshes and clouds, read meshes) |
 //! | [`model`] | the 3D-modelling system's XML model file with Base64 buffers |
 //! | [`scan_yaml`] | OpenCV FileStorage YAML scan lines (real data) |
 //! | [`pose_text`] | whitespace-separated pose text files (real data) |
 //! | [`ascan`] | ultrasonic A-scan CSV (real data) |
 //! | [`recording`] | plain-text recordings: profile CSV and pose CSV |
+//! | [`format`] | dispatch by extension and the path-based `read_*_file` / `write_*_file` helpers |
 
 pub mod ascan;
 pub mod error;
+pub mod format;
 pub mod model;
 pub mod obj;
 pub mod pcd;
@@ -31,3 +33,8 @@ pub mod stl;
 pub mod xyz;
 
 pub use error::{Error, Location, Result};
+pub use format::{
+    cloud_of_mesh, read_any_file, read_any_file_with_progress, read_cloud_file, read_mesh_file, write_cloud_file,
+    write_cloud_file_with_progress, write_mesh_file, write_mesh_file_with_progress, Format, Loaded, WriteOptions,
+};
+pub use model::Model;
