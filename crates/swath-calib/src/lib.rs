@@ -1,1 +1,56 @@
-//! swath-calib (being written).
+//! # swath-calib — profiler mounting calibration with honest uncertainty
+//!
+//! Estimates the mount `flange_from_sensor` of a line profiler on a robot from profiles of a
+//! known target taken at several robot poses (`base_from_flange`, mm):
+//!
+//! * [`sphere`] — a fixed sphere (radius known or estimated): per-profile circle fits, a
+//!   closed-form hand-eye start, then robust least squares on every valid point;
+//! * [`plane`] — a flat plate of unknown position, with degeneracy detection that names the
+//!   unobservable directions and the poses to add.
+//!
+//! Every result carries the per-pose residual table, Jacobian and leave-one-pose-out jackknife
+//! σ per parameter (tx, ty, tz mm; rx, ry, rz degrees, about flange axes through the sensor
+//! origin — see [`mount`]), the predicted point uncertainty budget ΔP = ΔM + ΔS + ΔC, and
+//! notes in plain language; all serialise to JSON (the mount as 4×4 rows).
+//!
+//! ```text
+//!   base ──base_from_flange (robot)──▶ flange ──flange_from_sensor (unknown)──▶ sensor
+//!   p_in_base = base_from_flange · flange_from_sensor · (x, 0, z)
+//! ```
+//!
+//! Files, one idea each: [`lm`] (Levenberg–Marquardt with robust loss), [`circle`],
+//! [`mount`] (parametrisation and inputs), [`sphere`], [`plane`], [`observability`],
+//! [`uncertainty`], [`report`] (table, outliers, SVG), [`notes`].
+
+pub mod circle;
+pub mod error;
+pub mod lm;
+pub mod mount;
+pub mod notes;
+pub mod observability;
+pub mod plane;
+pub mod report;
+pub mod scene_consistency;
+pub mod sphere;
+pub mod tcp_marker;
+pub mod time_offset;
+pub mod uncertainty;
+
+pub use circle::{fit_circle, Circle, CircleOptions};
+pub use error::{Error, Result};
+pub use lm::{LmOptions, Loss};
+pub use observability::{Observability, UnobservableDirection};
+pub use plane::{calibrate_plane, PlaneCalibration, PlaneOptions, PlaneProblem};
+pub use report::{residual_svg, residual_table, PoseResidual};
+pub use scene_consistency::{
+    calibrate_scene_consistency, ConsistencyOptions, ConsistencyStats, SceneConsistencyCalibration,
+};
+pub use sphere::{
+    calibrate_sphere, sphere_metric, CenterSide, RobustLoss, SphereCalibration, SphereMetric,
+    SphereOptions, SphereProblem,
+};
+pub use tcp_marker::{calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions, MarkerPass, TcpCalibration};
+pub use time_offset::{
+    calibrate_time_and_mount, FlangeTrajectory, SweepData, TimeMountCalibration, TimeMountOptions,
+};
+pub use uncertainty::{LeaveOneOut, ParameterSigma, PointBudget, Uncertainty};

@@ -1,0 +1,226 @@
+//! Honest uncertainty of a calibration: Jacobian σ, leave-one-pose-out jackknife σ, and the
+//! predicted point uncertainty budget.
+//!
+//! * Jacobian σ: `Σ = (JᵀJ)⁻¹ · s²`, `s² = Σ rᵢ² / (m − n)` (Hartley & Zisserman, "Multiple
+//!   view geometry", §5.2). It treats every point as an independent measurement, so when the
+//!   error is per pose (robot pose error) rather than per point it is far too optimistic.
+//! * Jackknife σ over poses (Efron & Tibshirani, "An introduction to the bootstrap", §11.2):
+//!   re-fit with pose `i` left out, `θᵢ`; `σ² = (n−1)/n · Σ (θᵢ − θ̄)²`. It sees the pose error.
+//! * Budget at a reference distance `d` along the sensor Z: `ΔP = ΔM + ΔS + ΔC` with
+//!   M the robot (manipulator) pose error, S the sensor noise, C the calibration error
+//!   propagated to the point `(0, 0, d)` in the sensor frame.
+//!
+//! Translations are reported in mm (flange frame), rotations in degrees (about flange axes),
+//! following the mount parametrisation of `mount`.
+
+use nalgebra::{DMatrix, Matrix3, Matrix3x6, Matrix6};
+use swath_geom::{Iso3, Vector3};
+
+use crate::mount::mount_difference;
+
+/// σ of one parameter.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ParameterSigma {
+    /// Parameter name (`tx`, `ty`, `tz`, `rx`, `ry`, `rz`, `center_x`, …).
+    pub name: String,
+    /// Unit of the σ values (`mm` or `deg`).
+    pub unit: &'static str,
+    /// σ from the Jacobian, `sqrt(diag((JᵀJ)⁻¹ s²))`.
+    pub jacobian_sigma: f64,
+    /// σ from the leave-one-pose-out jackknife, when computed (mount parameters only).
+    pub jackknife_sigma: Option<f64>,
+}
+
+/// How far the mount moves when a single pose is left out.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LeaveOneOut {
+    /// Largest translation of the mount, mm.
+    pub max_translation_mm: f64,
+    /// The pose whose removal gives it.
+    pub max_translation_pose: usize,
+    /// Largest rotation of the mount, degrees.
+    pub max_rotation_deg: f64,
+    /// The pose whose removal gives it.
+    pub max_rotation_pose: usize,
+    /// Mount change `(tx, ty, tz mm, rx, ry, rz deg)` for each left-out pose.
+    pub shifts: Vec<[f64; 6]>,
+}
+
+/// Predicted uncertainty of a measured point at the reference distance, mm.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct PointBudget {
+    /// Reference distance along the sensor Z, mm.
+    pub reference_distance_mm: f64,
+    /// ΔM: robot pose error, from the residual not explained by sensor noise, mm.
+    pub manipulator_mm: f64,
+    /// ΔS: sensor noise, RMS of the per-profile circle/line fits, mm.
+    pub sensor_mm: f64,
+    /// ΔC: calibration σ at the reference point (jackknife when available, else Jacobian), mm.
+    pub calibration_mm: f64,
+    /// ΔC from the Jacobian covariance alone, mm (for comparison).
+    pub calibration_jacobian_mm: f64,
+    /// ΔC (same covariance as `calibration_mm`) at the centroid of the measured samples instead
+    /// of the reference point, mm: the lever arm of the rotation σ is what separates the two.
+    pub calibration_at_data_mm: f64,
+    /// ΔP = ΔM + ΔS + ΔC, mm (linear sum: a conservative bound).
+    pub total_mm: f64,
+    /// Root of the sum of squares of the three, mm (if they are independent).
+    pub root_sum_square_mm: f64,
+}
+
+/// The uncertainty section of a calibration result.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Uncertainty {
+    /// σ per parameter.
+    pub parameters: Vec<ParameterSigma>,
+    /// Leave-one-pose-out displacement, when the jackknife ran.
+    pub leave_one_out: Option<LeaveOneOut>,
+    /// Predicted point uncertainty.
+    pub budget: PointBudget,
+}
+
+/// `(JᵀJ)⁻¹ · s²` from row-major `jacobian` (m × n) and the residuals; `None` when singular.
+pub fn jacobian_covariance(residuals: &[f64], jacobian: &[f64], n: usize) -> Option<DMatrix<f64>> {
+    let m = residuals.len();
+    if m <= n {
+        return None;
+    }
+    let (h, _) = crate::lm::normal_equations(residuals, jacobian, n, crate::lm::Loss::Squared);
+    let s2 = residuals.iter().map(|r| r * r).sum::<f64>() / (m - n) as f64;
+    let inverse = h.try_inverse()?;
+    inverse.iter().all(|v| v.is_finite()).then(|| inverse * s2)
+}
+
+/// Jackknife covariance `(n−1)/n · Σ (θᵢ − θ̄)(θᵢ − θ̄)ᵀ` of the leave-one-out mounts, in step
+/// units (mm, rad), relative to `full`.
+pub fn jackknife_covariance(full: &Iso3, left_out: &[Iso3]) -> Matrix6<f64> {
+    let n = left_out.len() as f64;
+    let thetas: Vec<nalgebra::Vector6<f64>> = left_out
+        .iter()
+        .map(|m| nalgebra::Vector6::from(mount_difference(m, full)))
+        .collect();
+    let mean = thetas.iter().fold(nalgebra::Vector6::zeros(), |a, t| a + t) / n.max(1.0);
+    let scatter = thetas.iter().fold(Matrix6::zeros(), |a, t| {
+        a + (t - mean) * (t - mean).transpose()
+    });
+    scatter * ((n - 1.0) / n.max(1.0))
+}
+
+/// Largest mount shifts when one pose is left out (mm, degrees), with every shift listed.
+pub fn leave_one_out(full: &Iso3, left_out: &[Iso3]) -> LeaveOneOut {
+    let mut out = LeaveOneOut {
+        max_translation_mm: 0.0,
+        max_translation_pose: 0,
+        max_rotation_deg: 0.0,
+        max_rotation_pose: 0,
+        shifts: Vec::new(),
+    };
+    for (i, m) in left_out.iter().enumerate() {
+        let d = mount_difference(m, full);
+        let dt = Vector3::new(d[0], d[1], d[2]).norm();
+        let dr = Vector3::new(d[3], d[4], d[5]).norm().to_degrees();
+        if dt > out.max_translation_mm {
+            (out.max_translation_mm, out.max_translation_pose) = (dt, i);
+        }
+        if dr > out.max_rotation_deg {
+            (out.max_rotation_deg, out.max_rotation_pose) = (dr, i);
+        }
+        out.shifts.push([
+            d[0],
+            d[1],
+            d[2],
+            d[3].to_degrees(),
+            d[4].to_degrees(),
+            d[5].to_degrees(),
+        ]);
+    }
+    out
+}
+
+/// 1σ radius (sqrt of the trace) of the sensor-frame point `point_in_sensor` (mm), mapped into
+/// the flange, under the mount covariance `cov` (6×6, step units mm / rad).
+pub fn point_sigma_mm(
+    cov: &Matrix6<f64>,
+    flange_from_sensor: &Iso3,
+    point_in_sensor: &Vector3,
+) -> f64 {
+    let q = flange_from_sensor.rotation * point_in_sensor;
+    // ∂p/∂δt = I, ∂p/∂δφ = −[q]×.
+    let mut j = Matrix3x6::<f64>::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-q.cross_matrix()));
+    (j * cov * j.transpose()).trace().max(0.0).sqrt()
+}
+
+/// The 6×6 mount block of a full covariance.
+pub fn mount_block(cov: &DMatrix<f64>) -> Matrix6<f64> {
+    Matrix6::from_fn(|r, c| cov[(r, c)])
+}
+
+/// σ per parameter: mount first (rotations converted to degrees), then the target's.
+pub fn parameter_sigmas(
+    names: &[&str],
+    jacobian_cov: Option<&DMatrix<f64>>,
+    jackknife_cov: Option<&Matrix6<f64>>,
+) -> Vec<ParameterSigma> {
+    names
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let is_rotation = (3..6).contains(&k);
+            let convert = |v: f64| {
+                if is_rotation {
+                    v.max(0.0).sqrt().to_degrees()
+                } else {
+                    v.max(0.0).sqrt()
+                }
+            };
+            ParameterSigma {
+                name: name.to_string(),
+                unit: if is_rotation { "deg" } else { "mm" },
+                jacobian_sigma: jacobian_cov.map_or(f64::NAN, |c| convert(c[(k, k)])),
+                jackknife_sigma: jackknife_cov.filter(|_| k < 6).map(|c| convert(c[(k, k)])),
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jackknife_of_symmetric_shifts_matches_the_formula() {
+        // Four leave-one-out mounts shifted ±a along x: θ̄ = 0, Σ(θ−θ̄)² = 4a², σ² = 3/4·4a² = 3a².
+        let full = Iso3::identity();
+        let a = 0.2;
+        let outs: Vec<Iso3> = [a, -a, a, -a]
+            .iter()
+            .map(|&x| Iso3::translation(x, 0.0, 0.0))
+            .collect();
+        let cov = jackknife_covariance(&full, &outs);
+        assert!((cov[(0, 0)] - 3.0 * a * a).abs() < 1e-15);
+        assert!(cov[(1, 1)].abs() < 1e-30);
+        let loo = leave_one_out(&full, &outs);
+        assert!((loo.max_translation_mm - a).abs() < 1e-15);
+    }
+
+    #[test]
+    fn rotation_sigma_grows_with_distance_like_an_arc() {
+        // σ(rx) = 1 mrad only: a point 380 mm along Z moves 0.38 mm (perpendicular to X).
+        let mut cov = Matrix6::zeros();
+        cov[(3, 3)] = 1e-6;
+        let s = point_sigma_mm(&cov, &Iso3::identity(), &Vector3::new(0.0, 0.0, 380.0));
+        assert!((s - 0.38).abs() < 1e-12);
+    }
+
+    #[test]
+    fn jacobian_covariance_of_a_mean_is_variance_over_n() {
+        // r_i = θ − y_i for y = [1, 2, 3, 4]: at θ = 2.5, s² = 5/3, (JᵀJ)⁻¹ = 1/4.
+        let r: Vec<f64> = [1.0, 2.0, 3.0, 4.0].iter().map(|y| 2.5 - y).collect();
+        let cov = jacobian_covariance(&r, &[1.0; 4], 1).unwrap();
+        assert!((cov[(0, 0)] - 5.0 / 12.0).abs() < 1e-15);
+    }
+}
