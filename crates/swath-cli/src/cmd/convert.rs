@@ -26,17 +26,23 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     let out_format = Format::from_path(&args.output)?;
     let loaded = read_with_progress(&args.input, json)?;
     let options = WriteOptions { ascii: args.ascii };
+    let bar = bytes_bar(0, "writing", json);
+    let mut progress = |done: u64, total: u64| {
+        bar.set_length(total);
+        bar.set_position(done);
+    };
     let wrote_mesh = match (&loaded.mesh, out_format) {
         (Some(mesh), Format::Ply | Format::Stl | Format::Obj) => {
-            swath_io::write_mesh_file(&args.output, mesh, &options).with_context(|| format!("writing {}", args.output.display()))?;
+            swath_io::write_mesh_file_with_progress(&args.output, mesh, &options, &mut progress).with_context(|| format!("writing {}", args.output.display()))?;
             true
         }
         (_, Format::Stl) => anyhow::bail!("{} holds no triangles: STL needs a mesh", args.input.display()),
         _ => {
-            swath_io::write_cloud_file(&args.output, &loaded.cloud, &options).with_context(|| format!("writing {}", args.output.display()))?;
+            swath_io::write_cloud_file_with_progress(&args.output, &loaded.cloud, &options, &mut progress).with_context(|| format!("writing {}", args.output.display()))?;
             false
         }
     };
+    bar.finish_and_clear();
     report(args, &loaded, wrote_mesh, started.elapsed().as_secs_f64(), json);
     Ok(())
 }
