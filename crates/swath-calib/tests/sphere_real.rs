@@ -2,7 +2,7 @@
 
 #![allow(clippy::unwrap_used)] // a test reports failure by panicking
 
-use std::path::PathBuf;
+use swath_testdata::real_data;
 
 use nalgebra::{Matrix3, Matrix4, Rotation3, UnitQuaternion};
 use swath_calib::{
@@ -11,22 +11,6 @@ use swath_calib::{
 use swath_cloud::Profile;
 use swath_geom::{Iso3, Vector3};
 
-/// The shared real-data folder, or `None` with a clear message; a failure when env `CI` is set.
-fn real_data(name: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/real")
-        .join(name);
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "shared real data {} is missing, and CI is set",
-        dir.display()
-    );
-    eprintln!("SKIPPED: shared real data {} is missing", dir.display());
-    None
-}
 
 /// FANUC x y z w p r (mm, deg) → base_from_flange, R = Rz(r)·Ry(p)·Rx(w), written out from the
 /// elementary rotation matrices (independent of the library's pose code).

@@ -19,13 +19,7 @@ fn s(p: &Path) -> &str {
 
 /// The real capture beside the project, or `None` (a clear skip; a failure under CI).
 fn real_sphere_dir() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/real/sphere-r40-15poses");
-    if dir.join("poses_xyzwpr.txt").exists() {
-        return Some(dir);
-    }
-    assert!(std::env::var_os("CI").is_none(), "the real sphere capture is missing at {} (needed in CI)", dir.display());
-    eprintln!("skipped: real data missing at {} (../shared beside the project root)", dir.display());
-    None
+    swath_testdata::real_data("sphere-r40-15poses")
 }
 
 #[test]

@@ -2,26 +2,10 @@
 
 #![allow(clippy::unwrap_used)] // a test reports failure by panicking
 
-use std::path::PathBuf;
+use swath_testdata::real_data;
 
 use swath_io::ascan::{parse_ascan_csv, read_ascan_csv_file};
 
-/// The shared real-data folder, or `None` with a clear message; a failure when env `CI` is set.
-fn real_data(name: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/real")
-        .join(name);
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "shared real data {} is missing, and CI is set",
-        dir.display()
-    );
-    eprintln!("SKIPPED: shared real data {} is missing", dir.display());
-    None
-}
 
 #[test]
 fn real_file_has_750_rows_of_64_traces_at_25_mhz() {

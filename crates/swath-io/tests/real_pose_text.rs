@@ -2,7 +2,7 @@
 
 #![allow(clippy::unwrap_used)] // a test reports failure by panicking
 
-use std::path::PathBuf;
+use swath_testdata::real_data;
 
 use swath_geom::pose::Convention;
 use swath_geom::Iso3;
@@ -11,22 +11,6 @@ use swath_io::pose_text::{
     read_pose_text_file_with,
 };
 
-/// The shared real-data folder, or `None` with a clear message; a failure when env `CI` is set.
-fn real_data(name: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/real")
-        .join(name);
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "shared real data {} is missing, and CI is set",
-        dir.display()
-    );
-    eprintln!("SKIPPED: shared real data {} is missing", dir.display());
-    None
-}
 
 /// Translation only: enough to check that rows reach the converter in order.
 fn translation_only(v: &[f64]) -> Result<Iso3, swath_geom::Error> {

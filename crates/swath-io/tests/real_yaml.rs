@@ -2,27 +2,10 @@
 
 #![allow(clippy::unwrap_used)] // a test reports failure by panicking
 
-use std::path::PathBuf;
+use swath_testdata::real_data;
 
 use swath_io::scan_yaml::{parse_scan_line_yaml, read_scan_line_yaml_file};
 
-/// The shared real-data folder `<repo>/../shared/data/real/<name>`, or `None` (with a clear
-/// message) when it is missing; missing data fails the test when env `CI` is set.
-fn real_data(name: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/data/real")
-        .join(name);
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "shared real data {} is missing, and CI is set",
-        dir.display()
-    );
-    eprintln!("SKIPPED: shared real data {} is missing", dir.display());
-    None
-}
 
 fn parse_err(text: &str) -> String {
     parse_scan_line_yaml(text.as_bytes(), "mem.yml")
