@@ -81,23 +81,23 @@ impl PlaneMap {
 pub fn map_profiles(profiles: &[Profile], world_from_sensor: &[RowPose], options: &MapOptions) -> Result<MappedRows> {
     let cols = check_shape(profiles, world_from_sensor)?;
     let rows = profiles.len();
-    let mut positions = vec![[f32::NAN; 3]; rows * cols];
-    let mut sensor_position = options.with_sensor_position.then(|| vec![[f32::NAN; 3]; rows * cols]);
+    // Zeroed allocations come from calloc (no fill pass); every element is then written once.
+    let mut positions = vec![[0.0f32; 3]; rows * cols];
+    let mut sensor_position = options.with_sensor_position.then(|| vec![[0.0f32; 3]; rows * cols]);
     let maps: Vec<Option<PlaneMap>> = world_from_sensor.iter().map(|p| p.as_ref().map(PlaneMap::new)).collect();
 
     positions.par_chunks_mut(cols.max(1)).zip(profiles.par_iter()).zip(maps.par_iter()).for_each(|((out, profile), map)| {
-        if let Some(map) = map {
-            for ((dst, &x), &z) in out.iter_mut().zip(&profile.x_mm).zip(&profile.z_mm) {
-                *dst = map.apply(x, z); // NaN samples stay NaN
+        match map {
+            Some(map) => {
+                for ((dst, &x), &z) in out.iter_mut().zip(&profile.x_mm).zip(&profile.z_mm) {
+                    *dst = map.apply(x, z); // NaN samples stay NaN
+                }
             }
+            None => out.fill([f32::NAN; 3]),
         }
     });
     if let Some(sp) = sensor_position.as_mut() {
-        sp.par_chunks_mut(cols.max(1)).zip(maps.par_iter()).for_each(|(out, map)| {
-            if let Some(map) = map {
-                out.fill(map.origin);
-            }
-        });
+        sp.par_chunks_mut(cols.max(1)).zip(maps.par_iter()).for_each(|(out, map)| out.fill(map.map_or([f32::NAN; 3], |m| m.origin)));
     }
 
     let cloud = PointCloud {
