@@ -6,7 +6,13 @@
 //! * [`sphere`] — a fixed sphere (radius known or estimated): per-profile circle fits, a
 //!   closed-form hand-eye start, then robust least squares on every valid point;
 //! * [`plane`] — a flat plate of unknown position, with degeneracy detection that names the
-//!   unobservable directions and the poses to add.
+//!   unobservable directions and the poses to add;
+//! * [`scene_consistency`] — any static scene scanned from several directions: the mount that
+//!   makes the scans agree point-to-plane (kiddo k-d trees, PCA normals, robust LM);
+//! * [`time_offset`] — the same with the clock offset δ between profiles and robot poses as a
+//!   seventh unknown, from sweeps in opposite directions;
+//! * [`tcp_marker`] — the TCP (laser-line middle at the reference distance) from touches of a
+//!   reflective marker found by its intensity; [`mod@coverage`] checks reported σ against truth.
 //!
 //! Every result carries the per-pose residual table, Jacobian and leave-one-pose-out jackknife
 //! σ per parameter (tx, ty, tz mm; rx, ry, rz degrees, about flange axes through the sensor
@@ -23,6 +29,7 @@
 //! [`uncertainty`], [`report`] (table, outliers, SVG), [`notes`].
 
 pub mod circle;
+pub mod coverage;
 pub mod error;
 pub mod lm;
 pub mod mount;
@@ -37,6 +44,7 @@ pub mod time_offset;
 pub mod uncertainty;
 
 pub use circle::{fit_circle, Circle, CircleOptions};
+pub use coverage::{coverage, Coverage};
 pub use error::{Error, Result};
 pub use lm::{LmOptions, Loss};
 pub use observability::{Observability, UnobservableDirection};
@@ -49,7 +57,7 @@ pub use sphere::{
     calibrate_sphere, sphere_metric, CenterSide, RobustLoss, SphereCalibration, SphereMetric,
     SphereOptions, SphereProblem,
 };
-pub use tcp_marker::{calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions, MarkerPass, TcpCalibration};
+pub use tcp_marker::{calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions, MarkerPass, MarkerWeighting, TcpCalibration};
 pub use time_offset::{
     calibrate_time_and_mount, FlangeTrajectory, SweepData, TimeMountCalibration, TimeMountOptions,
 };

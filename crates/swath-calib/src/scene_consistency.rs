@@ -95,11 +95,7 @@ impl ConsistencyOptions {
             if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(Error::BadOption {
-                    name,
-                    value,
-                    expected: "finite and > 0",
-                })
+                Err(Error::BadOption { name, value, expected: "finite and > 0" })
             }
         };
         positive("initial_gate_mm", self.initial_gate_mm)?;
@@ -115,18 +111,10 @@ impl ConsistencyOptions {
             ("max_pairs", self.max_pairs, 100),
             ("neighbours", self.neighbours, 4),
             ("outer_iterations", self.outer_iterations, 1),
-            (
-                "jackknife_blocks_per_sweep",
-                self.jackknife_blocks_per_sweep,
-                1,
-            ),
+            ("jackknife_blocks_per_sweep", self.jackknife_blocks_per_sweep, 1),
         ] {
             if value < least {
-                return Err(Error::BadOption {
-                    name,
-                    value: value as f64,
-                    expected: "a larger count (see the option's doc)",
-                });
+                return Err(Error::BadOption { name, value: value as f64, expected: "a larger count (see the option's doc)" });
             }
         }
         Ok(())
@@ -176,25 +164,21 @@ pub fn calibrate_scene_consistency(
     options: &ConsistencyOptions,
 ) -> Result<SceneConsistencyCalibration> {
     if !time_offset_ms.is_finite() {
-        return Err(Error::BadOption {
-            name: "time_offset_ms",
-            value: time_offset_ms,
-            expected: "a finite offset in ms",
-        });
+        return Err(Error::BadOption { name: "time_offset_ms", value: time_offset_ms, expected: "a finite offset in ms" });
     }
-    let out = solve_consistency(
-        sweeps,
-        initial_flange_from_sensor,
-        time_offset_ms,
-        false,
-        options,
-    )?;
+    let out = solve_consistency(sweeps, initial_flange_from_sensor, time_offset_ms, false, options)?;
     let mut notes = out.notes;
     notes.insert(
         0,
         format!(
             "Scan-to-scan agreement: Δabs {:.4} → {:.4} mm, Δrms {:.4} → {:.4} mm ({} → {} pairs, gate {:.1} mm).",
-            out.before.mean_abs_mm, out.after.mean_abs_mm, out.before.rms_mm, out.after.rms_mm, out.before.pairs, out.after.pairs, options.stats_gate_mm
+            out.before.mean_abs_mm,
+            out.after.mean_abs_mm,
+            out.before.rms_mm,
+            out.after.rms_mm,
+            out.before.pairs,
+            out.after.pairs,
+            options.stats_gate_mm
         ),
     );
     Ok(SceneConsistencyCalibration {
@@ -259,7 +243,9 @@ struct Pair {
     normal: Vector3,
     /// Plane centroid minus the anchor point at the state the pair was made, mm.
     offset: Vector3,
+    /// Jackknife blocks of the source and of the anchor.
     block: u32,
+    anchor_block: u32,
 }
 
 /// A local PCA plane.
@@ -290,25 +276,14 @@ pub(crate) fn solve_consistency(
 ) -> Result<EngineOutcome> {
     options.validate()?;
     if sweeps.len() < 2 {
-        return Err(Error::TooFewPoses {
-            method: "scene-consistency (sweeps)",
-            needed: 2,
-            got: sweeps.len(),
-        });
+        return Err(Error::TooFewPoses { method: "scene-consistency (sweeps)", needed: 2, got: sweeps.len() });
     }
     if !iso_is_finite(initial) {
-        return Err(Error::BadOption {
-            name: "initial_flange_from_sensor",
-            value: f64::NAN,
-            expected: "a finite rigid transform",
-        });
+        return Err(Error::BadOption { name: "initial_flange_from_sensor", value: f64::NAN, expected: "a finite rigid transform" });
     }
     let engine = Engine::prepare(sweeps, initial_offset_ms, options)?;
     let n = if estimate_time { 7 } else { 6 };
-    let mut state = MountTime {
-        flange_from_sensor: *initial,
-        offset_ms: initial_offset_ms,
-    };
+    let mut state = MountTime { flange_from_sensor: *initial, offset_ms: initial_offset_ms };
     let sources = engine.select_sources(&state, options)?;
     let before = engine.stats(&state, &sources, estimate_time, options)?;
     let (mut gate, mut iterations, mut converged) = (options.initial_gate_mm, 0, false);
@@ -330,13 +305,7 @@ pub(crate) fn solve_consistency(
     let loss = robust_loss(&problem, &state, options);
     let (sigma, information) = uncertainty(&problem, &state, loss, n, engine.block_count());
     let after = engine.stats(&state, &sources, estimate_time, options)?;
-    let notes = engine.notes(
-        &state,
-        &information,
-        problem.pairs.len(),
-        converged,
-        options,
-    );
+    let notes = engine.notes(&state, &information, problem.pairs.len(), converged, options);
     Ok(EngineOutcome {
         flange_from_sensor: state.flange_from_sensor,
         time_offset_ms: state.offset_ms,
@@ -354,72 +323,43 @@ fn robust_loss(problem: &PairProblem<'_>, state: &MountTime, options: &Consisten
     let mut r = vec![0.0; problem.residual_count()];
     problem.evaluate(state, &mut r, None);
     let abs: Vec<f64> = r.iter().map(|v| v.abs()).collect();
-    Loss::Cauchy {
-        scale: (options.cauchy_k_sigma * 1.4826 * median(&abs)).max(1e-3),
-    }
+    Loss::Cauchy { scale: (options.cauchy_k_sigma * 1.4826 * median(&abs)).max(1e-3) }
 }
 
 impl Engine {
-    fn prepare(
-        sweeps: &[SweepData],
-        initial_offset_ms: f64,
-        options: &ConsistencyOptions,
-    ) -> Result<Self> {
+    fn prepare(sweeps: &[SweepData], initial_offset_ms: f64, options: &ConsistencyOptions) -> Result<Self> {
         let mut prepared = Vec::with_capacity(sweeps.len());
         let mut dropped_profiles = 0;
         let window_nanos = options.time_window_ms * 1e6;
         let offset_nanos = initial_offset_ms * 1e6;
         for (index, sweep) in sweeps.iter().enumerate() {
             let trajectory = FlangeTrajectory::new(&sweep.base_from_tcp, &sweep.flange_from_tcp)?;
-            let mut out = PreparedSweep {
-                trajectory,
-                stamps_nanos: Vec::new(),
-                samples: Vec::new(),
-                profile_of: Vec::new(),
-            };
+            let mut out = PreparedSweep { trajectory, stamps_nanos: Vec::new(), samples: Vec::new(), profile_of: Vec::new() };
             for profile in &sweep.profiles {
                 let t = profile.stamp_nanos;
-                if !(out.trajectory.covers(t, offset_nanos - window_nanos)
-                    && out.trajectory.covers(t, offset_nanos + window_nanos))
-                {
+                if !(out.trajectory.covers(t, offset_nanos - window_nanos) && out.trajectory.covers(t, offset_nanos + window_nanos)) {
                     dropped_profiles += 1;
                     continue;
                 }
                 let row = out.stamps_nanos.len() as u32;
                 out.stamps_nanos.push(t);
                 let count = profile.x_mm.len().min(profile.z_mm.len());
-                for k in (0..count)
-                    .filter(|&k| profile.x_mm[k].is_finite() && profile.z_mm[k].is_finite())
-                {
-                    out.samples
-                        .push([f64::from(profile.x_mm[k]), f64::from(profile.z_mm[k])]);
+                for k in (0..count).filter(|&k| profile.x_mm[k].is_finite() && profile.z_mm[k].is_finite()) {
+                    out.samples.push([f64::from(profile.x_mm[k]), f64::from(profile.z_mm[k])]);
                     out.profile_of.push(row);
                 }
             }
             let needed = 10 * options.neighbours;
             if out.samples.len() < needed {
-                return Err(Error::TooFewSamples {
-                    index,
-                    valid: out.samples.len(),
-                    needed,
-                });
+                return Err(Error::TooFewSamples { index, valid: out.samples.len(), needed });
             }
             prepared.push(out);
         }
         let max_speed_mm_per_ms = prepared
             .iter()
-            .flat_map(|s| {
-                s.motions(initial_offset_ms)
-                    .into_iter()
-                    .map(|m| m.velocity_mm_per_ms.norm())
-            })
+            .flat_map(|s| s.motions(initial_offset_ms).into_iter().map(|m| m.velocity_mm_per_ms.norm()))
             .fold(0.0f64, f64::max);
-        Ok(Self {
-            sweeps: prepared,
-            dropped_profiles,
-            max_speed_mm_per_ms,
-            blocks_per_sweep: options.jackknife_blocks_per_sweep,
-        })
+        Ok(Self { sweeps: prepared, dropped_profiles, max_speed_mm_per_ms, blocks_per_sweep: options.jackknife_blocks_per_sweep })
     }
 
     fn block_count(&self) -> usize {
@@ -428,30 +368,29 @@ impl Engine {
 
     /// Per-sweep, per-profile flange motion at the state's offset.
     fn motions(&self, offset_ms: f64) -> Vec<Vec<FlangeMotion>> {
-        self.sweeps
-            .par_iter()
-            .map(|s| s.motions(offset_ms))
-            .collect()
+        self.sweeps.par_iter().map(|s| s.motions(offset_ms)).collect()
     }
 
     /// Every sweep mapped into base at `state`, f32 for the k-d trees.
     fn clouds(&self, state: &MountTime) -> Vec<Vec<[f32; 3]>> {
         let motions = self.motions(state.offset_ms);
-        let (rm, tm) = mount_parts(&state.flange_from_sensor);
+        let mount = mount_parts(&state.flange_from_sensor);
         self.sweeps
             .iter()
             .zip(&motions)
-            .map(|(s, m)| {
-                (0..s.samples.len())
-                    .into_par_iter()
-                    .map(|k| s.point(m, k, &rm, &tm).map(|v| v as f32).into())
-                    .collect()
-            })
+            .map(|(s, m)| (0..s.samples.len()).into_par_iter().map(|k| s.point(m, k, &mount).map(|v| v as f32).into()).collect())
             .collect()
     }
 
     /// Pairs at `state` within `gate_mm` (see the module doc), as a least-squares problem.
-    fn problem(&self, state: &MountTime, sources: &[Source], gate_mm: f64, estimate_time: bool, options: &ConsistencyOptions) -> Result<PairProblem<'_>> {
+    fn problem(
+        &self,
+        state: &MountTime,
+        sources: &[Source],
+        gate_mm: f64,
+        estimate_time: bool,
+        options: &ConsistencyOptions,
+    ) -> Result<PairProblem<'_>> {
         let clouds = self.clouds(state);
         let trees = build_trees(&clouds)?;
         let pairs = self.pairs(&clouds, &trees, sources, gate_mm, options);
@@ -459,14 +398,13 @@ impl Engine {
         if pairs.len() < needed {
             return Err(Error::Singular {
                 stage: "scene-consistency correspondences",
-                detail: format!("{} planar pairs within the {gate_mm:.2} mm gate, at least {needed} needed: do the sweeps overlap?", pairs.len()),
+                detail: format!(
+                    "{} planar pairs within the {gate_mm:.2} mm gate, at least {needed} needed: do the sweeps overlap?",
+                    pairs.len()
+                ),
             });
         }
-        Ok(PairProblem {
-            engine: self,
-            pairs,
-            estimate_time,
-        })
+        Ok(PairProblem { engine: self, pairs, estimate_time })
     }
 
     /// Source points for every outer iteration, chosen once at `state` by normal-space
@@ -531,7 +469,15 @@ impl Engine {
                     }
                     let anchor = PointRef { sweep: b as u32, point: first.item };
                     let q = clouds[b][first.item as usize].map(f64::from);
-                    Some(Pair { source: src.at, anchor, normal: plane.normal, offset: plane.centroid - Vector3::from(q), block: src.block })
+                    let anchor_block = self.block_of(&anchor);
+                    Some(Pair {
+                        source: src.at,
+                        anchor,
+                        normal: plane.normal,
+                        offset: plane.centroid - Vector3::from(q),
+                        block: src.block,
+                        anchor_block,
+                    })
                 })
             })
             .collect()
@@ -588,29 +534,15 @@ impl Engine {
             ));
         }
         if !converged {
-            notes.push(format!(
-                "Stopped after {} outer iterations without meeting the step tolerance.",
-                options.outer_iterations
-            ));
+            notes.push(format!("Stopped after {} outer iterations without meeting the step tolerance.", options.outer_iterations));
         }
         if let Some(h) = information {
             let r = state.flange_from_sensor.rotation.to_rotation_matrix();
             let axes = [0, 1, 2].map(|k| [r[(0, k)], r[(1, k)], r[(2, k)]]);
-            let hint = |_: bool, _: usize| {
-                "add sweeps with other orientations (tilts about two axes, a turn about the view)"
-                    .to_string()
-            };
-            let o = analyze(
-                h,
-                options.reference_distance_mm,
-                options.degeneracy_threshold,
-                &sensor_axis_candidates(axes, hint),
-            );
+            let hint = |_: bool, _: usize| "add sweeps with other orientations (tilts about two axes, a turn about the view)".to_string();
+            let o = analyze(h, options.reference_distance_mm, options.degeneracy_threshold, &sensor_axis_candidates(axes, hint));
             for d in &o.unobservable {
-                notes.push(format!(
-                    "DEGENERATE: {} is not observable from these sweeps; {}.",
-                    d.name, d.hint
-                ));
+                notes.push(format!("DEGENERATE: {} is not observable from these sweeps; {}.", d.name, d.hint));
             }
         }
         notes
@@ -620,23 +552,14 @@ impl Engine {
 impl PreparedSweep {
     fn motions(&self, offset_ms: f64) -> Vec<FlangeMotion> {
         let offset_nanos = offset_ms * 1e6;
-        self.stamps_nanos
-            .iter()
-            .map(|&t| self.trajectory.motion_at(t, offset_nanos))
-            .collect()
+        self.stamps_nanos.iter().map(|&t| self.trajectory.motion_at(t, offset_nanos)).collect()
     }
 
-    /// Sample `k` in base at the motion table `motions`, mount `(rm, tm)` (equation (1)).
-    fn point(
-        &self,
-        motions: &[FlangeMotion],
-        k: usize,
-        rm: &Matrix3<f64>,
-        tm: &Vector3,
-    ) -> Vector3 {
+    /// Sample `k` in base at the motion table `motions` and `mount` (equation (1)).
+    fn point(&self, motions: &[FlangeMotion], k: usize, mount: &MountParts) -> Vector3 {
         let [x, z] = self.samples[k];
         let m = &motions[self.profile_of[k] as usize];
-        m.rotation * (rm * Vector3::new(x, 0.0, z) + tm) + m.translation
+        m.rotation * (mount.rotation * Vector3::new(x, 0.0, z) + mount.translation) + m.translation
     }
 
     /// Adds `sign · ∂(n·p)/∂θ` of sample `k` to `row` and returns p (equation (4)).
@@ -644,16 +567,15 @@ impl PreparedSweep {
         &self,
         motions: &[FlangeMotion],
         k: usize,
-        rm: &Matrix3<f64>,
-        tm: &Vector3,
+        mount: &MountParts,
         normal: &Vector3,
         sign: f64,
         row: &mut [f64],
     ) -> Vector3 {
         let [x, z] = self.samples[k];
         let m = &motions[self.profile_of[k] as usize];
-        let q = rm * Vector3::new(x, 0.0, z);
-        let p = m.rotation * (q + tm) + m.translation;
+        let q = mount.rotation * Vector3::new(x, 0.0, z);
+        let p = m.rotation * (q + mount.translation) + m.translation;
         let local = m.rotation.transpose() * normal;
         let turn = q.cross(&local);
         for i in 0..3 {
@@ -668,47 +590,34 @@ impl PreparedSweep {
     }
 }
 
-fn mount_parts(flange_from_sensor: &Iso3) -> (Matrix3<f64>, Vector3) {
-    (
-        *flange_from_sensor.rotation.to_rotation_matrix().matrix(),
-        flange_from_sensor.translation.vector,
-    )
+/// The mount as a rotation matrix and a translation (mm), for the per-point loops.
+struct MountParts {
+    rotation: Matrix3<f64>,
+    translation: Vector3,
+}
+
+fn mount_parts(flange_from_sensor: &Iso3) -> MountParts {
+    MountParts { rotation: *flange_from_sensor.rotation.to_rotation_matrix().matrix(), translation: flange_from_sensor.translation.vector }
 }
 
 /// One k-d tree per cloud.
 fn build_trees(clouds: &[Vec<[f32; 3]>]) -> Result<Vec<Tree>> {
-    clouds
-        .iter()
-        .map(|c| Tree::new_from_slice(c).map_err(|e| Error::Singular { stage: "k-d tree", detail: format!("{e:?}") }))
-        .collect()
+    clouds.iter().map(|c| Tree::new_from_slice(c).map_err(|e| Error::Singular { stage: "k-d tree", detail: format!("{e:?}") })).collect()
 }
 
 /// The PCA plane of the `k` nearest points of `tree` around `p`.
-fn local_plane(
-    tree: &Tree,
-    cloud: &[[f32; 3]],
-    p: &[f32; 3],
-    k: NonZero<usize>,
-) -> Option<LocalPlane> {
-    let nearest = tree
-        .query(p)
-        .nearest_n::<SquaredEuclidean<f32>>(k)
-        .execute();
+fn local_plane(tree: &Tree, cloud: &[[f32; 3]], p: &[f32; 3], k: NonZero<usize>) -> Option<LocalPlane> {
+    let nearest = tree.query(p).nearest_n::<SquaredEuclidean<f32>>(k).execute();
     plane_of(cloud, nearest.iter().map(|h| h.item as usize))
 }
 
 /// PCA plane of the given points: centroid, smallest-eigenvalue normal, surface variation.
-fn plane_of(
-    cloud: &[[f32; 3]],
-    indices: impl Iterator<Item = usize> + Clone,
-) -> Option<LocalPlane> {
+fn plane_of(cloud: &[[f32; 3]], indices: impl Iterator<Item = usize> + Clone) -> Option<LocalPlane> {
     let count = indices.clone().count();
     if count < 3 {
         return None;
     }
-    let centroid = indices.clone().fold(Vector3::zeros(), |acc, i| {
-        acc + Vector3::from(cloud[i].map(f64::from))
-    }) / count as f64;
+    let centroid = indices.clone().fold(Vector3::zeros(), |acc, i| acc + Vector3::from(cloud[i].map(f64::from))) / count as f64;
     let covariance = indices.fold(Matrix3::zeros(), |acc, i| {
         let d = Vector3::from(cloud[i].map(f64::from)) - centroid;
         acc + d * d.transpose()
@@ -722,12 +631,7 @@ fn plane_of(
         return None;
     }
     let normal = eigen.eigenvectors.column(order[0]).into_owned();
-    Some(LocalPlane {
-        centroid,
-        normal,
-        variation: l[0] / total,
-        spread: l[1] / l[2],
-    })
+    Some(LocalPlane { centroid, normal, variation: l[0] / total, spread: l[1] / l[2] })
 }
 
 impl LocalPlane {
@@ -760,73 +664,35 @@ impl LeastSquares for PairProblem<'_> {
 
     fn evaluate(&self, state: &MountTime, residuals: &mut [f64], jacobian: Option<&mut [f64]>) {
         let motions = self.engine.motions(state.offset_ms);
-        let (rm, tm) = mount_parts(&state.flange_from_sensor);
+        let mount = mount_parts(&state.flange_from_sensor);
         let sweeps = &self.engine.sweeps;
         let n = self.parameter_count();
         let residual_of = |pair: &Pair, row: &mut [f64]| {
             let (a, b) = (pair.source.sweep as usize, pair.anchor.sweep as usize);
-            let p = sweeps[a].point_gradient(
-                &motions[a],
-                pair.source.point as usize,
-                &rm,
-                &tm,
-                &pair.normal,
-                1.0,
-                row,
-            );
-            let q = sweeps[b].point_gradient(
-                &motions[b],
-                pair.anchor.point as usize,
-                &rm,
-                &tm,
-                &pair.normal,
-                -1.0,
-                row,
-            );
+            let p = sweeps[a].point_gradient(&motions[a], pair.source.point as usize, &mount, &pair.normal, 1.0, row);
+            let q = sweeps[b].point_gradient(&motions[b], pair.anchor.point as usize, &mount, &pair.normal, -1.0, row);
             pair.normal.dot(&(p - q - pair.offset))
         };
         match jacobian {
-            Some(j) => residuals
-                .par_iter_mut()
-                .zip(j.par_chunks_mut(n))
-                .zip(self.pairs.par_iter())
-                .for_each(|((r, row), pair)| {
-                    row.fill(0.0);
-                    *r = residual_of(pair, row);
-                }),
-            None => residuals
-                .par_iter_mut()
-                .zip(self.pairs.par_iter())
-                .for_each(|(r, pair)| {
-                    let mut row = [0.0; 7];
-                    *r = residual_of(pair, &mut row[..n]);
-                }),
+            Some(j) => residuals.par_iter_mut().zip(j.par_chunks_mut(n)).zip(self.pairs.par_iter()).for_each(|((r, row), pair)| {
+                row.fill(0.0);
+                *r = residual_of(pair, row);
+            }),
+            None => residuals.par_iter_mut().zip(self.pairs.par_iter()).for_each(|(r, pair)| {
+                let mut row = [0.0; 7];
+                *r = residual_of(pair, &mut row[..n]);
+            }),
         }
     }
 
     fn retract(&self, state: &MountTime, delta: &[f64]) -> MountTime {
-        let offset_ms = if self.estimate_time {
-            state.offset_ms + delta[6]
-        } else {
-            state.offset_ms
-        };
-        MountTime {
-            flange_from_sensor: retract_mount(&state.flange_from_sensor, delta),
-            offset_ms,
-        }
+        let offset_ms = if self.estimate_time { state.offset_ms + delta[6] } else { state.offset_ms };
+        MountTime { flange_from_sensor: retract_mount(&state.flange_from_sensor, delta), offset_ms }
     }
 }
 
 /// Names and units of the parameters, step order.
-const NAMES: [(&str, &str); 7] = [
-    ("tx", "mm"),
-    ("ty", "mm"),
-    ("tz", "mm"),
-    ("rx", "deg"),
-    ("ry", "deg"),
-    ("rz", "deg"),
-    ("dt", "ms"),
-];
+const NAMES: [(&str, &str); 7] = [("tx", "mm"), ("ty", "mm"), ("tz", "mm"), ("rx", "deg"), ("ry", "deg"), ("rz", "deg"), ("dt", "ms")];
 
 /// Jacobian σ (IRLS-weighted final system) and the linearised delete-a-block jackknife σ;
 /// also returns the weighted information matrix `JᵀWJ` for the observability check.
@@ -840,33 +706,25 @@ fn uncertainty(
     let (r, j) = evaluate_full(problem, state);
     let root_w: Vec<f64> = r.iter().map(|&v| loss.weight(v).sqrt()).collect();
     let rw: Vec<f64> = r.iter().zip(&root_w).map(|(v, w)| v * w).collect();
-    let jw: Vec<f64> = j
-        .chunks(n)
-        .zip(&root_w)
-        .flat_map(|(row, w)| row.iter().map(move |v| v * w))
-        .collect();
+    let jw: Vec<f64> = j.chunks(n).zip(&root_w).flat_map(|(row, w)| row.iter().map(move |v| v * w)).collect();
     let jacobian_cov = jacobian_covariance(&rw, &jw, n);
-    let mut per_block = vec![
-        (
-            DMatrix::<f64>::zeros(n, n),
-            DVector::<f64>::zeros(n),
-            0usize
-        );
-        blocks
-    ];
+    // A block holds every pair with its source OR its anchor in it: deleting a block removes
+    // all the information that its profiles' (shared) robot pose errors touched.
+    let mut per_block = vec![(DMatrix::<f64>::zeros(n, n), DVector::<f64>::zeros(n), 0usize); blocks];
+    let (mut h, mut g) = (DMatrix::<f64>::zeros(n, n), DVector::<f64>::zeros(n));
     for ((pair, v), row) in problem.pairs.iter().zip(&rw).zip(jw.chunks(n)) {
-        let (h, g, count) = &mut per_block[pair.block as usize];
         let row = DVector::from_column_slice(row);
-        *h += &row * row.transpose();
-        *g += &row * *v;
-        *count += 1;
+        let (hp, gp) = (&row * row.transpose(), &row * *v);
+        h += &hp;
+        g += &gp;
+        let anchor = (pair.anchor_block != pair.block).then_some(pair.anchor_block);
+        for b in std::iter::once(pair.block).chain(anchor) {
+            let (hb, gb, count) = &mut per_block[b as usize];
+            *hb += &hp;
+            *gb += &gp;
+            *count += 1;
+        }
     }
-    let h = per_block
-        .iter()
-        .fold(DMatrix::zeros(n, n), |acc, (hb, _, _)| acc + hb);
-    let g = per_block
-        .iter()
-        .fold(DVector::zeros(n), |acc, (_, gb, _)| acc + gb);
     let thetas: Vec<DVector<f64>> = per_block
         .iter()
         .filter(|(_, _, count)| *count > 0)
@@ -875,9 +733,7 @@ fn uncertainty(
     let jackknife_cov = (thetas.len() >= 2).then(|| {
         let m = thetas.len() as f64;
         let mean = thetas.iter().fold(DVector::zeros(n), |acc, t| acc + t) / m;
-        thetas.iter().fold(DMatrix::zeros(n, n), |acc, t| {
-            acc + (t - &mean) * (t - &mean).transpose()
-        }) * ((m - 1.0) / m)
+        thetas.iter().fold(DMatrix::zeros(n, n), |acc, t| acc + (t - &mean) * (t - &mean).transpose()) * ((m - 1.0) / m)
     });
     let sigma = NAMES[..n]
         .iter()
@@ -893,9 +749,7 @@ fn uncertainty(
             ParameterSigma {
                 name: name.to_string(),
                 unit,
-                jacobian_sigma: jacobian_cov
-                    .as_ref()
-                    .map_or(f64::NAN, |c| convert(c[(k, k)])),
+                jacobian_sigma: jacobian_cov.as_ref().map_or(f64::NAN, |c| convert(c[(k, k)])),
                 jackknife_sigma: jackknife_cov.as_ref().map(|c| convert(c[(k, k)])),
             }
         })
@@ -907,18 +761,74 @@ fn uncertainty(
 mod tests {
     use super::*;
 
+    /// A sweep on a curved, turning trajectory (so every term of equation (4) matters).
+    fn synthetic_sweep(phase: f64) -> SweepData {
+        let pose = |t: f64| {
+            Iso3::new(
+                Vector3::new(100.0 * t, 20.0 * (3.0 * t + phase).sin(), 400.0 + 5.0 * t),
+                Vector3::new(0.1 * t + phase, -0.2 * t, 0.3 * t),
+            )
+        };
+        let base_from_tcp = (0..50).map(|k| (k * 10_000_000, pose(k as f64 * 0.01))).collect();
+        let profiles = (0..20)
+            .map(|k| {
+                let x: Vec<f32> = (0..10).map(|i| -20.0 + 4.0 * i as f32).collect();
+                let z = x.iter().map(|x| 380.0 + x / 10.0).collect();
+                swath_cloud::Profile::new(100_000_000 + k * 10_370_000, k as u64, x, z).unwrap()
+            })
+            .collect();
+        SweepData { profiles, base_from_tcp, flange_from_tcp: Iso3::translation(0.0, 0.0, 150.0) }
+    }
+
+    #[test]
+    fn analytic_jacobian_matches_central_differences_for_mount_and_time() {
+        let sweeps = [synthetic_sweep(0.0), synthetic_sweep(0.7)];
+        let options = ConsistencyOptions::default();
+        let engine = Engine::prepare(&sweeps, 3.0, &options).unwrap();
+        let pairs: Vec<Pair> = (0..40)
+            .map(|i| Pair {
+                source: PointRef { sweep: 0, point: (i * 7 % 200) as u32 },
+                anchor: PointRef { sweep: 1, point: (i * 11 % 200) as u32 },
+                normal: Vector3::new(0.3, -0.5, 1.0 + i as f64 * 0.01).normalize(),
+                offset: Vector3::new(0.1, 0.2, -0.3),
+                block: 0,
+                anchor_block: 0,
+            })
+            .collect();
+        let problem = PairProblem { engine: &engine, pairs, estimate_time: true };
+        let state =
+            MountTime { flange_from_sensor: Iso3::new(Vector3::new(10.0, -5.0, 100.0), Vector3::new(0.2, 0.1, 1.0)), offset_ms: 3.0 };
+        let (_, jacobian) = evaluate_full(&problem, &state);
+        let h = 1e-5; // mm, rad, ms
+        for k in 0..7 {
+            let mut step = [0.0; 7];
+            step[k] = h;
+            let mut plus = vec![0.0; 40];
+            problem.evaluate(&problem.retract(&state, &step), &mut plus, None);
+            step[k] = -h;
+            let mut minus = vec![0.0; 40];
+            problem.evaluate(&problem.retract(&state, &step), &mut minus, None);
+            for i in 0..40 {
+                let numeric = (plus[i] - minus[i]) / (2.0 * h);
+                let analytic = jacobian[i * 7 + k];
+                assert!(
+                    (numeric - analytic).abs() <= 1e-5 * (1.0 + analytic.abs()),
+                    "parameter {k}, pair {i}: numeric {numeric}, analytic {analytic}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn pca_plane_of_a_tilted_grid_has_its_normal_and_no_variation() {
         // Points on z = 0.5·x (normal ∝ (−0.5, 0, 1)), a 4 × 4 grid.
-        let cloud: Vec<[f32; 3]> = (0..16)
-            .map(|i| [(i % 4) as f32, (i / 4) as f32, 0.5 * (i % 4) as f32])
-            .collect();
+        let cloud: Vec<[f32; 3]> = (0..16).map(|i| [(i % 4) as f32, (i / 4) as f32, 0.5 * (i % 4) as f32]).collect();
         let plane = plane_of(&cloud, 0..16).unwrap();
         let expected = Vector3::new(-0.5, 0.0, 1.0).normalize();
         assert!((plane.normal.dot(&expected).abs() - 1.0).abs() < 1e-9);
         assert!(plane.variation < 1e-12 && plane.spread > 0.1);
         // Collinear points: no plane spread.
         let line: Vec<[f32; 3]> = (0..5).map(|i| [i as f32, 0.0, 0.0]).collect();
-        assert!(plane_of(&line, 0..5).map_or(true, |p| p.spread < 1e-9));
+        assert!(plane_of(&line, 0..5).is_none_or(|p| p.spread < 1e-9));
     }
 }

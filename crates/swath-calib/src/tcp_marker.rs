@@ -7,9 +7,11 @@
 //!
 //! ## Steps
 //! 1. Per profile, the bright samples: intensity above a threshold (given, or half-way between
-//!    the median of the pass — the dark plate — and its brightest sample). Their
-//!    intensity-weighted centroid `(x, z)` (weights `I − threshold`) is the middle of the chord
-//!    the laser cuts through the disc: the disc centre projected onto the laser line. ([`marker_chord`])
+//!    the median of the pass — the dark plate — and its brightest sample). Their centroid
+//!    `(x, z)` is the middle of the chord the laser cuts through the disc: the disc centre
+//!    projected onto the laser line. ([`marker_chord`]; weights per [`MarkerWeighting`]: a
+//!    binary mask by default, or intensity-weighted `I − threshold`, which the twin shows to
+//!    be biased by the intensity gradient across the disc — 0.08 mm on the TCP.)
 //! 2. A pass: a short straight move across the marker along the sensor Y (perpendicular to the
 //!    line), profiles equally spaced in time. The chord weight `W_k` (≈ chord length) is
 //!    symmetric about the profile through the disc centre, so the weighted mean profile index
@@ -21,7 +23,8 @@
 //!    `R_i (t + R_M d_i) + T_i = p` for every pass i — linear least squares in `t` (and the
 //!    marker position `p` when it is not given), solved by SVD. σ of `t` from
 //!    `s² (AᵀA)⁻¹`, `s²` the residual variance (each pass is an independent measurement, so
-//!    the Jacobian σ is the honest one here). ([`calibrate_tcp_from_marker`])
+//!    the Jacobian σ is the natural one), and a leave-one-pass-out jackknife σ beside it (it
+//!    also sees per-orientation centroid biases). ([`calibrate_tcp_from_marker`])
 //! 4. [`locate_marker_in_base`] gives the marker in base independently (a scan with a known
 //!    mount: intensity-weighted centroid of all bright samples mapped into base).
 
@@ -41,11 +44,24 @@ pub struct MarkerOptions {
     pub reference_distance_mm: f64,
     /// Fewest bright samples a profile needs to count.
     pub min_bright_samples: usize,
+    /// How the bright samples are weighted in the centroids.
+    pub weighting: MarkerWeighting,
+}
+
+/// Weight of a bright sample in the centroids.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum MarkerWeighting {
+    /// Every bright sample weighs 1 (a binary mask): unbiased whatever the intensity gradient.
+    Mask,
+    /// Weight `intensity − threshold`: less sensitive to the threshold at the disc rim, but an
+    /// intensity gradient across the disc (range, incidence) shifts the centroid towards the
+    /// brighter side by about `g·R²/4` (g the relative gradient per mm, R the disc radius).
+    Intensity,
 }
 
 impl Default for MarkerOptions {
     fn default() -> Self {
-        Self { threshold_counts: None, reference_distance_mm: 380.0, min_bright_samples: 2 }
+        Self { threshold_counts: None, reference_distance_mm: 380.0, min_bright_samples: 2, weighting: MarkerWeighting::Mask }
     }
 }
 
@@ -98,8 +114,11 @@ pub struct TcpCalibration {
     pub marker_in_base_mm: [f64; 3],
     /// True when the marker position was estimated.
     pub marker_estimated: bool,
-    /// σ of the TCP position per flange axis, mm.
+    /// σ of the TCP position per flange axis from the least-squares Jacobian, mm.
     pub sigma_mm: [f64; 3],
+    /// σ per flange axis from the leave-one-pass-out jackknife (`(n−1)/n · Σ(tᵢ − t̄)²`), mm;
+    /// `None` with too few passes to leave one out.
+    pub jackknife_sigma_mm: Option<[f64; 3]>,
     /// |residual| per pass, mm: how far each touch misses the common point.
     pub residuals_mm: Vec<f64>,
     /// RMS of the residual vectors, mm.
@@ -120,16 +139,16 @@ pub fn pass_threshold(profiles: &[Profile]) -> Option<f64> {
         .collect();
     let peak = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let background = median(&values);
-    (peak > background).then(|| 0.5 * (background + peak))
+    (peak > background).then_some(0.5 * (background + peak))
 }
 
 /// The bright chord of `profile` above `threshold` counts, or `None` when fewer than
 /// `min_bright_samples` samples are bright (or the profile has no intensity).
-pub fn marker_chord(profile: &Profile, threshold: f64, min_bright_samples: usize) -> Option<MarkerChord> {
+pub fn marker_chord(profile: &Profile, threshold: f64, min_bright_samples: usize, weighting: MarkerWeighting) -> Option<MarkerChord> {
     let intensity = profile.intensity.as_ref()?;
     let (mut w, mut wx, mut wz, mut n) = (0.0, 0.0, 0.0, 0);
     for k in (0..profile.len().min(intensity.len())).filter(|&k| profile.is_valid(k)) {
-        let excess = f64::from(intensity[k]) - threshold;
+        let excess = sample_weight(f64::from(intensity[k]) - threshold, weighting);
         if excess > 0.0 {
             w += excess;
             wx += excess * f64::from(profile.x_mm[k]);
@@ -138,6 +157,15 @@ pub fn marker_chord(profile: &Profile, threshold: f64, min_bright_samples: usize
         }
     }
     (n >= min_bright_samples.max(1) && w > 0.0).then(|| MarkerChord { x_mm: wx / w, z_mm: wz / w, weight: w, samples: n })
+}
+
+/// The weight of a sample `excess` counts above the threshold (0 when not above it).
+fn sample_weight(excess: f64, weighting: MarkerWeighting) -> f64 {
+    match weighting {
+        _ if excess <= 0.0 => 0.0,
+        MarkerWeighting::Mask => 1.0,
+        MarkerWeighting::Intensity => excess,
+    }
 }
 
 fn threshold_of(profiles: &[Profile], options: &MarkerOptions, index: usize) -> Result<f64> {
@@ -155,8 +183,12 @@ pub fn marker_crossing(pass: &MarkerPass, index: usize, options: &MarkerOptions)
         return Err(Error::CountMismatch { profiles: pass.profiles.len(), poses: pass.base_from_flange.len() });
     }
     let threshold = threshold_of(&pass.profiles, options, index)?;
-    let chords: Vec<(usize, MarkerChord)> =
-        pass.profiles.iter().enumerate().filter_map(|(k, p)| marker_chord(p, threshold, options.min_bright_samples).map(|c| (k, c))).collect();
+    let chords: Vec<(usize, MarkerChord)> = pass
+        .profiles
+        .iter()
+        .enumerate()
+        .filter_map(|(k, p)| marker_chord(p, threshold, options.min_bright_samples, options.weighting).map(|c| (k, c)))
+        .collect();
     let total: f64 = chords.iter().map(|(_, c)| c.weight).sum();
     if chords.is_empty() || total <= 0.0 {
         return Err(Error::TooFewSamples { index, valid: 0, needed: options.min_bright_samples });
@@ -166,8 +198,14 @@ pub fn marker_crossing(pass: &MarkerPass, index: usize, options: &MarkerOptions)
     let (x, z) = (mean(&|_, c| c.x_mm), mean(&|_, c| c.z_mm));
     let lower = (crossing_index.floor() as usize).min(pass.base_from_flange.len().saturating_sub(2));
     let upper = (lower + 1).min(pass.base_from_flange.len() - 1);
-    let base_from_flange = swath_geom::interpolate::interpolate(&pass.base_from_flange[lower], &pass.base_from_flange[upper], crossing_index - lower as f64);
-    Ok(MarkerCrossing { base_from_flange, offset_in_sensor_mm: [x, 0.0, z - options.reference_distance_mm], crossing_index, profiles: chords.len() })
+    let base_from_flange =
+        swath_geom::interpolate::interpolate(&pass.base_from_flange[lower], &pass.base_from_flange[upper], crossing_index - lower as f64);
+    Ok(MarkerCrossing {
+        base_from_flange,
+        offset_in_sensor_mm: [x, 0.0, z - options.reference_distance_mm],
+        crossing_index,
+        profiles: chords.len(),
+    })
 }
 
 /// The marker centre in base from a scan with a known mount: intensity-weighted centroid of the
@@ -183,7 +221,7 @@ pub fn locate_marker_in_base(profiles: &[Profile], base_from_sensor: &[Iso3], op
     for (profile, pose) in profiles.iter().zip(base_from_sensor) {
         let Some(intensity) = profile.intensity.as_ref() else { continue };
         for k in (0..profile.len().min(intensity.len())).filter(|&k| profile.is_valid(k)) {
-            let excess = f64::from(intensity[k]) - threshold;
+            let excess = sample_weight(f64::from(intensity[k]) - threshold, options.weighting);
             if excess > 0.0 {
                 let p = pose * Point3::new(f64::from(profile.x_mm[k]), 0.0, f64::from(profile.z_mm[k]));
                 w += excess;
@@ -205,7 +243,12 @@ pub fn locate_marker_in_base(profiles: &[Profile], base_from_sensor: &[Iso3], op
 ///
 /// Errors: too few passes (3 with the marker unknown, 1 with it known), passes that never saw
 /// the marker, orientations too alike to separate TCP and marker.
-pub fn calibrate_tcp_from_marker(passes: &[MarkerPass], nominal_flange_from_sensor: &Iso3, marker_in_base: Option<Point3>, options: &MarkerOptions) -> Result<TcpCalibration> {
+pub fn calibrate_tcp_from_marker(
+    passes: &[MarkerPass],
+    nominal_flange_from_sensor: &Iso3,
+    marker_in_base: Option<Point3>,
+    options: &MarkerOptions,
+) -> Result<TcpCalibration> {
     let needed = if marker_in_base.is_some() { 1 } else { 3 };
     if passes.len() < needed {
         return Err(Error::TooFewPoses { method: "tcp-marker", needed, got: passes.len() });
@@ -235,7 +278,9 @@ pub fn calibrate_tcp_from_marker(passes: &[MarkerPass], nominal_flange_from_sens
     if smallest <= 1e-6 * largest {
         return Err(Error::Singular {
             stage: "tcp-marker least squares",
-            detail: format!("singular values {largest:.3e} … {smallest:.3e}: the pass orientations are too alike; tilt by ≥ 15° about two axes"),
+            detail: format!(
+                "singular values {largest:.3e} … {smallest:.3e}: the pass orientations are too alike; tilt by ≥ 15° about two axes"
+            ),
         });
     }
     let x = svd.solve(&b, 1e-12 * largest).map_err(|e| Error::Singular { stage: "tcp-marker least squares", detail: e.to_string() })?;
@@ -245,8 +290,9 @@ pub fn calibrate_tcp_from_marker(passes: &[MarkerPass], nominal_flange_from_sens
     let s2 = e.norm_squared() / dof;
     let cov = (a.transpose() * &a).try_inverse().map(|m| m * s2);
     let sigma_mm = [0, 1, 2].map(|k| cov.as_ref().map_or(f64::NAN, |c| c[(k, k)].max(0.0).sqrt()));
+    let jackknife_sigma_mm = leave_one_pass_out(&a, &b, crossings.len(), needed);
     let t = Vector3::new(x[0], x[1], x[2]);
-    let marker = marker_in_base.map_or(Vector3::new(x[3], x[4], x[5]), |p| p.coords);
+    let marker = marker_in_base.map_or_else(|| Vector3::new(x[3], x[4], x[5]), |p| p.coords);
     let rms_mm = (e.norm_squared() / crossings.len() as f64).sqrt();
     let notes = tcp_notes(&crossings, &residuals_mm, rms_mm, &sigma_mm, marker_in_base.is_none());
     Ok(TcpCalibration {
@@ -255,6 +301,7 @@ pub fn calibrate_tcp_from_marker(passes: &[MarkerPass], nominal_flange_from_sens
         marker_in_base_mm: [marker.x, marker.y, marker.z],
         marker_estimated: marker_in_base.is_none(),
         sigma_mm,
+        jackknife_sigma_mm,
         residuals_mm,
         rms_mm,
         crossings,
@@ -262,14 +309,40 @@ pub fn calibrate_tcp_from_marker(passes: &[MarkerPass], nominal_flange_from_sens
     })
 }
 
+/// Jackknife σ of the first three unknowns (the TCP) over passes (3 rows each): each pass
+/// left out in turn, the rest solved by least squares; needs `needed + 1` passes.
+fn leave_one_pass_out(a: &DMatrix<f64>, b: &DVector<f64>, passes: usize, needed: usize) -> Option<[f64; 3]> {
+    if passes < needed + 1 || passes < 2 {
+        return None;
+    }
+    let solutions: Vec<Vector3> = (0..passes)
+        .filter_map(|left_out| {
+            let keep: Vec<usize> = (0..a.nrows()).filter(|r| r / 3 != left_out).collect();
+            let sub_a = a.select_rows(keep.iter());
+            let sub_b = b.select_rows(keep.iter());
+            let svd = sub_a.svd(true, true);
+            let x = svd.solve(&sub_b, 1e-9 * svd.singular_values.max()).ok()?;
+            Some(Vector3::new(x[0], x[1], x[2]))
+        })
+        .collect();
+    if solutions.len() < 2 {
+        return None;
+    }
+    let n = solutions.len() as f64;
+    let mean = solutions.iter().fold(Vector3::zeros(), |acc, v| acc + v) / n;
+    let spread = solutions.iter().fold(Vector3::zeros(), |acc, v| acc + (v - mean).component_mul(&(v - mean)));
+    let var = spread * ((n - 1.0) / n);
+    Some([var.x.sqrt(), var.y.sqrt(), var.z.sqrt()])
+}
+
 fn tcp_notes(crossings: &[MarkerCrossing], residuals_mm: &[f64], rms_mm: f64, sigma_mm: &[f64; 3], estimated: bool) -> Vec<String> {
     let worst = residuals_mm.iter().enumerate().fold((0, 0.0f64), |acc, (i, &r)| if r > acc.1 { (i, r) } else { acc });
     let largest_offset = crossings.iter().map(|c| Vector3::from(c.offset_in_sensor_mm).norm()).fold(0.0f64, f64::max);
     let mut notes = vec![
         format!(
-            "{} touches {} the marker: RMS miss {rms_mm:.4} mm, worst pass {} ({:.4} mm); σ of the TCP (flange x, y, z) {:.4}, {:.4}, {:.4} mm.",
+            "{} touches of the marker ({}): RMS miss {rms_mm:.4} mm, worst pass {} ({:.4} mm); σ of the TCP (flange x, y, z) {:.4}, {:.4}, {:.4} mm.",
             crossings.len(),
-            if estimated { "of an unknown" } else { "of a known" },
+            if estimated { "position estimated" } else { "position given" },
             worst.0,
             worst.1,
             sigma_mm[0],
@@ -296,10 +369,13 @@ mod tests {
     fn chord_centroid_is_the_weighted_mean_of_the_bright_samples() {
         // Threshold 100: weights 100 (x = 1) and 300 (x = 2) → x = (100 + 600) / 400 = 1.75.
         let p = profile(&[0.0, 1.0, 2.0, 3.0], 380.0, &[50, 200, 400, 90]);
-        let c = marker_chord(&p, 100.0, 2).unwrap();
+        let c = marker_chord(&p, 100.0, 2, MarkerWeighting::Intensity).unwrap();
         assert!((c.x_mm - 1.75).abs() < 1e-12 && (c.z_mm - 380.0).abs() < 1e-4);
         assert_eq!(c.samples, 2);
-        assert!(marker_chord(&p, 100.0, 3).is_none());
+        assert!(marker_chord(&p, 100.0, 3, MarkerWeighting::Intensity).is_none());
+        // A binary mask: the plain mean of x = 1 and x = 2.
+        let m = marker_chord(&p, 100.0, 2, MarkerWeighting::Mask).unwrap();
+        assert!((m.x_mm - 1.5).abs() < 1e-12 && m.weight == 2.0);
     }
 
     #[test]
@@ -307,7 +383,8 @@ mod tests {
         // Touch poses B_i with B_i · t = p for a known t; offsets zero.
         let t = Vector3::new(12.0, -7.0, 380.0);
         let p = Vector3::new(800.0, 10.0, 5.0);
-        let rotations = [Vector3::new(0.0, 0.0, 0.0), Vector3::new(0.4, 0.0, 0.0), Vector3::new(0.0, -0.4, 0.3), Vector3::new(0.3, 0.3, -1.0)];
+        let rotations =
+            [Vector3::new(0.0, 0.0, 0.0), Vector3::new(0.4, 0.0, 0.0), Vector3::new(0.0, -0.4, 0.3), Vector3::new(0.3, 0.3, -1.0)];
         let crossings: Vec<Iso3> = rotations
             .iter()
             .map(|r| {
@@ -319,7 +396,11 @@ mod tests {
         let passes: Vec<MarkerPass> = crossings
             .iter()
             .map(|b| MarkerPass {
-                profiles: vec![profile(&[0.0, 1.0], 380.0, &[10, 10]), profile(&[-1.0, 0.0, 1.0], 380.0, &[10, 900, 10]), profile(&[0.0], 380.0, &[10])],
+                profiles: vec![
+                    profile(&[0.0, 1.0], 380.0, &[10, 10]),
+                    profile(&[-1.0, 0.0, 1.0], 380.0, &[10, 900, 10]),
+                    profile(&[0.0], 380.0, &[10]),
+                ],
                 base_from_flange: vec![*b; 3],
             })
             .collect();

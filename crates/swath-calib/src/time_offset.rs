@@ -38,18 +38,17 @@
 //!    pairs fixed; then new pairs at the new θ with a halved gate (down to a floor), until the
 //!    step is below a tolerance (ICP's alternation of data association and solve).            (5)
 //! 5. Uncertainty: Jacobian σ of the final weighted system, and a delete-a-block jackknife
-//!    over blocks of consecutive profiles of each sweep (linearised: one Gauss–Newton step
-//!    without the block, Efron & Tibshirani §11.5), which sees the robot pose error shared by
-//!    neighbouring profiles.                                                                     (6)
+//!    over blocks of consecutive profiles of each sweep — deleting a block removes every pair
+//!    whose source OR anchor lies in it (linearised: one Gauss–Newton step without the block,
+//!    Efron & Tibshirani §11.5) — which sees the robot pose error shared by neighbouring
+//!    profiles.                                                                                  (6)
 
 use nalgebra::Matrix3;
 use swath_cloud::Profile;
 use swath_geom::{Iso3, Vector3};
 
 use crate::error::{Error, Result};
-use crate::scene_consistency::{
-    solve_consistency, ConsistencyOptions, ConsistencyStats, EngineOutcome,
-};
+use crate::scene_consistency::{solve_consistency, ConsistencyOptions, ConsistencyStats, EngineOutcome};
 use crate::uncertainty::ParameterSigma;
 
 /// One sweep of a static scene: the profiles (stamped on the profiler clock), the robot's pose
@@ -90,11 +89,7 @@ impl FlangeTrajectory {
     /// Errors: fewer than 2 samples, stamps not strictly increasing, non-finite poses.
     pub fn new(base_from_tcp: &[(i64, Iso3)], flange_from_tcp: &Iso3) -> Result<Self> {
         if base_from_tcp.len() < 2 {
-            return Err(Error::TooFewPoses {
-                method: "pose-stream interpolation",
-                needed: 2,
-                got: base_from_tcp.len(),
-            });
+            return Err(Error::TooFewPoses { method: "pose-stream interpolation", needed: 2, got: base_from_tcp.len() });
         }
         let tcp_from_flange = flange_from_tcp.inverse();
         let mut stamps_nanos = Vec::with_capacity(base_from_tcp.len());
@@ -113,18 +108,12 @@ impl FlangeTrajectory {
             stamps_nanos.push(*stamp);
             base_from_flange.push(pose * tcp_from_flange);
         }
-        Ok(Self {
-            stamps_nanos,
-            base_from_flange,
-        })
+        Ok(Self { stamps_nanos, base_from_flange })
     }
 
     /// First and last stamp of the stream, ns (robot clock).
     pub fn span_nanos(&self) -> (i64, i64) {
-        (
-            self.stamps_nanos[0],
-            self.stamps_nanos[self.stamps_nanos.len() - 1],
-        )
+        (self.stamps_nanos[0], self.stamps_nanos[self.stamps_nanos.len() - 1])
     }
 
     /// True when `stamp_nanos + offset_nanos` lies within the stream.
@@ -149,11 +138,7 @@ impl FlangeTrajectory {
     /// `base_from_flange` at robot-clock time `stamp_nanos + offset_nanos` (mm).
     pub fn base_from_flange_at(&self, stamp_nanos: i64, offset_nanos: f64) -> Iso3 {
         let (k, f) = self.segment(stamp_nanos, offset_nanos);
-        swath_geom::interpolate::interpolate(
-            &self.base_from_flange[k],
-            &self.base_from_flange[k + 1],
-            f,
-        )
+        swath_geom::interpolate::interpolate(&self.base_from_flange[k], &self.base_from_flange[k + 1], f)
     }
 
     /// Pose and rate of change at `stamp_nanos + offset_nanos` (equation (2) of the module doc).
@@ -178,12 +163,7 @@ impl FlangeTrajectory {
 /// True when every number of the pose is finite and its rotation a unit quaternion.
 pub(crate) fn iso_is_finite(pose: &Iso3) -> bool {
     let q = pose.rotation.coords;
-    pose.translation
-        .vector
-        .iter()
-        .chain(q.iter())
-        .all(|v| v.is_finite())
-        && (q.norm() - 1.0).abs() < 1e-6
+    pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
 /// Settings of [`calibrate_time_and_mount`].
@@ -197,10 +177,7 @@ pub struct TimeMountOptions {
 
 impl Default for TimeMountOptions {
     fn default() -> Self {
-        Self {
-            initial_time_offset_ms: 0.0,
-            consistency: ConsistencyOptions::default(),
-        }
+        Self { initial_time_offset_ms: 0.0, consistency: ConsistencyOptions::default() }
     }
 }
 
@@ -249,13 +226,8 @@ pub fn calibrate_time_and_mount(
             expected: "a finite offset in ms",
         });
     }
-    let out: EngineOutcome = solve_consistency(
-        sweeps,
-        initial_flange_from_sensor,
-        options.initial_time_offset_ms,
-        true,
-        &options.consistency,
-    )?;
+    let out: EngineOutcome =
+        solve_consistency(sweeps, initial_flange_from_sensor, options.initial_time_offset_ms, true, &options.consistency)?;
     let mut notes = out.notes;
     notes.insert(
         0,
@@ -287,13 +259,7 @@ mod tests {
         let stream: Vec<(i64, Iso3)> = (0..20)
             .map(|k| {
                 let t_s = k as f64 * 0.01;
-                (
-                    k * 10_000_000,
-                    Iso3::new(
-                        Vector3::new(100.0 * t_s, 5.0, 300.0),
-                        Vector3::new(0.0, 0.0, 0.2 * t_s),
-                    ),
-                )
+                (k * 10_000_000, Iso3::new(Vector3::new(100.0 * t_s, 5.0, 300.0), Vector3::new(0.0, 0.0, 0.2 * t_s)))
             })
             .collect();
         let traj = FlangeTrajectory::new(&stream, &Iso3::identity()).unwrap();

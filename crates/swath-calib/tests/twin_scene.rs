@@ -4,6 +4,8 @@
 //! sample at 250 Hz, scanner noise 0.04 mm, the initial mount a few mm and about a degree off. Ground truth is the twin's own
 //! `flange_from_sensor` and `latency_nanos`, never an output of the calibration.
 
+#![allow(clippy::unwrap_used)] // a test (and its simulation helpers) reports failure by panicking
+
 use swath_calib::mount::mount_difference;
 use swath_calib::{calibrate_scene_consistency, ConsistencyOptions, SweepData};
 use swath_geom::{Iso3, UnitQuat, Vector3};
@@ -40,7 +42,9 @@ fn tcp_path(pass: &Pass, mount: &Iso3) -> LinearPath {
     let deg = |d: f64| d.to_radians();
     let horizontal = Vector3::new(deg(pass.towards_deg).cos(), deg(pass.towards_deg).sin(), 0.0);
     let tilt_axis = nalgebra::Unit::new_normalize(Vector3::z().cross(&horizontal));
-    let view = UnitQuat::from_axis_angle(&tilt_axis, deg(pass.tilt_deg)) * UnitQuat::from_axis_angle(&Vector3::z_axis(), deg(pass.yaw_deg)) * looking_down();
+    let view = UnitQuat::from_axis_angle(&tilt_axis, deg(pass.tilt_deg))
+        * UnitQuat::from_axis_angle(&Vector3::z_axis(), deg(pass.yaw_deg))
+        * looking_down();
     let middle = Vector3::new(800.0, 0.0, 100.0) - view * Vector3::z() * 360.0;
     let half = view * Vector3::y() * (0.5 * pass.length_mm * if pass.forward { 1.0 } else { -1.0 });
     let sensor_at = |p: Vector3| Iso3::from_parts(p.into(), view);
@@ -52,7 +56,14 @@ fn tcp_path(pass: &Pass, mount: &Iso3) -> LinearPath {
 /// by two passes whose views lean towards it by different amounts, so a shift along the sensor
 /// Z (a range offset) shows as well.
 fn plan() -> Vec<Pass> {
-    let p = |yaw_deg, tilt_deg, towards_deg, forward, speed_mm_s| Pass { yaw_deg, tilt_deg, towards_deg, forward, speed_mm_s, length_mm: 280.0 };
+    let p = |yaw_deg, tilt_deg, towards_deg, forward, speed_mm_s| Pass {
+        yaw_deg,
+        tilt_deg,
+        towards_deg,
+        forward,
+        speed_mm_s,
+        length_mm: 280.0,
+    };
     vec![
         p(0.0, 45.0, 45.0, true, 100.0),
         p(90.0, 15.0, 135.0, true, 120.0),
@@ -65,19 +76,9 @@ fn simulate(latency_nanos: i64, seed: u64) -> Vec<SweepData> {
     let scene = builtin_scene("cuboid").unwrap();
     let raycaster = scene.raycaster().unwrap();
     let surface = Surface::new(&raycaster, scene.triangle_reflectance()).unwrap();
-    let sensor = ProfilerModel {
-        samples: 400,
-        range_noise_mm: 0.04,
-        ..ProfilerModel::lj_x8400()
-    }
-    .with_seed(seed);
-    let robot = RobotStreamModel {
-        rate_hz: 250.0,
-        latency_nanos,
-        pose_noise_mm: 0.02,
-        pose_noise_deg: 0.001,
-        ..RobotStreamModel::default()
-    };
+    let sensor = ProfilerModel { samples: 400, range_noise_mm: 0.04, ..ProfilerModel::lj_x8400() }.with_seed(seed);
+    let robot =
+        RobotStreamModel { rate_hz: 250.0, latency_nanos, pose_noise_mm: 0.02, pose_noise_deg: 0.001, ..RobotStreamModel::default() };
     plan()
         .iter()
         .enumerate()
@@ -92,15 +93,10 @@ fn simulate(latency_nanos: i64, seed: u64) -> Vec<SweepData> {
                 seed: seed * 100 + i as u64,
                 ..SweepConfig::default()
             };
-            let rec = simulate_sweep_on(&surface, &sensor, &tcp_path(pass, &true_mount()), &config)
-                .unwrap();
+            let rec = simulate_sweep_on(&surface, &sensor, &tcp_path(pass, &true_mount()), &config).unwrap();
             SweepData {
                 profiles: rec.profiles,
-                base_from_tcp: rec
-                    .poses
-                    .iter()
-                    .map(|p| (p.stamp_nanos, p.base_from_tcp))
-                    .collect(),
+                base_from_tcp: rec.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)).collect(),
                 flange_from_tcp: tool(),
             }
         })
@@ -109,17 +105,7 @@ fn simulate(latency_nanos: i64, seed: u64) -> Vec<SweepData> {
 
 /// The true mount moved by a few mm and about a degree: the "initial guess" of a CAD drawing.
 fn initial_guess() -> Iso3 {
-    swath_calib::mount::retract_mount(
-        &true_mount(),
-        &[
-            1.5,
-            -1.0,
-            2.0,
-            0.6f64.to_radians(),
-            -0.8f64.to_radians(),
-            0.5f64.to_radians(),
-        ],
-    )
+    swath_calib::mount::retract_mount(&true_mount(), &[1.5, -1.0, 2.0, 0.6f64.to_radians(), -0.8f64.to_radians(), 0.5f64.to_radians()])
 }
 
 #[test]
