@@ -6,6 +6,7 @@
 //!
 //! Most users want the `swath` command (crate `swath-cli`); programs embed this crate.
 
+pub mod calibration_capture;
 pub mod error;
 pub mod pipeline;
 pub mod render;
@@ -13,6 +14,7 @@ pub mod replay;
 
 pub use error::{Error, Result};
 pub use swath_acquire as acquire;
+pub use swath_calib as calib;
 pub use swath_cell as cell;
 pub use swath_cloud as cloud;
 pub use swath_geom as geom;

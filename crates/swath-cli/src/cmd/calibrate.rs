@@ -5,8 +5,13 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use swath_calib::{calibrate_plane, calibrate_sphere, residual_svg, CenterSide, PlaneOptions, PlaneProblem, PoseResidual, SphereOptions, SphereProblem, Uncertainty};
-use swath_cell::{Calibration, CalibrationSigma, ResidualStats};
+use swath::calibration_capture::sweeps_of_session;
+use swath_acquire::session::read_session;
+use swath_calib::{
+    calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_time_and_mount, residual_svg, CenterSide, ConsistencyOptions, PlaneOptions,
+    PlaneProblem, PoseResidual, SphereOptions, SphereProblem, SweepData, TimeMountOptions, Uncertainty, ParameterSigma,
+};
+use swath_cell::{Calibration, CalibrationSigma, CellConfig, ResidualStats};
 use swath_cloud::Profile;
 use swath_geom::pose::Convention;
 use swath_geom::Iso3;
@@ -21,6 +26,25 @@ pub enum CalibrateCommand {
     Sphere(SphereArgs),
     /// Mount from profiles of a flat plate of unknown position; names unobservable directions.
     Plane(PlaneArgs),
+    /// Clock offset jointly with the mount, from sweeps of a static scene in opposite
+    /// directions at ≥ 100 mm/s (sessions: `swath simulate --plan calibration`, or recorded).
+    Time(SessionArgs),
+    /// Mount from the consistency of two or more scans of any static scene (point-to-plane).
+    Scene(SessionArgs),
+}
+
+/// Arguments of `swath calibrate time|scene`.
+#[derive(Debug, clap::Args)]
+pub struct SessionArgs {
+    /// Session files (.mcap); each is cut into sweeps at pauses of its pose stream.
+    #[arg(required = true)]
+    sessions: Vec<PathBuf>,
+    /// Write the calibration file (TOML) here, for `swath build --calib`.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Clock offset, ms: the start value (time) or the value held fixed (scene); default: the cell's.
+    #[arg(long, allow_hyphen_values = true)]
+    time_offset_ms: Option<f64>,
 }
 
 /// Profiles and the robot poses they were taken at.
@@ -87,6 +111,8 @@ pub fn run(command: &CalibrateCommand, json: bool) -> Result<()> {
     match command {
         CalibrateCommand::Sphere(args) => sphere(args, json),
         CalibrateCommand::Plane(args) => plane(args, json),
+        CalibrateCommand::Time(args) => from_sessions(args, true, json),
+        CalibrateCommand::Scene(args) => from_sessions(args, false, json),
     }
 }
 
@@ -129,7 +155,7 @@ fn sphere(args: &SphereArgs, json: bool) -> Result<()> {
         t.row(&[format!("radius mm{}", if result.radius_estimated { " (estimated)" } else { "" }), format!("{:.4}", result.radius_mm)]);
         t.row(&["sphere centre mm".to_string(), format_xyz(&result.sphere_center_in_base)]);
         t.print();
-        print_human(&result.flange_from_sensor, &result.uncertainty, &result.per_pose, &result.notes);
+        print_human(&result.flange_from_sensor, &result.uncertainty.parameters, &result.per_pose, &result.notes);
     }
     Ok(())
 }
@@ -155,8 +181,67 @@ fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
         t.row(&["points".to_string(), result.points.to_string()]);
         t.row(&["observable".to_string(), if result.observability.unobservable.is_empty() { "all 6 mount parameters".to_string() } else { format!("{} direction(s) NOT observable", result.observability.unobservable.len()) }]);
         t.print();
-        print_human(&result.flange_from_sensor, &result.uncertainty, &result.per_pose, &result.notes);
+        print_human(&result.flange_from_sensor, &result.uncertainty.parameters, &result.per_pose, &result.notes);
     }
+    Ok(())
+}
+
+/// The sweeps of every session, the first session's cell, and the profiles that fell outside
+/// every sweep.
+fn load_sweeps(paths: &[PathBuf]) -> Result<(Vec<SweepData>, CellConfig, usize)> {
+    let mut sweeps = Vec::new();
+    let mut cell = None;
+    let mut orphans = 0;
+    for path in paths {
+        let session = read_session(path).with_context(|| format!("reading session {}", path.display()))?;
+        let this_cell = if session.cell_toml.trim().is_empty() { CellConfig::default() } else { CellConfig::from_toml_str(&session.cell_toml, &path.display().to_string())? };
+        let (mut these, lost) = sweeps_of_session(&session, &this_cell.flange_from_tcp);
+        sweeps.append(&mut these);
+        orphans += lost;
+        cell.get_or_insert(this_cell);
+    }
+    let cell = cell.context("no session given")?;
+    if sweeps.len() < 2 {
+        bail!("{} sweep(s) found in the sessions: the calibration compares two or more sweeps", sweeps.len());
+    }
+    Ok((sweeps, cell, orphans))
+}
+
+fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> {
+    let (sweeps, cell, orphans) = load_sweeps(&args.sessions)?;
+    let offset_ms = args.time_offset_ms.unwrap_or(cell.time_offset_ms);
+    let (mount, time_offset_ms, sigma, before, after, notes, mut value) = if with_time {
+        let options = TimeMountOptions { initial_time_offset_ms: offset_ms, ..TimeMountOptions::default() };
+        let r = calibrate_time_and_mount(&sweeps, &cell.flange_from_sensor, &options)?;
+        let value = serde_json::to_value(&r)?;
+        (r.flange_from_sensor, r.time_offset_ms, r.sigma, r.before, r.after, r.notes, value)
+    } else {
+        let r = calibrate_scene_consistency(&sweeps, &cell.flange_from_sensor, offset_ms, &ConsistencyOptions::default())?;
+        let value = serde_json::to_value(&r)?;
+        (r.flange_from_sensor, offset_ms, r.sigma, r.before, r.after, r.notes, value)
+    };
+    value["sweeps"] = serde_json::json!(sweeps.len());
+    value["profiles_outside_sweeps"] = serde_json::json!(orphans);
+    value["rms_mm"] = serde_json::json!(after.rms_mm);
+    if let Some(path) = &args.out {
+        let mut cal_sigma = sigma_of(&sigma);
+        cal_sigma.time_offset_ms = sigma.iter().find(|p| p.name == "dt").map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)));
+        let source = args.sessions.iter().map(|p| p.display().to_string()).collect();
+        let residuals = ResidualStats { rms_mm: after.rms_mm, max_mm: 0.0, count: after.pairs };
+        let calibration = Calibration { flange_from_sensor: mount, time_offset_ms, sigma: cal_sigma, source, residuals, created: now_rfc3339() };
+        calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
+        value["calibration_file"] = serde_json::json!(path.display().to_string());
+    }
+    if json {
+        print_json(&value);
+        return Ok(());
+    }
+    let mut t = Table::new(&["", "before", "after"]);
+    t.row(&["Δabs mm".to_string(), format!("{:.4}", before.mean_abs_mm), format!("{:.4}", after.mean_abs_mm)]);
+    t.row(&["Δrms mm".to_string(), format!("{:.4}", before.rms_mm), format!("{:.4}", after.rms_mm)]);
+    t.row(&["time offset ms".to_string(), format!("{offset_ms:.3}"), format!("{time_offset_ms:.3}")]);
+    t.print();
+    print_human(&mount, &sigma, &[], &notes);
     Ok(())
 }
 
@@ -169,7 +254,7 @@ fn finish(inputs: &TargetInputs, files: &[PathBuf], mount: &Iso3, uncertainty: &
     if let Some(path) = &inputs.out {
         let mut source: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
         source.push(inputs.poses.display().to_string());
-        let calibration = Calibration { flange_from_sensor: *mount, time_offset_ms: 0.0, sigma: sigma_of(uncertainty), source, residuals, created: now_rfc3339() };
+        let calibration = Calibration { flange_from_sensor: *mount, time_offset_ms: 0.0, sigma: sigma_of(&uncertainty.parameters), source, residuals, created: now_rfc3339() };
         calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
         value["calibration_file"] = serde_json::json!(path.display().to_string());
     }
@@ -178,14 +263,14 @@ fn finish(inputs: &TargetInputs, files: &[PathBuf], mount: &Iso3, uncertainty: &
 
 /// The σ written to the calibration file: per parameter the larger of the Jacobian and the
 /// resampling σ (the Jacobian alone is far too optimistic on real robots).
-fn sigma_of(uncertainty: &Uncertainty) -> CalibrationSigma {
+fn sigma_of(parameters: &[ParameterSigma]) -> CalibrationSigma {
     let pick = |name: &str| {
-        uncertainty.parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)))
+        parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)))
     };
     CalibrationSigma { translation_mm: [pick("tx"), pick("ty"), pick("tz")], rotation_deg: [pick("rx"), pick("ry"), pick("rz")], time_offset_ms: 0.0 }
 }
 
-fn print_human(mount: &Iso3, uncertainty: &Uncertainty, per_pose: &[PoseResidual], notes: &[String]) {
+fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResidual], notes: &[String]) {
     emit("\nflange_from_sensor (mm):\n");
     let mut t = Table::new(&[]);
     for row in swath_geom::matrix_rows(mount) {
@@ -194,12 +279,15 @@ fn print_human(mount: &Iso3, uncertainty: &Uncertainty, per_pose: &[PoseResidual
     t.print();
     emit("\n");
     let mut t = Table::new(&["parameter", "unit", "σ Jacobian", "σ jackknife"]);
-    for p in &uncertainty.parameters {
+    for p in parameters {
         t.row(&[p.name.clone(), p.unit.to_string(), format!("{:.4}", p.jacobian_sigma), p.jackknife_sigma.map_or("—".to_string(), |s| format!("{s:.4}"))]);
     }
     t.print();
     emit("\n");
     let mut t = Table::new(&["pose", "points", "RMS mm", "mean mm", "max mm", "own fit mm", "outlier"]);
+    if per_pose.is_empty() {
+        t = Table::new(&[]);
+    }
     for p in per_pose {
         t.row(&[p.index.to_string(), p.points.to_string(), format!("{:.4}", p.rms_mm), format!("{:+.4}", p.mean_mm), format!("{:.4}", p.max_mm), format!("{:.4}", p.circle_rms_mm), if p.outlier { "yes".to_string() } else { String::new() }]);
     }

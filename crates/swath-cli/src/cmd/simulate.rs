@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
+use swath::calibration_capture::{record_calibration_session, CalibrationCapture};
 use swath::pipeline::{PreparedScene, ScanJob};
 use swath::replay::{build_session_cloud, record_session, BuildOverrides};
 use swath_acquire::session::write_session;
@@ -32,12 +33,17 @@ pub struct Args {
     /// Seed of all simulated noise.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Profile spacing along each sweep, mm.
-    #[arg(long, default_value_t = 0.1)]
-    spacing_mm: f64,
-    /// Samples per profile.
-    #[arg(long, default_value_t = 3200)]
-    samples: usize,
+    /// What to capture: the steel-node job's six sweeps, or the calibration plan (six passes
+    /// over the built-in cuboid, opposite directions, two tilts; the session's cell then holds a
+    /// deliberately wrong mount and no time offset, for `swath calibrate time|scene`).
+    #[arg(long, value_enum, default_value = "steel-node")]
+    plan: Plan,
+    /// Profile spacing along each sweep, mm (default 0.1; 0.8 for the calibration plan).
+    #[arg(long)]
+    spacing_mm: Option<f64>,
+    /// Samples per profile (default 3200; 400 for the calibration plan).
+    #[arg(long)]
+    samples: Option<usize>,
     /// Robot speed along the sweeps, mm/s.
     #[arg(long, default_value_t = 100.0)]
     speed_mm_s: f64,
@@ -54,18 +60,30 @@ pub struct Args {
     cloud_out: Option<PathBuf>,
 }
 
+/// Which capture `swath simulate` records.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Plan {
+    /// The steel-node job's six sweeps about the part centre.
+    SteelNode,
+    /// Six calibration passes over the cuboid.
+    Calibration,
+}
+
 /// Runs `swath simulate`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
     if !(args.latency_ms.is_finite() && args.speed_mm_s.is_finite() && args.speed_mm_s > 0.0) {
         bail!("--latency-ms must be finite and --speed-mm-s finite and > 0");
     }
     let cell = crate::cmd::cell::load_cell(args.cell.as_ref())?;
+    if args.plan == Plan::Calibration {
+        return run_calibration_plan(args, &cell, json);
+    }
     let scene = load_scene(&args.scene)?;
     let center = args.center.as_deref().map(parse_center).transpose()?;
     let mut job = ScanJob::steel_node(scene, center, &cell, args.seed)?;
-    job.sweep.profile_spacing_mm = args.spacing_mm;
+    job.sweep.profile_spacing_mm = args.spacing_mm.unwrap_or(0.1);
     job.sweep.speed_mm_s = args.speed_mm_s;
-    job.profiler.samples = args.samples;
+    job.profiler.samples = args.samples.unwrap_or(3200);
     job.sweep.robot.latency_nanos = (args.latency_ms * 1e6).round() as i64;
     job.acquire.time_offset_nanos = (args.record_offset_ms.unwrap_or(args.latency_ms) * 1e6).round() as i64;
     let sweeps: Vec<usize> = if args.sweeps.is_empty() { (0..job.paths.len()).collect() } else { args.sweeps.clone() };
@@ -94,6 +112,41 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     } else {
         let mut t = Table::new(&["", "value"]);
         for key in ["session", "scene", "profiles", "poses", "latency_ms", "recorded_time_offset_ms"] {
+            t.row(&[key.to_string(), summary[key].to_string().trim_matches('"').to_string()]);
+        }
+        t.print();
+    }
+    Ok(())
+}
+
+/// Records the calibration plan (see `swath::calibration_capture`).
+fn run_calibration_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) -> Result<()> {
+    let defaults = CalibrationCapture::default();
+    let capture = CalibrationCapture {
+        latency_nanos: (args.latency_ms * 1e6).round() as i64,
+        samples: args.samples.unwrap_or(defaults.samples),
+        spacing_mm: args.spacing_mm.unwrap_or(defaults.spacing_mm),
+        seed: args.seed,
+        ..defaults
+    };
+    let session = record_calibration_session(cell, &capture)?;
+    write_session(&args.out, &session).with_context(|| format!("writing {}", args.out.display()))?;
+    let summary = serde_json::json!({
+        "session": args.out.display().to_string(),
+        "plan": "calibration",
+        "scene": "cuboid",
+        "passes": 6,
+        "profiles": session.profiles.len(),
+        "poses": session.poses.len(),
+        "latency_ms": args.latency_ms,
+        "recorded_time_offset_ms": 0.0,
+        "true_flange_from_sensor": swath_geom::matrix_rows(&cell.flange_from_sensor),
+    });
+    if json {
+        print_json(&summary);
+    } else {
+        let mut t = Table::new(&["", "value"]);
+        for key in ["session", "plan", "profiles", "poses", "latency_ms", "recorded_time_offset_ms"] {
             t.row(&[key.to_string(), summary[key].to_string().trim_matches('"').to_string()]);
         }
         t.print();
