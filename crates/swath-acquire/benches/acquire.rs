@@ -11,15 +11,7 @@ const COLS: usize = 3200;
 
 fn inputs() -> (Vec<Profile>, Vec<(i64, Iso3)>) {
     let x: Vec<f32> = (0..COLS).map(|c| -40.0 + c as f32 * 0.025).collect();
-    let z: Vec<f32> = (0..COLS)
-        .map(|c| {
-            if c % 50 == 0 {
-                f32::NAN
-            } else {
-                200.0 + (c as f32 * 0.01).sin()
-            }
-        })
-        .collect();
+    let z: Vec<f32> = (0..COLS).map(|c| if c % 50 == 0 { f32::NAN } else { 200.0 + (c as f32 * 0.01).sin() }).collect();
     let profiles = (0..ROWS)
         .map(|r| Profile {
             stamp_nanos: r as i64 * 1_000_000 + 500,
@@ -46,10 +38,7 @@ fn inputs() -> (Vec<Profile>, Vec<(i64, Iso3)>) {
 
 fn bench_acquire(c: &mut Criterion) {
     let (profiles, poses) = inputs();
-    let config = AcquireConfig {
-        flange_from_sensor: Iso3::translation(0.0, 0.0, 100.0),
-        ..AcquireConfig::default()
-    };
+    let config = AcquireConfig { flange_from_sensor: Iso3::translation(0.0, 0.0, 100.0), ..AcquireConfig::default() };
     let mut group = c.benchmark_group("acquire");
     group.throughput(Throughput::Elements((ROWS * COLS) as u64));
     group.bench_function("build_cloud_1500x3200", |b| {

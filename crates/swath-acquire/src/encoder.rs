@@ -48,41 +48,23 @@ pub fn unwrap_counts(counts: &[u32]) -> Vec<i64> {
 ///
 /// # Errors
 /// Length mismatch, zero or non-finite `counts_per_mm` or belt direction, ragged profiles.
-pub fn build_cloud_encoder(
-    profiles: &[Profile],
-    encoder_counts: &[u32],
-    config: &EncoderConfig,
-) -> Result<(PointCloud, AcquireReport)> {
+pub fn build_cloud_encoder(profiles: &[Profile], encoder_counts: &[u32], config: &EncoderConfig) -> Result<(PointCloud, AcquireReport)> {
     if encoder_counts.len() != profiles.len() {
-        return Err(Error::BadInput(format!(
-            "{} profiles but {} encoder counts",
-            profiles.len(),
-            encoder_counts.len()
-        )));
+        return Err(Error::BadInput(format!("{} profiles but {} encoder counts", profiles.len(), encoder_counts.len())));
     }
     if !(config.counts_per_mm.is_finite() && config.counts_per_mm != 0.0) {
-        return Err(Error::BadInput(format!(
-            "counts_per_mm must be finite and non-zero, got {}",
-            config.counts_per_mm
-        )));
+        return Err(Error::BadInput(format!("counts_per_mm must be finite and non-zero, got {}", config.counts_per_mm)));
     }
     let norm = config.belt_direction_in_base.norm();
     if !(norm.is_finite() && norm > 1e-12) {
-        return Err(Error::BadInput(format!(
-            "belt direction must be a non-zero vector, got {:?}",
-            config.belt_direction_in_base
-        )));
+        return Err(Error::BadInput(format!("belt direction must be a non-zero vector, got {:?}", config.belt_direction_in_base)));
     }
     let direction = config.belt_direction_in_base / norm;
     let rows = unwrap_counts(encoder_counts)
         .into_iter()
         .map(|counts| {
             let travel_mm = counts as f64 / config.counts_per_mm;
-            Ok(Iso3::translation(
-                -travel_mm * direction.x,
-                -travel_mm * direction.y,
-                -travel_mm * direction.z,
-            ) * config.base_from_sensor)
+            Ok(Iso3::translation(-travel_mm * direction.x, -travel_mm * direction.y, -travel_mm * direction.z) * config.base_from_sensor)
         })
         .collect();
     map_rows(profiles, rows, config.with_sensor_position, config.scan_id)

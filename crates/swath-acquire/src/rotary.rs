@@ -46,9 +46,7 @@ pub fn unwrap_angles(angles_rad: &[f64]) -> Vec<f64> {
     for &a in angles_rad {
         let next = match out.last() {
             None => a,
-            Some(&prev) => {
-                prev + (a - prev + std::f64::consts::PI).rem_euclid(two_pi) - std::f64::consts::PI
-            }
+            Some(&prev) => prev + (a - prev + std::f64::consts::PI).rem_euclid(two_pi) - std::f64::consts::PI,
         };
         out.push(next);
     }
@@ -59,16 +57,10 @@ pub fn unwrap_angles(angles_rad: &[f64]) -> Vec<f64> {
 fn angle_at(samples: &[(i64, f64)], stamp_nanos: i64, max_gap_nanos: i64) -> Result<f64, String> {
     let (first, last) = match (samples.first(), samples.last()) {
         (Some(f), Some(l)) => (f.0, l.0),
-        _ => {
-            return Err(format!(
-                "no stage angle for stamp {stamp_nanos} ns: the stage stream is empty"
-            ))
-        }
+        _ => return Err(format!("no stage angle for stamp {stamp_nanos} ns: the stage stream is empty")),
     };
     if stamp_nanos < first || stamp_nanos > last {
-        return Err(format!(
-            "stamp {stamp_nanos} ns is outside the stage stream [{first}, {last}] ns"
-        ));
+        return Err(format!("stamp {stamp_nanos} ns is outside the stage stream [{first}, {last}] ns"));
     }
     let hi = samples.partition_point(|s| s.0 < stamp_nanos);
     if samples[hi].0 == stamp_nanos {
@@ -85,11 +77,7 @@ fn angle_at(samples: &[(i64, f64)], stamp_nanos: i64, max_gap_nanos: i64) -> Res
 }
 
 /// `base_from_stage(θ)`: the zero pose turned by θ about the axis through its origin.
-pub fn base_from_stage(
-    angle_rad: f64,
-    axis_unit_in_base: &nalgebra::Unit<Vector3>,
-    base_from_stage_zero: &Iso3,
-) -> Iso3 {
+pub fn base_from_stage(angle_rad: f64, axis_unit_in_base: &nalgebra::Unit<Vector3>, base_from_stage_zero: &Iso3) -> Iso3 {
     let o = base_from_stage_zero.translation.vector;
     let turn = nalgebra::UnitQuaternion::from_axis_angle(axis_unit_in_base, angle_rad);
     let about_o = Iso3::from_parts(nalgebra::Translation3::from(o - turn * o), turn);
@@ -102,24 +90,12 @@ pub fn base_from_stage(
 /// # Errors
 /// A zero or non-finite axis, non-finite angles, stage stamps not strictly increasing,
 /// ragged profiles. Profiles outside the stage stream or in a gap are NaN rows in the report.
-pub fn build_cloud_rotary(
-    profiles: &[Profile],
-    stage: &[(i64, f64)],
-    config: &RotaryConfig,
-) -> Result<(PointCloud, AcquireReport)> {
+pub fn build_cloud_rotary(profiles: &[Profile], stage: &[(i64, f64)], config: &RotaryConfig) -> Result<(PointCloud, AcquireReport)> {
     let axis = nalgebra::Unit::try_new(config.axis_in_base, 1e-12)
         .filter(|a| a.iter().all(|v| v.is_finite()))
-        .ok_or_else(|| {
-            Error::BadInput(format!(
-                "stage axis must be a finite non-zero vector, got {:?}",
-                config.axis_in_base
-            ))
-        })?;
+        .ok_or_else(|| Error::BadInput(format!("stage axis must be a finite non-zero vector, got {:?}", config.axis_in_base)))?;
     if let Some(i) = stage.iter().position(|s| !s.1.is_finite()) {
-        return Err(Error::BadInput(format!(
-            "stage sample {i} has a non-finite angle {}",
-            stage[i].1
-        )));
+        return Err(Error::BadInput(format!("stage sample {i} has a non-finite angle {}", stage[i].1)));
     }
     if let Some(i) = stage.windows(2).position(|w| w[1].0 <= w[0].0) {
         return Err(Error::BadInput(format!(
@@ -134,14 +110,8 @@ pub fn build_cloud_rotary(
     let rows = profiles
         .iter()
         .map(|p| {
-            let angle = angle_at(
-                &samples,
-                p.stamp_nanos.saturating_add(config.time_offset_nanos),
-                config.max_gap_nanos,
-            )?;
-            Ok(config.world_from_base
-                * base_from_stage(angle, &axis, &config.base_from_stage_zero)
-                * config.stage_from_sensor)
+            let angle = angle_at(&samples, p.stamp_nanos.saturating_add(config.time_offset_nanos), config.max_gap_nanos)?;
+            Ok(config.world_from_base * base_from_stage(angle, &axis, &config.base_from_stage_zero) * config.stage_from_sensor)
         })
         .collect();
     map_rows(profiles, rows, config.with_sensor_position, config.scan_id)

@@ -135,83 +135,45 @@ const TOPIC_POSE: &str = "/swath/pose";
 const TOPIC_TRUTH: &str = "/swath/truth";
 
 fn mcap_error(source_name: &str) -> impl Fn(mcap::McapError) -> Error + '_ {
-    move |e| Error::Mcap {
-        message: e.to_string(),
-        source_name: source_name.to_string(),
-    }
+    move |e| Error::Mcap { message: e.to_string(), source_name: source_name.to_string() }
 }
 
 fn session_error(source_name: &str, message: impl Into<String>) -> Error {
-    Error::Session {
-        message: message.into(),
-        source_name: source_name.to_string(),
-    }
+    Error::Session { message: message.into(), source_name: source_name.to_string() }
 }
 
 // ---------- exact little-endian encodings ----------
 
 fn b64_f32(values: &[f32]) -> String {
-    B64.encode(
-        values
-            .iter()
-            .flat_map(|v| v.to_le_bytes())
-            .collect::<Vec<u8>>(),
-    )
+    B64.encode(values.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>())
 }
 
 fn b64_f64(values: &[f64]) -> String {
-    B64.encode(
-        values
-            .iter()
-            .flat_map(|v| v.to_le_bytes())
-            .collect::<Vec<u8>>(),
-    )
+    B64.encode(values.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>())
 }
 
 fn b64_u16(values: &[u16]) -> String {
-    B64.encode(
-        values
-            .iter()
-            .flat_map(|v| v.to_le_bytes())
-            .collect::<Vec<u8>>(),
-    )
+    B64.encode(values.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>())
 }
 
 fn decode<const N: usize>(text: &str, what: &str) -> Result<Vec<[u8; N]>, String> {
-    let bytes = B64
-        .decode(text)
-        .map_err(|e| format!("{what}: bad base64 ({e})"))?;
+    let bytes = B64.decode(text).map_err(|e| format!("{what}: bad base64 ({e})"))?;
     if bytes.len() % N != 0 {
-        return Err(format!(
-            "{what}: {} bytes is not a multiple of {N}",
-            bytes.len()
-        ));
+        return Err(format!("{what}: {} bytes is not a multiple of {N}", bytes.len()));
     }
-    Ok(bytes
-        .chunks_exact(N)
-        .map(|c| c.try_into().unwrap_or([0; N]))
-        .collect())
+    Ok(bytes.chunks_exact(N).map(|c| c.try_into().unwrap_or([0; N])).collect())
 }
 
 fn unb64_f32(text: &str, what: &str) -> Result<Vec<f32>, String> {
-    Ok(decode::<4>(text, what)?
-        .into_iter()
-        .map(f32::from_le_bytes)
-        .collect())
+    Ok(decode::<4>(text, what)?.into_iter().map(f32::from_le_bytes).collect())
 }
 
 fn unb64_f64(text: &str, what: &str) -> Result<Vec<f64>, String> {
-    Ok(decode::<8>(text, what)?
-        .into_iter()
-        .map(f64::from_le_bytes)
-        .collect())
+    Ok(decode::<8>(text, what)?.into_iter().map(f64::from_le_bytes).collect())
 }
 
 fn unb64_u16(text: &str, what: &str) -> Result<Vec<u16>, String> {
-    Ok(decode::<2>(text, what)?
-        .into_iter()
-        .map(u16::from_le_bytes)
-        .collect())
+    Ok(decode::<2>(text, what)?.into_iter().map(u16::from_le_bytes).collect())
 }
 
 fn iso_values(iso: &Iso3) -> [f64; 7] {
@@ -222,10 +184,7 @@ fn iso_values(iso: &Iso3) -> [f64; 7] {
 
 fn iso_from_exact(v: &[f64]) -> Iso3 {
     let q = nalgebra::Quaternion::new(v[6], v[3], v[4], v[5]);
-    Iso3::from_parts(
-        nalgebra::Translation3::new(v[0], v[1], v[2]),
-        nalgebra::UnitQuaternion::new_unchecked(q),
-    )
+    Iso3::from_parts(nalgebra::Translation3::new(v[0], v[1], v[2]), nalgebra::UnitQuaternion::new_unchecked(q))
 }
 
 // ---------- Foxglove messages (metres) ----------
@@ -257,17 +216,8 @@ fn frame_transform(nanos: u64, parent: &str, child: &str, parent_from_child: &Is
 fn foxglove_points(nanos: u64, profile: &Profile) -> Value {
     let mut data = Vec::with_capacity(profile.len() * 16);
     for i in 0..profile.len() {
-        let intensity = profile
-            .intensity
-            .as_ref()
-            .and_then(|v| v.get(i))
-            .map_or(0.0, |&v| f32::from(v));
-        for v in [
-            profile.x_mm[i] / 1000.0,
-            0.0,
-            profile.z_mm[i] / 1000.0,
-            intensity,
-        ] {
+        let intensity = profile.intensity.as_ref().and_then(|v| v.get(i)).map_or(0.0, |&v| f32::from(v));
+        for v in [profile.x_mm[i] / 1000.0, 0.0, profile.z_mm[i] / 1000.0, intensity] {
             data.extend_from_slice(&v.to_le_bytes());
         }
     }
@@ -406,11 +356,7 @@ fn log_time(stamp_nanos: i64) -> u64 {
 
 fn check_session(session: &Session) -> Result<()> {
     if !session.pose_values.is_empty() && session.pose_values.len() != session.poses.len() {
-        return Err(Error::BadInput(format!(
-            "{} poses but {} native value lists",
-            session.poses.len(),
-            session.pose_values.len()
-        )));
+        return Err(Error::BadInput(format!("{} poses but {} native value lists", session.poses.len(), session.pose_values.len())));
     }
     if let Some(t) = &session.truth {
         let n = session.profiles.len();
@@ -422,25 +368,12 @@ fn check_session(session: &Session) -> Result<()> {
             )));
         }
     }
-    session
-        .profiles
-        .iter()
-        .try_for_each(|p| p.validate().map_err(Error::from))
+    session.profiles.iter().try_for_each(|p| p.validate().map_err(Error::from))
 }
 
 fn messages(session: &Session, cell: &CellConfig) -> Result<Vec<Outgoing>> {
     let offset = cell.time_offset_nanos();
-    let first = session
-        .poses
-        .iter()
-        .map(|p| p.0)
-        .chain(
-            session
-                .profiles
-                .iter()
-                .map(|p| p.stamp_nanos.saturating_add(offset)),
-        )
-        .min();
+    let first = session.poses.iter().map(|p| p.0).chain(session.profiles.iter().map(|p| p.stamp_nanos.saturating_add(offset))).min();
     let t0 = log_time(first.unwrap_or(0));
     let mut out = vec![Outgoing {
         log_time: t0,
@@ -454,16 +387,8 @@ fn messages(session: &Session, cell: &CellConfig) -> Result<Vec<Outgoing>> {
         })?,
     }];
     let tcp_from_sensor = cell.flange_from_tcp.inverse() * cell.flange_from_sensor;
-    out.push(Outgoing {
-        log_time: t0,
-        topic: "/tf",
-        data: to_json(&frame_transform(t0, "world", "base", &cell.world_from_base))?,
-    });
-    out.push(Outgoing {
-        log_time: t0,
-        topic: "/tf",
-        data: to_json(&frame_transform(t0, "tcp", "sensor", &tcp_from_sensor))?,
-    });
+    out.push(Outgoing { log_time: t0, topic: "/tf", data: to_json(&frame_transform(t0, "world", "base", &cell.world_from_base))? });
+    out.push(Outgoing { log_time: t0, topic: "/tf", data: to_json(&frame_transform(t0, "tcp", "sensor", &tcp_from_sensor))? });
     if let Some(truth) = &session.truth {
         let exact: Vec<f64> = truth.base_from_sensor.iter().flat_map(iso_values).collect();
         let msg = TruthMsg {
@@ -473,11 +398,7 @@ fn messages(session: &Session, cell: &CellConfig) -> Result<Vec<Outgoing>> {
             base_from_sensor_f64le: b64_f64(&exact),
             exposure_nanos: truth.exposure_nanos.clone(),
         };
-        out.push(Outgoing {
-            log_time: t0,
-            topic: TOPIC_TRUTH,
-            data: to_json(&msg)?,
-        });
+        out.push(Outgoing { log_time: t0, topic: TOPIC_TRUTH, data: to_json(&msg)? });
     }
     for (index, (stamp, base_from_tcp)) in session.poses.iter().enumerate() {
         let t = log_time(*stamp);
@@ -494,22 +415,10 @@ fn messages(session: &Session, cell: &CellConfig) -> Result<Vec<Outgoing>> {
             values_f64le: b64_f64(&values),
             values,
         };
-        out.push(Outgoing {
-            log_time: t,
-            topic: TOPIC_POSE,
-            data: to_json(&msg)?,
-        });
+        out.push(Outgoing { log_time: t, topic: TOPIC_POSE, data: to_json(&msg)? });
         let in_frame = json!({ "timestamp": foxglove_time(t), "frame_id": "base", "pose": foxglove_pose(base_from_tcp) });
-        out.push(Outgoing {
-            log_time: t,
-            topic: "/robot/pose",
-            data: to_json(&in_frame)?,
-        });
-        out.push(Outgoing {
-            log_time: t,
-            topic: "/tf",
-            data: to_json(&frame_transform(t, "base", "tcp", base_from_tcp))?,
-        });
+        out.push(Outgoing { log_time: t, topic: "/robot/pose", data: to_json(&in_frame)? });
+        out.push(Outgoing { log_time: t, topic: "/tf", data: to_json(&frame_transform(t, "base", "tcp", base_from_tcp))? });
     }
     for (index, p) in session.profiles.iter().enumerate() {
         let t = log_time(p.stamp_nanos.saturating_add(offset));
@@ -523,16 +432,8 @@ fn messages(session: &Session, cell: &CellConfig) -> Result<Vec<Outgoing>> {
             intensity_u16le: p.intensity.as_deref().map(b64_u16),
             width_u16le: p.width.as_deref().map(b64_u16),
         };
-        out.push(Outgoing {
-            log_time: t,
-            topic: TOPIC_PROFILE,
-            data: to_json(&msg)?,
-        });
-        out.push(Outgoing {
-            log_time: t,
-            topic: "/profiler/points",
-            data: to_json(&foxglove_points(t, p))?,
-        });
+        out.push(Outgoing { log_time: t, topic: TOPIC_PROFILE, data: to_json(&msg)? });
+        out.push(Outgoing { log_time: t, topic: "/profiler/points", data: to_json(&foxglove_points(t, p))? });
     }
     out.sort_by_key(|m| m.log_time); // stable: same-time messages keep their order
     Ok(out)
@@ -548,9 +449,7 @@ pub fn write_session_to<W: Write + Seek>(writer: W, session: &Session, name: &st
         .map_err(|e| Error::BadInput(format!("session cell configuration: {e}")))?;
     let outgoing = messages(session, &cell)?;
     let err = mcap_error(name);
-    let options = mcap::WriteOptions::new()
-        .profile("swath")
-        .library(concat!("swath-acquire ", env!("CARGO_PKG_VERSION")));
+    let options = mcap::WriteOptions::new().profile("swath").library(concat!("swath-acquire ", env!("CARGO_PKG_VERSION")));
     let mut mcap_writer = options.create(writer).map_err(&err)?;
     let mut channels: BTreeMap<&str, u16> = BTreeMap::new();
     let topics = [
@@ -562,34 +461,17 @@ pub fn write_session_to<W: Write + Seek>(writer: W, session: &Session, name: &st
         ("/tf", "foxglove.FrameTransform"),
         ("/profiler/points", "foxglove.PointCloud"),
     ];
-    let schemas: BTreeMap<&str, Value> = swath_schemas()
-        .into_iter()
-        .chain(foxglove_schemas())
-        .collect();
+    let schemas: BTreeMap<&str, Value> = swath_schemas().into_iter().chain(foxglove_schemas()).collect();
     for (topic, schema_name) in topics {
-        let schema = schemas
-            .get(schema_name)
-            .map(|s| s.to_string())
-            .unwrap_or_default();
-        let schema_id = mcap_writer
-            .add_schema(schema_name, "jsonschema", schema.as_bytes())
-            .map_err(&err)?;
-        let channel_id = mcap_writer
-            .add_channel(schema_id, topic, "json", &BTreeMap::new())
-            .map_err(&err)?;
+        let schema = schemas.get(schema_name).map(|s| s.to_string()).unwrap_or_default();
+        let schema_id = mcap_writer.add_schema(schema_name, "jsonschema", schema.as_bytes()).map_err(&err)?;
+        let channel_id = mcap_writer.add_channel(schema_id, topic, "json", &BTreeMap::new()).map_err(&err)?;
         channels.insert(topic, channel_id);
     }
     for (sequence, m) in outgoing.iter().enumerate() {
         let channel_id = channels.get(m.topic).copied().unwrap_or_default();
-        let header = mcap::records::MessageHeader {
-            channel_id,
-            sequence: sequence as u32,
-            log_time: m.log_time,
-            publish_time: m.log_time,
-        };
-        mcap_writer
-            .write_to_known_channel(&header, &m.data)
-            .map_err(&err)?;
+        let header = mcap::records::MessageHeader { channel_id, sequence: sequence as u32, log_time: m.log_time, publish_time: m.log_time };
+        mcap_writer.write_to_known_channel(&header, &m.data).map_err(&err)?;
     }
     mcap_writer.finish().map_err(&err)?;
     Ok(())
@@ -605,11 +487,7 @@ pub fn session_to_bytes(session: &Session) -> Result<Vec<u8>> {
 /// Writes `session` to an MCAP file at `path`.
 pub fn write_session(path: &Path, session: &Session) -> Result<()> {
     let bytes = session_to_bytes(session)?;
-    std::fs::write(path, bytes).map_err(|source| Error::Io {
-        action: "write",
-        path: path.display().to_string(),
-        source,
-    })
+    std::fs::write(path, bytes).map_err(|source| Error::Io { action: "write", path: path.display().to_string(), source })
 }
 
 // ---------- reading ----------
@@ -622,14 +500,8 @@ struct Collected {
     truth: Option<TruthMsg>,
 }
 
-fn parse_message<T: for<'de> Deserialize<'de>>(
-    data: &[u8],
-    topic: &str,
-    sequence: u32,
-    source_name: &str,
-) -> Result<T> {
-    serde_json::from_slice(data)
-        .map_err(|e| session_error(source_name, format!("{topic} message {sequence}: {e}")))
+fn parse_message<T: for<'de> Deserialize<'de>>(data: &[u8], topic: &str, sequence: u32, source_name: &str) -> Result<T> {
+    serde_json::from_slice(data).map_err(|e| session_error(source_name, format!("{topic} message {sequence}: {e}")))
 }
 
 fn collect(bytes: &[u8], source_name: &str) -> Result<Collected> {
@@ -641,12 +513,8 @@ fn collect(bytes: &[u8], source_name: &str) -> Result<Collected> {
         let (topic, seq) = (m.channel.topic.as_str(), m.sequence);
         match topic {
             TOPIC_CELL => c.cell = Some(parse_message(&m.data, topic, seq, source_name)?),
-            TOPIC_PROFILE => c
-                .profiles
-                .push(parse_message(&m.data, topic, seq, source_name)?),
-            TOPIC_POSE => c
-                .poses
-                .push(parse_message(&m.data, topic, seq, source_name)?),
+            TOPIC_PROFILE => c.profiles.push(parse_message(&m.data, topic, seq, source_name)?),
+            TOPIC_POSE => c.poses.push(parse_message(&m.data, topic, seq, source_name)?),
             TOPIC_TRUTH => c.truth = Some(parse_message(&m.data, topic, seq, source_name)?),
             _ => {}
         }
@@ -656,11 +524,7 @@ fn collect(bytes: &[u8], source_name: &str) -> Result<Collected> {
 
 fn profile_from(msg: ProfileMsg) -> Result<Profile, String> {
     let what = |column: &str| format!("/swath/profile {} {column}", msg.index);
-    let decode_u16 = |v: &Option<String>, column: &str| {
-        v.as_deref()
-            .map(|t| unb64_u16(t, &what(column)))
-            .transpose()
-    };
+    let decode_u16 = |v: &Option<String>, column: &str| v.as_deref().map(|t| unb64_u16(t, &what(column))).transpose();
     let profile = Profile {
         stamp_nanos: msg.stamp_nanos,
         seq: msg.seq,
@@ -670,12 +534,7 @@ fn profile_from(msg: ProfileMsg) -> Result<Profile, String> {
         width: decode_u16(&msg.width_u16le, "width")?,
     };
     if profile.len() != msg.count {
-        return Err(format!(
-            "{}: {} samples, header says {}",
-            what("x"),
-            profile.len(),
-            msg.count
-        ));
+        return Err(format!("{}: {} samples, header says {}", what("x"), profile.len(), msg.count));
     }
     profile.validate().map_err(|e| e.to_string())?;
     Ok(profile)
@@ -687,20 +546,13 @@ fn pose_from(msg: &PoseMsg) -> Result<((i64, Iso3), Vec<f64>), String> {
     if v.len() != 7 {
         return Err(format!("{what}: {} pose values, expected 7", v.len()));
     }
-    Ok((
-        (msg.stamp_nanos, iso_from_exact(&v)),
-        unb64_f64(&msg.values_f64le, &what)?,
-    ))
+    Ok(((msg.stamp_nanos, iso_from_exact(&v)), unb64_f64(&msg.values_f64le, &what)?))
 }
 
 fn truth_from(msg: TruthMsg, profiles: usize) -> Result<Truth, String> {
     let v = unb64_f64(&msg.base_from_sensor_f64le, "/swath/truth base_from_sensor")?;
     if v.len() != 7 * profiles || msg.exposure_nanos.len() != profiles || msg.rows != profiles {
-        return Err(format!(
-            "/swath/truth holds {} poses and {} stamps for {profiles} profiles",
-            v.len() / 7,
-            msg.exposure_nanos.len()
-        ));
+        return Err(format!("/swath/truth holds {} poses and {} stamps for {profiles} profiles", v.len() / 7, msg.exposure_nanos.len()));
     }
     Ok(Truth {
         scene: msg.scene,
@@ -711,11 +563,7 @@ fn truth_from(msg: TruthMsg, profiles: usize) -> Result<Truth, String> {
 }
 
 /// Indices must be exactly 0..n after sorting (none missing, none twice).
-fn check_indices(
-    indices: impl Iterator<Item = usize>,
-    expected: usize,
-    topic: &str,
-) -> Result<(), String> {
+fn check_indices(indices: impl Iterator<Item = usize>, expected: usize, topic: &str) -> Result<(), String> {
     let mut count = 0;
     for (k, index) in indices.enumerate() {
         if index != k {
@@ -724,9 +572,7 @@ fn check_indices(
         count += 1;
     }
     if count != expected {
-        return Err(format!(
-            "{topic}: {count} messages, the cell message says {expected}"
-        ));
+        return Err(format!("{topic}: {count} messages, the cell message says {expected}"));
     }
     Ok(())
 }
@@ -738,37 +584,20 @@ fn check_indices(
 /// `/swath/*` messages ([`Error::Session`]).
 pub fn read_session_bytes(bytes: &[u8], source_name: &str) -> Result<Session> {
     let mut c = collect(bytes, source_name)?;
-    let cell = c
-        .cell
-        .take()
-        .ok_or_else(|| session_error(source_name, "no /swath/cell message: not a Swath session"))?;
+    let cell = c.cell.take().ok_or_else(|| session_error(source_name, "no /swath/cell message: not a Swath session"))?;
     c.profiles.sort_by_key(|m| m.index);
     c.poses.sort_by_key(|m| m.index);
     let bad = |m: String| session_error(source_name, m);
-    check_indices(
-        c.profiles.iter().map(|m| m.index),
-        cell.profile_count,
-        TOPIC_PROFILE,
-    )
-    .map_err(bad)?;
+    check_indices(c.profiles.iter().map(|m| m.index), cell.profile_count, TOPIC_PROFILE).map_err(bad)?;
     check_indices(c.poses.iter().map(|m| m.index), cell.pose_count, TOPIC_POSE).map_err(bad)?;
     if cell.has_truth != c.truth.is_some() {
         return Err(bad(format!(
             "the cell message says has_truth = {}, but /swath/truth is {}",
             cell.has_truth,
-            if c.truth.is_some() {
-                "present"
-            } else {
-                "missing"
-            }
+            if c.truth.is_some() { "present" } else { "missing" }
         )));
     }
-    let profiles = c
-        .profiles
-        .into_iter()
-        .map(profile_from)
-        .collect::<Result<Vec<_>, String>>()
-        .map_err(bad)?;
+    let profiles = c.profiles.into_iter().map(profile_from).collect::<Result<Vec<_>, String>>().map_err(bad)?;
     let mut poses = Vec::with_capacity(c.poses.len());
     let mut pose_values = Vec::with_capacity(c.poses.len());
     for msg in &c.poses {
@@ -779,27 +608,12 @@ pub fn read_session_bytes(bytes: &[u8], source_name: &str) -> Result<Session> {
     if pose_values.iter().all(Vec::is_empty) {
         pose_values.clear();
     }
-    let truth = c
-        .truth
-        .map(|t| truth_from(t, profiles.len()))
-        .transpose()
-        .map_err(bad)?;
-    Ok(Session {
-        cell_toml: cell.cell_toml,
-        profiles,
-        poses,
-        pose_values,
-        truth,
-        meta: cell.meta,
-    })
+    let truth = c.truth.map(|t| truth_from(t, profiles.len())).transpose().map_err(bad)?;
+    Ok(Session { cell_toml: cell.cell_toml, profiles, poses, pose_values, truth, meta: cell.meta })
 }
 
 /// Reads a session from an MCAP file.
 pub fn read_session(path: &Path) -> Result<Session> {
-    let bytes = std::fs::read(path).map_err(|source| Error::Io {
-        action: "read",
-        path: path.display().to_string(),
-        source,
-    })?;
+    let bytes = std::fs::read(path).map_err(|source| Error::Io { action: "read", path: path.display().to_string(), source })?;
     read_session_bytes(&bytes, &path.display().to_string())
 }

@@ -46,14 +46,7 @@ impl StreamingAcquirer {
     /// A new acquisition; the pose buffer keeps `config.pose_buffer.capacity` poses.
     pub fn new(config: AcquireConfig) -> Self {
         let buffer = PoseBuffer::new(config.pose_buffer);
-        Self {
-            tcp_from_flange: config.flange_from_tcp.inverse(),
-            config,
-            buffer,
-            waiting: VecDeque::new(),
-            next_row: 0,
-            poses_seen: 0,
-        }
+        Self { tcp_from_flange: config.flange_from_tcp.inverse(), config, buffer, waiting: VecDeque::new(), next_row: 0, poses_seen: 0 }
     }
 
     /// Adds one robot pose `base_from_tcp` (mm) stamped on the robot clock (ns).
@@ -63,8 +56,7 @@ impl StreamingAcquirer {
     pub fn push_pose(&mut self, stamp_nanos: i64, base_from_tcp: Iso3) -> Result<()> {
         check_finite_pose(&base_from_tcp, self.poses_seen)?;
         self.poses_seen += 1;
-        self.buffer
-            .insert(stamp_nanos, base_from_tcp * self.tcp_from_flange);
+        self.buffer.insert(stamp_nanos, base_from_tcp * self.tcp_from_flange);
         Ok(())
     }
 
@@ -97,16 +89,12 @@ impl StreamingAcquirer {
     /// unposed with its reason).
     pub fn finish(&mut self) -> Vec<PosedRow> {
         let waiting: Vec<(usize, Profile)> = self.waiting.drain(..).collect();
-        waiting
-            .into_iter()
-            .map(|(row, profile)| self.pose_row(row, profile))
-            .collect()
+        waiting.into_iter().map(|(row, profile)| self.pose_row(row, profile)).collect()
     }
 
     fn is_decided(&self, stamp_nanos: i64) -> bool {
         let wanted = stamp_nanos.saturating_add(self.config.time_offset_nanos);
-        let (Some(first), Some(last)) = (self.buffer.first_stamp(), self.buffer.last_stamp())
-        else {
+        let (Some(first), Some(last)) = (self.buffer.first_stamp(), self.buffer.last_stamp()) else {
             return false;
         };
         let extrapolation = self.config.pose_buffer.max_extrapolation_nanos.max(0);
@@ -118,11 +106,7 @@ impl StreamingAcquirer {
 
     fn pose_row(&self, row: usize, profile: Profile) -> PosedRow {
         let world_from_sensor = row_pose(&self.buffer, profile.stamp_nanos, &self.config);
-        PosedRow {
-            row,
-            profile,
-            world_from_sensor,
-        }
+        PosedRow { row, profile, world_from_sensor }
     }
 }
 
@@ -131,14 +115,7 @@ impl StreamingAcquirer {
 ///
 /// # Errors
 /// Ragged or inconsistent profiles.
-pub fn cloud_from_rows(
-    rows: Vec<PosedRow>,
-    with_sensor_position: bool,
-    scan_id: Option<u16>,
-) -> Result<(PointCloud, AcquireReport)> {
-    let (profiles, poses): (Vec<Profile>, Vec<Result<Iso3, String>>) = rows
-        .into_iter()
-        .map(|r| (r.profile, r.world_from_sensor))
-        .unzip();
+pub fn cloud_from_rows(rows: Vec<PosedRow>, with_sensor_position: bool, scan_id: Option<u16>) -> Result<(PointCloud, AcquireReport)> {
+    let (profiles, poses): (Vec<Profile>, Vec<Result<Iso3, String>>) = rows.into_iter().map(|r| (r.profile, r.world_from_sensor)).unzip();
     map_rows(&profiles, poses, with_sensor_position, scan_id)
 }

@@ -101,16 +101,9 @@ pub struct AcquireReport {
 }
 
 /// A pose buffer of `base_from_flange` from `(stamp_nanos, base_from_tcp)` samples.
-pub fn flange_buffer(
-    poses: &[(i64, Iso3)],
-    config: &AcquireConfig,
-    capacity: usize,
-) -> Result<PoseBuffer> {
+pub fn flange_buffer(poses: &[(i64, Iso3)], config: &AcquireConfig, capacity: usize) -> Result<PoseBuffer> {
     let tcp_from_flange = config.flange_from_tcp.inverse();
-    let mut buffer = PoseBuffer::new(PoseBufferConfig {
-        capacity,
-        ..config.pose_buffer
-    });
+    let mut buffer = PoseBuffer::new(PoseBufferConfig { capacity, ..config.pose_buffer });
     for (i, (stamp, base_from_tcp)) in poses.iter().enumerate() {
         check_finite_pose(base_from_tcp, i)?;
         buffer.insert(*stamp, base_from_tcp * tcp_from_flange);
@@ -120,36 +113,20 @@ pub fn flange_buffer(
 
 /// Fails on a pose with a NaN or infinite entry (index `i` of the stream).
 pub(crate) fn check_finite_pose(pose: &Iso3, i: usize) -> Result<()> {
-    let finite = pose
-        .translation
-        .vector
-        .iter()
-        .chain(pose.rotation.coords.iter())
-        .all(|v| v.is_finite());
+    let finite = pose.translation.vector.iter().chain(pose.rotation.coords.iter()).all(|v| v.is_finite());
     if finite {
         Ok(())
     } else {
-        Err(Error::BadInput(format!(
-            "pose {i} has a non-finite value: {pose}"
-        )))
+        Err(Error::BadInput(format!("pose {i} has a non-finite value: {pose}")))
     }
 }
 
 /// The world_from_sensor (or world_from_beam) of the profile stamped `stamp_nanos`, or the
 /// reason there is none.
-pub fn row_pose(
-    buffer: &PoseBuffer,
-    stamp_nanos: i64,
-    config: &AcquireConfig,
-) -> Result<Iso3, String> {
+pub fn row_pose(buffer: &PoseBuffer, stamp_nanos: i64, config: &AcquireConfig) -> Result<Iso3, String> {
     let pose_stamp = stamp_nanos.saturating_add(config.time_offset_nanos);
     let base_from_flange = buffer.query(pose_stamp).map_err(|e| e.to_string())?;
-    Ok(chain(
-        &config.world_from_base,
-        &base_from_flange,
-        &config.flange_from_sensor,
-        config.sensor_from_beam.as_ref(),
-    ))
+    Ok(chain(&config.world_from_base, &base_from_flange, &config.flange_from_sensor, config.sensor_from_beam.as_ref()))
 }
 
 /// Builds the organised cloud (rows = profiles, world frame, mm) from profiles and the robot's
@@ -158,23 +135,11 @@ pub fn row_pose(
 /// # Errors
 /// Ragged or inconsistent profiles, non-finite poses. Unposable rows are *not* errors: they
 /// are NaN rows listed in the report.
-pub fn build_cloud(
-    profiles: &[Profile],
-    poses: &[(i64, Iso3)],
-    config: &AcquireConfig,
-) -> Result<(PointCloud, AcquireReport)> {
+pub fn build_cloud(profiles: &[Profile], poses: &[(i64, Iso3)], config: &AcquireConfig) -> Result<(PointCloud, AcquireReport)> {
     let capacity = config.pose_buffer.capacity.max(poses.len());
     let buffer = flange_buffer(poses, config, capacity)?;
-    let row_poses: Vec<Result<Iso3, String>> = profiles
-        .par_iter()
-        .map(|p| row_pose(&buffer, p.stamp_nanos, config))
-        .collect();
-    map_rows(
-        profiles,
-        row_poses,
-        config.with_sensor_position,
-        config.scan_id,
-    )
+    let row_poses: Vec<Result<Iso3, String>> = profiles.par_iter().map(|p| row_pose(&buffer, p.stamp_nanos, config)).collect();
+    map_rows(profiles, row_poses, config.with_sensor_position, config.scan_id)
 }
 
 /// Maps profiles through per-row poses (or reasons) into the cloud and its report; shared by
@@ -186,11 +151,7 @@ pub fn map_rows(
     scan_id: Option<u16>,
 ) -> Result<(PointCloud, AcquireReport)> {
     if row_poses.len() != profiles.len() {
-        return Err(Error::BadInput(format!(
-            "{} profiles but {} row poses",
-            profiles.len(),
-            row_poses.len()
-        )));
+        return Err(Error::BadInput(format!("{} profiles but {} row poses", profiles.len(), row_poses.len())));
     }
     let mut unposed = Vec::new();
     let poses: Vec<Option<Iso3>> = row_poses
@@ -200,24 +161,12 @@ pub fn map_rows(
             Ok(pose) => Some(pose),
             Err(reason) => {
                 let p = &profiles[row];
-                unposed.push(UnposedRow {
-                    row,
-                    seq: p.seq,
-                    stamp_nanos: p.stamp_nanos,
-                    reason,
-                });
+                unposed.push(UnposedRow { row, seq: p.seq, stamp_nanos: p.stamp_nanos, reason });
                 None
             }
         })
         .collect();
-    let mapped = map_profiles(
-        profiles,
-        &poses,
-        &MapOptions {
-            with_sensor_position,
-            scan_id,
-        },
-    )?;
+    let mapped = map_profiles(profiles, &poses, &MapOptions { with_sensor_position, scan_id })?;
     let report = AcquireReport {
         profiles: profiles.len(),
         posed: profiles.len() - unposed.len(),
@@ -231,9 +180,5 @@ pub fn map_rows(
 /// `(before, after)` for every pair of consecutive profiles whose sequence numbers do not
 /// step by exactly one.
 pub fn sequence_gaps(profiles: &[Profile]) -> Vec<(u64, u64)> {
-    profiles
-        .windows(2)
-        .filter(|w| w[0].seq.checked_add(1) != Some(w[1].seq))
-        .map(|w| (w[0].seq, w[1].seq))
-        .collect()
+    profiles.windows(2).filter(|w| w[0].seq.checked_add(1) != Some(w[1].seq)).map(|w| (w[0].seq, w[1].seq)).collect()
 }

@@ -3,9 +3,7 @@
 
 use std::io::Cursor;
 
-use swath_acquire::session::{
-    read_session, read_session_bytes, session_to_bytes, write_session, Session, SessionMeta, Truth,
-};
+use swath_acquire::session::{read_session, read_session_bytes, session_to_bytes, write_session, Session, SessionMeta, Truth};
 use swath_acquire::{build_cloud, AcquireConfig, Error};
 use swath_cell::CellConfig;
 use swath_cloud::Profile;
@@ -13,26 +11,12 @@ use swath_geom::pose::{values_from_iso, Convention};
 use swath_geom::Iso3;
 
 fn sample_session() -> Session {
-    let cell = CellConfig {
-        time_offset_ms: 3.25,
-        ..CellConfig::default()
-    };
+    let cell = CellConfig { time_offset_ms: 3.25, ..CellConfig::default() };
     let profiles: Vec<Profile> = (0..40u64)
         .map(|i| {
-            let x: Vec<f32> = (0..64)
-                .map(|c| -32.0 + c as f32 * 1.0 / 3.0 + i as f32 * 1e-3)
-                .collect();
-            let z: Vec<f32> = (0..64)
-                .map(|c| {
-                    if (c + i) % 9 == 0 {
-                        f32::NAN
-                    } else {
-                        150.0 + (c as f32 * 0.37).sin()
-                    }
-                })
-                .collect();
-            let mut p = Profile::new(-2_000_000 + i as i64 * 2_000_000, 1000 + i, x, z)
-                .expect("a valid profile");
+            let x: Vec<f32> = (0..64).map(|c| -32.0 + c as f32 * 1.0 / 3.0 + i as f32 * 1e-3).collect();
+            let z: Vec<f32> = (0..64).map(|c| if (c + i) % 9 == 0 { f32::NAN } else { 150.0 + (c as f32 * 0.37).sin() }).collect();
+            let mut p = Profile::new(-2_000_000 + i as i64 * 2_000_000, 1000 + i, x, z).expect("a valid profile");
             p.intensity = Some((0..64).map(|c| (c * 97 + i as u16) % 4096).collect());
             if i % 2 == 0 {
                 p.width = Some(vec![3; 64]);
@@ -52,17 +36,11 @@ fn sample_session() -> Session {
             )
         })
         .collect();
-    let pose_values = poses
-        .iter()
-        .map(|(_, p)| values_from_iso(Convention::Kuka, p))
-        .collect();
+    let pose_values = poses.iter().map(|(_, p)| values_from_iso(Convention::Kuka, p)).collect();
     let truth = Truth {
         scene: "plane".into(),
         mesh: Some("scenes/plane.stl".into()),
-        base_from_sensor: profiles
-            .iter()
-            .map(|p| Iso3::translation(p.stamp_nanos as f64 * 1e-7, 1.0 / 3.0, 500.0))
-            .collect(),
+        base_from_sensor: profiles.iter().map(|p| Iso3::translation(p.stamp_nanos as f64 * 1e-7, 1.0 / 3.0, 500.0)).collect(),
         exposure_nanos: profiles.iter().map(|p| p.stamp_nanos + 150_000).collect(),
     };
     Session {
@@ -85,12 +63,7 @@ fn f32_bits(v: &[f32]) -> Vec<u32> {
 }
 
 fn iso_bits(p: &Iso3) -> Vec<u64> {
-    p.translation
-        .vector
-        .iter()
-        .chain(p.rotation.coords.iter())
-        .map(|v| v.to_bits())
-        .collect()
+    p.translation.vector.iter().chain(p.rotation.coords.iter()).map(|v| v.to_bits()).collect()
 }
 
 #[test]
@@ -107,11 +80,7 @@ fn session_round_trip_is_bit_exact_and_replays_to_the_same_cloud() {
     for (a, b) in session.profiles.iter().zip(&back.profiles) {
         assert_eq!((a.stamp_nanos, a.seq), (b.stamp_nanos, b.seq));
         assert_eq!(f32_bits(&a.x_mm), f32_bits(&b.x_mm));
-        assert_eq!(
-            f32_bits(&a.z_mm),
-            f32_bits(&b.z_mm),
-            "NaN payloads included"
-        );
+        assert_eq!(f32_bits(&a.z_mm), f32_bits(&b.z_mm), "NaN payloads included");
         assert_eq!((&a.intensity, &a.width), (&b.intensity, &b.width));
     }
     assert_eq!(back.poses.len(), session.poses.len());
@@ -119,43 +88,21 @@ fn session_round_trip_is_bit_exact_and_replays_to_the_same_cloud() {
         assert_eq!(s0, s1);
         assert_eq!(iso_bits(p0), iso_bits(p1));
     }
-    let value_bits =
-        |v: &Vec<Vec<f64>>| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(
-        value_bits(&back.pose_values),
-        value_bits(&session.pose_values)
-    );
-    let (t0, t1) = (
-        session.truth.as_ref().unwrap(),
-        back.truth.as_ref().unwrap(),
-    );
-    assert_eq!(
-        (&t0.scene, &t0.mesh, &t0.exposure_nanos),
-        (&t1.scene, &t1.mesh, &t1.exposure_nanos)
-    );
-    assert!(t0
-        .base_from_sensor
-        .iter()
-        .zip(&t1.base_from_sensor)
-        .all(|(a, b)| iso_bits(a) == iso_bits(b)));
+    let value_bits = |v: &Vec<Vec<f64>>| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(value_bits(&back.pose_values), value_bits(&session.pose_values));
+    let (t0, t1) = (session.truth.as_ref().unwrap(), back.truth.as_ref().unwrap());
+    assert_eq!((&t0.scene, &t0.mesh, &t0.exposure_nanos), (&t1.scene, &t1.mesh, &t1.exposure_nanos));
+    assert!(t0.base_from_sensor.iter().zip(&t1.base_from_sensor).all(|(a, b)| iso_bits(a) == iso_bits(b)));
 
     let cell = CellConfig::from_toml_str(&back.cell_toml, "replay").unwrap();
     let config = AcquireConfig::from_cell(&cell);
     assert_eq!(config.time_offset_nanos, 3_250_000);
     let (live, live_report) = build_cloud(&session.profiles, &session.poses, &config).unwrap();
     let (replay, replay_report) = build_cloud(&back.profiles, &back.poses, &config).unwrap();
-    let bits = |c: &swath_cloud::PointCloud| {
-        c.positions
-            .iter()
-            .flat_map(|p| p.map(f32::to_bits))
-            .collect::<Vec<_>>()
-    };
+    let bits = |c: &swath_cloud::PointCloud| c.positions.iter().flat_map(|p| p.map(f32::to_bits)).collect::<Vec<_>>();
     assert_eq!(bits(&live), bits(&replay));
     assert_eq!(live_report, replay_report);
-    assert!(
-        live_report.posed > 30,
-        "the sample actually maps most rows: {live_report:?}"
-    );
+    assert!(live_report.posed > 30, "the sample actually maps most rows: {live_report:?}");
 }
 
 #[test]
@@ -168,48 +115,22 @@ fn session_declares_foxglove_schemas_and_json_encoding() {
         let schema = m.channel.schema.as_ref().unwrap();
         assert_eq!(schema.encoding, "jsonschema");
         serde_json::from_slice::<serde_json::Value>(&m.data).unwrap();
-        *seen
-            .entry((m.channel.topic.clone(), schema.name.clone()))
-            .or_insert(0) += 1;
+        *seen.entry((m.channel.topic.clone(), schema.name.clone())).or_insert(0) += 1;
     }
-    assert_eq!(
-        seen[&(
-            "/profiler/points".to_string(),
-            "foxglove.PointCloud".to_string()
-        )],
-        40
-    );
-    assert_eq!(
-        seen[&(
-            "/robot/pose".to_string(),
-            "foxglove.PoseInFrame".to_string()
-        )],
-        25
-    );
-    assert_eq!(
-        seen[&("/tf".to_string(), "foxglove.FrameTransform".to_string())],
-        25 + 2
-    );
-    assert_eq!(
-        seen[&("/swath/profile".to_string(), "swath.Profile".to_string())],
-        40
-    );
+    assert_eq!(seen[&("/profiler/points".to_string(), "foxglove.PointCloud".to_string())], 40);
+    assert_eq!(seen[&("/robot/pose".to_string(), "foxglove.PoseInFrame".to_string())], 25);
+    assert_eq!(seen[&("/tf".to_string(), "foxglove.FrameTransform".to_string())], 25 + 2);
+    assert_eq!(seen[&("/swath/profile".to_string(), "swath.Profile".to_string())], 40);
 }
 
 #[test]
 fn foxglove_point_cloud_holds_the_profile_in_metres() {
     let session = sample_session();
     let bytes = session_to_bytes(&session).unwrap();
-    let first = mcap::MessageStream::new(&bytes)
-        .unwrap()
-        .map(|m| m.unwrap())
-        .find(|m| m.channel.topic == "/profiler/points")
-        .unwrap();
+    let first = mcap::MessageStream::new(&bytes).unwrap().map(|m| m.unwrap()).find(|m| m.channel.topic == "/profiler/points").unwrap();
     let v: serde_json::Value = serde_json::from_slice(&first.data).unwrap();
     use base64::Engine as _;
-    let data = base64::engine::general_purpose::STANDARD
-        .decode(v["data"].as_str().unwrap())
-        .unwrap();
+    let data = base64::engine::general_purpose::STANDARD.decode(v["data"].as_str().unwrap()).unwrap();
     assert_eq!(v["point_stride"], 16);
     assert_eq!(data.len(), 64 * 16);
     let f = |i: usize| f32::from_le_bytes(data[i * 4..i * 4 + 4].try_into().unwrap());
@@ -223,30 +144,15 @@ fn foxglove_point_cloud_holds_the_profile_in_metres() {
 #[test]
 fn truncated_or_corrupt_sessions_give_clear_errors() {
     let bytes = session_to_bytes(&sample_session()).unwrap();
-    for cut in [
-        0,
-        5,
-        8,
-        100,
-        bytes.len() / 3,
-        bytes.len() / 2,
-        bytes.len() - 30,
-        bytes.len() - 1,
-    ] {
+    for cut in [0, 5, 8, 100, bytes.len() / 3, bytes.len() / 2, bytes.len() - 30, bytes.len() - 1] {
         let err = read_session_bytes(&bytes[..cut], "cut.mcap").unwrap_err();
-        assert!(
-            matches!(err, Error::Mcap { .. } | Error::Session { .. }),
-            "cut at {cut}: {err}"
-        );
+        assert!(matches!(err, Error::Mcap { .. } | Error::Session { .. }), "cut at {cut}: {err}");
         assert!(err.to_string().contains("cut.mcap"), "{err}");
     }
     let mut flipped = bytes.clone();
     let middle = flipped.len() / 2;
     flipped[middle] ^= 0x5a;
-    assert!(
-        read_session_bytes(&flipped, "flip.mcap").is_err(),
-        "a flipped byte inside a chunk fails its CRC"
-    );
+    assert!(read_session_bytes(&flipped, "flip.mcap").is_err(), "a flipped byte inside a chunk fails its CRC");
     let err = read_session_bytes(b"not an mcap file at all", "text.mcap").unwrap_err();
     assert!(matches!(err, Error::Mcap { .. }), "{err}");
 }
@@ -262,10 +168,7 @@ fn damage_anywhere_never_panics() {
         failures += usize::from(read_session_bytes(&damaged, "damaged.mcap").is_err());
     }
     // Summary-section bytes (index, statistics) are not needed by the linear reader; data bytes are.
-    assert!(
-        failures > 300 / 2,
-        "only {failures} of ~300 damaged copies were refused"
-    );
+    assert!(failures > 300 / 2, "only {failures} of ~300 damaged copies were refused");
 }
 
 #[test]
@@ -285,8 +188,5 @@ fn inconsistent_sessions_are_refused_when_written() {
     assert!(matches!(session_to_bytes(&s), Err(Error::BadInput(_))));
     let mut s = sample_session();
     s.cell_toml = "bogus_key = 1".into();
-    assert!(session_to_bytes(&s)
-        .unwrap_err()
-        .to_string()
-        .contains("bogus_key"));
+    assert!(session_to_bytes(&s).unwrap_err().to_string().contains("bogus_key"));
 }

@@ -21,11 +21,7 @@ pub struct CircleOptions {
 
 impl Default for CircleOptions {
     fn default() -> Self {
-        Self {
-            ransac_iterations: 300,
-            inlier_mm: 0.2,
-            seed: 0x5eed,
-        }
+        Self { ransac_iterations: 300, inlier_mm: 0.2, seed: 0x5eed }
     }
 }
 
@@ -47,17 +43,9 @@ pub struct Circle {
 }
 
 /// Fits a circle to `points` (x, z in mm) of profile `profile_index` (used in errors).
-pub fn fit_circle(
-    points: &[[f64; 2]],
-    profile_index: usize,
-    options: &CircleOptions,
-) -> Result<Circle> {
+pub fn fit_circle(points: &[[f64; 2]], profile_index: usize, options: &CircleOptions) -> Result<Circle> {
     if points.len() < 3 {
-        return Err(Error::TooFewSamples {
-            index: profile_index,
-            valid: points.len(),
-            needed: 3,
-        });
+        return Err(Error::TooFewSamples { index: profile_index, valid: points.len(), needed: 3 });
     }
     let start = ransac(points, options).ok_or_else(|| Error::NoCircle {
         index: profile_index,
@@ -65,15 +53,7 @@ pub fn fit_circle(
         reason: "every sampled triple is collinear".to_string(),
     })?;
     let problem = CircleProblem { points };
-    let refined = minimize(
-        &problem,
-        start,
-        Loss::Cauchy {
-            scale: options.inlier_mm,
-        },
-        &LmOptions::default(),
-    )
-    .state;
+    let refined = minimize(&problem, start, Loss::Cauchy { scale: options.inlier_mm }, &LmOptions::default()).state;
     let [cx, cz, r] = refined;
     let (mut sum_sq, mut inliers) = (0.0, 0);
     for p in points {
@@ -83,20 +63,9 @@ pub fn fit_circle(
     }
     let rms_mm = (sum_sq / points.len() as f64).sqrt();
     if !(rms_mm.is_finite() && r > 0.0) {
-        return Err(Error::NoCircle {
-            index: profile_index,
-            points: points.len(),
-            reason: format!("refinement gave radius {r} mm"),
-        });
+        return Err(Error::NoCircle { index: profile_index, points: points.len(), reason: format!("refinement gave radius {r} mm") });
     }
-    Ok(Circle {
-        center_x_mm: cx,
-        center_z_mm: cz,
-        radius_mm: r,
-        rms_mm,
-        inliers,
-        points: points.len(),
-    })
+    Ok(Circle { center_x_mm: cx, center_z_mm: cz, radius_mm: r, rms_mm, inliers, points: points.len() })
 }
 
 /// Best circumcircle of random triples by inlier count; `None` when every triple is degenerate.
@@ -109,17 +78,11 @@ fn ransac(points: &[[f64; 2]], options: &CircleOptions) -> Option<[f64; 3]> {
         if i == j || j == k || i == k {
             continue;
         }
-        let Some(c) = circumcircle(points[i as usize], points[j as usize], points[k as usize])
-        else {
+        let Some(c) = circumcircle(points[i as usize], points[j as usize], points[k as usize]) else {
             continue;
         };
-        let count = points
-            .iter()
-            .filter(|p| {
-                (((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2)).sqrt() - c[2]).abs()
-                    <= options.inlier_mm
-            })
-            .count();
+        let count =
+            points.iter().filter(|p| (((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2)).sqrt() - c[2]).abs() <= options.inlier_mm).count();
         if best.is_none_or(|(_, b)| count > b) {
             best = Some((c, count));
         }
@@ -241,25 +204,13 @@ mod tests {
     #[test]
     fn collinear_and_tiny_inputs_are_errors_naming_the_profile() {
         let line: Vec<[f64; 2]> = (0..10).map(|i| [i as f64, 2.0 * i as f64]).collect();
-        assert!(matches!(
-            fit_circle(&line, 4, &CircleOptions::default()),
-            Err(Error::NoCircle { index: 4, .. })
-        ));
-        assert!(matches!(
-            fit_circle(&line[..2], 7, &CircleOptions::default()),
-            Err(Error::TooFewSamples {
-                index: 7,
-                valid: 2,
-                ..
-            })
-        ));
+        assert!(matches!(fit_circle(&line, 4, &CircleOptions::default()), Err(Error::NoCircle { index: 4, .. })));
+        assert!(matches!(fit_circle(&line[..2], 7, &CircleOptions::default()), Err(Error::TooFewSamples { index: 7, valid: 2, .. })));
     }
 
     #[test]
     fn circumcircle_of_a_right_triangle_is_centred_on_the_hypotenuse() {
         let c = circumcircle([0.0, 0.0], [4.0, 0.0], [0.0, 3.0]).unwrap();
-        assert!(
-            (c[0] - 2.0).abs() < 1e-12 && (c[1] - 1.5).abs() < 1e-12 && (c[2] - 2.5).abs() < 1e-12
-        );
+        assert!((c[0] - 2.0).abs() < 1e-12 && (c[1] - 1.5).abs() < 1e-12 && (c[2] - 2.5).abs() < 1e-12);
     }
 }

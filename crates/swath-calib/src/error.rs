@@ -16,9 +16,7 @@ pub enum Error {
         got: usize,
     },
     /// Profiles and poses do not pair up.
-    #[error(
-        "{profiles} profiles but {poses} poses: each profile needs exactly one base_from_flange"
-    )]
+    #[error("{profiles} profiles but {poses} poses: each profile needs exactly one base_from_flange")]
     CountMismatch {
         /// Number of profiles.
         profiles: usize,

@@ -50,15 +50,11 @@ pub use lm::{LmOptions, Loss};
 pub use observability::{Observability, UnobservableDirection};
 pub use plane::{calibrate_plane, PlaneCalibration, PlaneOptions, PlaneProblem};
 pub use report::{residual_svg, residual_table, PoseResidual};
-pub use scene_consistency::{
-    calibrate_scene_consistency, ConsistencyOptions, ConsistencyStats, SceneConsistencyCalibration,
+pub use scene_consistency::{calibrate_scene_consistency, ConsistencyOptions, ConsistencyStats, SceneConsistencyCalibration};
+pub use sphere::{calibrate_sphere, sphere_metric, CenterSide, RobustLoss, SphereCalibration, SphereMetric, SphereOptions, SphereProblem};
+pub use tcp_marker::{
+    calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions,
+    MarkerPass, MarkerWeighting, TcpCalibration,
 };
-pub use sphere::{
-    calibrate_sphere, sphere_metric, CenterSide, RobustLoss, SphereCalibration, SphereMetric,
-    SphereOptions, SphereProblem,
-};
-pub use tcp_marker::{calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions, MarkerPass, MarkerWeighting, TcpCalibration};
-pub use time_offset::{
-    calibrate_time_and_mount, FlangeTrajectory, SweepData, TimeMountCalibration, TimeMountOptions,
-};
+pub use time_offset::{calibrate_time_and_mount, FlangeTrajectory, SweepData, TimeMountCalibration, TimeMountOptions};
 pub use uncertainty::{LeaveOneOut, ParameterSigma, PointBudget, Uncertainty};

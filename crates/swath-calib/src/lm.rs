@@ -88,13 +88,7 @@ pub struct LmOptions {
 
 impl Default for LmOptions {
     fn default() -> Self {
-        Self {
-            max_iterations: 100,
-            initial_lambda: 1e-3,
-            step_tolerance: 1e-10,
-            cost_tolerance: 1e-14,
-            rank_tolerance: 1e-12,
-        }
+        Self { max_iterations: 100, initial_lambda: 1e-3, step_tolerance: 1e-10, cost_tolerance: 1e-14, rank_tolerance: 1e-12 }
     }
 }
 
@@ -121,12 +115,7 @@ pub fn evaluate_full<P: LeastSquares>(problem: &P, state: &P::State) -> (Vec<f64
 }
 
 /// `JᵀWJ` and `JᵀWr` with the loss's IRLS weights (`Loss::Squared` gives `JᵀJ`, `Jᵀr`).
-pub fn normal_equations(
-    residuals: &[f64],
-    jacobian: &[f64],
-    n: usize,
-    loss: Loss,
-) -> (DMatrix<f64>, DVector<f64>) {
+pub fn normal_equations(residuals: &[f64], jacobian: &[f64], n: usize, loss: Loss) -> (DMatrix<f64>, DVector<f64>) {
     let zero = || (DMatrix::<f64>::zeros(n, n), DVector::<f64>::zeros(n));
     let (mut h, g) = residuals
         .par_iter()
@@ -156,8 +145,7 @@ pub fn solve_truncated(a: &DMatrix<f64>, b: &DVector<f64>, rank_tolerance: f64) 
     let svd = a.clone().svd(true, true);
     let largest = svd.singular_values.max();
     let cut = (largest * rank_tolerance).max(f64::MIN_POSITIVE);
-    svd.solve(b, cut)
-        .unwrap_or_else(|_| DVector::zeros(b.len()))
+    svd.solve(b, cut).unwrap_or_else(|_| DVector::zeros(b.len()))
 }
 
 /// Robust cost Σ ρ(rᵢ).
@@ -166,12 +154,7 @@ pub fn robust_cost(residuals: &[f64], loss: Loss) -> f64 {
 }
 
 /// Minimises Σ ρ(rᵢ(state)) from `start` by damped Gauss–Newton (see the module doc).
-pub fn minimize<P: LeastSquares>(
-    problem: &P,
-    start: P::State,
-    loss: Loss,
-    options: &LmOptions,
-) -> LmOutcome<P::State> {
+pub fn minimize<P: LeastSquares>(problem: &P, start: P::State, loss: Loss, options: &LmOptions) -> LmOutcome<P::State> {
     let n = problem.parameter_count();
     let mut state = start;
     let (mut residuals, mut jacobian) = evaluate_full(problem, &state);
@@ -197,12 +180,7 @@ pub fn minimize<P: LeastSquares>(
             (residuals, jacobian) = evaluate_full(problem, &state);
             lambda = (lambda / 10.0).max(1e-12);
             if step < options.step_tolerance || decrease < options.cost_tolerance || cost == 0.0 {
-                return LmOutcome {
-                    state,
-                    iterations: iteration,
-                    cost,
-                    converged: true,
-                };
+                return LmOutcome { state, iterations: iteration, cost, converged: true };
             }
         } else {
             lambda *= 10.0;
@@ -210,21 +188,11 @@ pub fn minimize<P: LeastSquares>(
                 // A negligible rejected step means we sit at the minimum (to rounding); λ
                 // running away with a sizeable step means the model no longer predicts the cost.
                 let converged = step < options.step_tolerance;
-                return LmOutcome {
-                    state,
-                    iterations: iteration,
-                    cost,
-                    converged,
-                };
+                return LmOutcome { state, iterations: iteration, cost, converged };
             }
         }
     }
-    LmOutcome {
-        state,
-        iterations: options.max_iterations,
-        cost,
-        converged: false,
-    }
+    LmOutcome { state, iterations: options.max_iterations, cost, converged: false }
 }
 
 #[cfg(test)]
@@ -265,18 +233,9 @@ mod tests {
     fn recovers_exponential_parameters_from_a_far_start() {
         let xs: Vec<f64> = (0..20).map(|i| i as f64 * 0.1).collect();
         let ys = xs.iter().map(|x| 2.5 * (-1.3 * x).exp()).collect();
-        let out = minimize(
-            &ExpFit { xs, ys },
-            [1.0, 0.0],
-            Loss::Squared,
-            &LmOptions::default(),
-        );
+        let out = minimize(&ExpFit { xs, ys }, [1.0, 0.0], Loss::Squared, &LmOptions::default());
         assert!(out.converged);
-        assert!(
-            (out.state[0] - 2.5).abs() < 1e-9 && (out.state[1] + 1.3).abs() < 1e-9,
-            "{:?}",
-            out.state
-        );
+        assert!((out.state[0] - 2.5).abs() < 1e-9 && (out.state[1] + 1.3).abs() < 1e-9, "{:?}", out.state);
     }
 
     #[test]
@@ -286,22 +245,9 @@ mod tests {
         ys[7] += 50.0;
         let problem = ExpFit { xs, ys };
         let plain = minimize(&problem, [1.0, 0.1], Loss::Squared, &LmOptions::default());
-        let robust = minimize(
-            &problem,
-            plain.state,
-            Loss::Cauchy { scale: 0.1 },
-            &LmOptions::default(),
-        );
-        assert!(
-            (plain.state[0] - 2.0).abs() > 0.05,
-            "the outlier should bias plain LS: {:?}",
-            plain.state
-        );
-        assert!(
-            (robust.state[0] - 2.0).abs() < 1e-3 && (robust.state[1] - 0.5).abs() < 1e-3,
-            "{:?}",
-            robust.state
-        );
+        let robust = minimize(&problem, plain.state, Loss::Cauchy { scale: 0.1 }, &LmOptions::default());
+        assert!((plain.state[0] - 2.0).abs() > 0.05, "the outlier should bias plain LS: {:?}", plain.state);
+        assert!((robust.state[0] - 2.0).abs() < 1e-3 && (robust.state[1] - 0.5).abs() < 1e-3, "{:?}", robust.state);
     }
 
     #[test]

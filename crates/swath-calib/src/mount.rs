@@ -47,10 +47,7 @@ pub struct PoseParts {
 impl PoseParts {
     /// Splits `base_from_flange`.
     pub fn new(base_from_flange: &Iso3) -> Self {
-        Self {
-            rotation: *base_from_flange.rotation.to_rotation_matrix().matrix(),
-            translation: base_from_flange.translation.vector,
-        }
+        Self { rotation: *base_from_flange.rotation.to_rotation_matrix().matrix(), translation: base_from_flange.translation.vector }
     }
 }
 
@@ -76,16 +73,10 @@ impl PosedPoints {
     /// The same data without pose `left_out`.
     pub fn without_pose(&self, left_out: usize) -> Self {
         let mut out = Self::default();
-        for (i, range) in self
-            .ranges
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| *i != left_out)
-        {
+        for (i, range) in self.ranges.iter().enumerate().filter(|(i, _)| *i != left_out) {
             let start = out.samples.len();
             out.samples.extend_from_slice(&self.samples[range.clone()]);
-            out.pose_of
-                .extend(std::iter::repeat_n(out.poses.len(), range.len()));
+            out.pose_of.extend(std::iter::repeat_n(out.poses.len(), range.len()));
             out.ranges.push(start..out.samples.len());
             out.poses.push(self.poses[i]);
         }
@@ -93,12 +84,7 @@ impl PosedPoints {
     }
 
     /// Point `k` mapped into base through `flange_from_sensor` (mm).
-    pub fn point_in_base(
-        &self,
-        k: usize,
-        rotation: &Matrix3<f64>,
-        translation: &Vector3,
-    ) -> Vector3 {
+    pub fn point_in_base(&self, k: usize, rotation: &Matrix3<f64>, translation: &Vector3) -> Vector3 {
         let [x, z] = self.samples[k];
         let pose = &self.poses[self.pose_of[k]];
         pose.rotation * (rotation * Vector3::new(x, 0.0, z) + translation) + pose.translation
@@ -117,17 +103,10 @@ pub fn collect_points(
     min_samples: usize,
 ) -> Result<PosedPoints> {
     if profiles.len() != base_from_flange.len() {
-        return Err(Error::CountMismatch {
-            profiles: profiles.len(),
-            poses: base_from_flange.len(),
-        });
+        return Err(Error::CountMismatch { profiles: profiles.len(), poses: base_from_flange.len() });
     }
     if profiles.len() < min_poses {
-        return Err(Error::TooFewPoses {
-            method,
-            needed: min_poses,
-            got: profiles.len(),
-        });
+        return Err(Error::TooFewPoses { method, needed: min_poses, got: profiles.len() });
     }
     let mut out = PosedPoints::default();
     for (index, (profile, pose)) in profiles.iter().zip(base_from_flange).enumerate() {
@@ -136,17 +115,11 @@ pub fn collect_points(
         }
         let start = out.samples.len();
         let count = profile.x_mm.len().min(profile.z_mm.len());
-        let valid =
-            (0..count).filter(|&k| profile.x_mm[k].is_finite() && profile.z_mm[k].is_finite());
-        out.samples
-            .extend(valid.map(|k| [f64::from(profile.x_mm[k]), f64::from(profile.z_mm[k])]));
+        let valid = (0..count).filter(|&k| profile.x_mm[k].is_finite() && profile.z_mm[k].is_finite());
+        out.samples.extend(valid.map(|k| [f64::from(profile.x_mm[k]), f64::from(profile.z_mm[k])]));
         let got = out.samples.len() - start;
         if got < min_samples {
-            return Err(Error::TooFewSamples {
-                index,
-                valid: got,
-                needed: min_samples,
-            });
+            return Err(Error::TooFewSamples { index, valid: got, needed: min_samples });
         }
         out.pose_of.extend(std::iter::repeat_n(index, got));
         out.ranges.push(start..out.samples.len());
@@ -158,12 +131,7 @@ pub fn collect_points(
 /// True when every number of the pose is finite and its rotation is a unit quaternion.
 fn pose_is_finite(pose: &Iso3) -> bool {
     let q = pose.rotation.coords;
-    pose.translation
-        .vector
-        .iter()
-        .chain(q.iter())
-        .all(|v| v.is_finite())
-        && (q.norm() - 1.0).abs() < 1e-6
+    pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
 /// Nearest rotation (Frobenius) to a 3×3 matrix, through its SVD; `None` when degenerate.
@@ -183,10 +151,7 @@ mod tests {
 
     #[test]
     fn retract_then_difference_returns_the_step() {
-        let base = Iso3::new(
-            Vector3::new(10.0, -5.0, 300.0),
-            Vector3::new(0.3, -1.2, 2.0),
-        );
+        let base = Iso3::new(Vector3::new(10.0, -5.0, 300.0), Vector3::new(0.3, -1.2, 2.0));
         let step = [0.5, -0.25, 1.0, 0.01, -0.02, 0.03];
         let moved = retract_mount(&base, &step);
         let back = mount_difference(&moved, &base);

@@ -16,11 +16,7 @@ pub fn calibration_notes(
 ) -> Vec<String> {
     let mut notes = Vec::new();
     let sensor_mm = uncertainty.budget.sensor_mm;
-    let (low, high) = per_pose
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
-            (l.min(p.mean_mm), h.max(p.mean_mm))
-        });
+    let (low, high) = per_pose.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.mean_mm), h.max(p.mean_mm)));
     if rms_mm > 3.0 * sensor_mm {
         notes.push(format!(
             "Each profile's own {fit_kind} fit leaves {sensor_mm:.4} mm RMS, but the calibrated target fit leaves {rms_mm:.4} mm: \
@@ -36,33 +32,18 @@ pub fn calibration_notes(
             loo.max_translation_mm, loo.max_translation_pose, loo.max_rotation_deg, loo.max_rotation_pose
         ));
     }
-    let outliers: Vec<String> = per_pose
-        .iter()
-        .filter(|p| p.outlier)
-        .map(|p| format!("{} ({:.4} mm)", p.index, p.rms_mm))
-        .collect();
+    let outliers: Vec<String> = per_pose.iter().filter(|p| p.outlier).map(|p| format!("{} ({:.4} mm)", p.index, p.rms_mm)).collect();
     if !outliers.is_empty() {
-        notes.push(format!(
-            "Poses disagreeing with the rest (robust z-score of the per-pose RMS): {}.",
-            outliers.join(", ")
-        ));
+        notes.push(format!("Poses disagreeing with the rest (robust z-score of the per-pose RMS): {}.", outliers.join(", ")));
     }
     for d in &observability.unobservable {
-        notes.push(format!(
-            "DEGENERATE: {} is not observable from these poses; {}.",
-            d.name, d.hint
-        ));
+        notes.push(format!("DEGENERATE: {} is not observable from these poses; {}.", d.name, d.hint));
     }
     if !observability.unexplained.is_empty() {
-        notes.push(format!(
-            "DEGENERATE: {} further unobservable combination(s) of the mount parameters.",
-            observability.unexplained.len()
-        ));
+        notes.push(format!("DEGENERATE: {} further unobservable combination(s) of the mount parameters.", observability.unexplained.len()));
     }
     if !converged {
-        notes.push(
-            "The solver stopped at its iteration limit without meeting a tolerance.".to_string(),
-        );
+        notes.push("The solver stopped at its iteration limit without meeting a tolerance.".to_string());
     }
     let b = &uncertainty.budget;
     notes.push(format!(

@@ -56,28 +56,16 @@ pub struct Observability {
 }
 
 /// Analyses the information matrix `h` (parameters: 6 mount first, then the target's).
-pub fn analyze(
-    h: &DMatrix<f64>,
-    length_scale_mm: f64,
-    threshold: f64,
-    candidates: &[Candidate],
-) -> Observability {
+pub fn analyze(h: &DMatrix<f64>, length_scale_mm: f64, threshold: f64, candidates: &[Candidate]) -> Observability {
     let scaled = scaled_mount_information(h, length_scale_mm);
     let eigen = SymmetricEigen::new(scaled);
     let mut order: Vec<usize> = (0..6).collect();
     order.sort_by(|&a, &b| eigen.eigenvalues[b].total_cmp(&eigen.eigenvalues[a]));
-    let sigma: Vec<f64> = order
-        .iter()
-        .map(|&k| eigen.eigenvalues[k].max(0.0).sqrt())
-        .collect();
+    let sigma: Vec<f64> = order.iter().map(|&k| eigen.eigenvalues[k].max(0.0).sqrt()).collect();
     let largest = sigma[0].max(f64::MIN_POSITIVE);
     let relative: Vec<f64> = sigma.iter().map(|s| s / largest).collect();
-    let null: Vec<DVector<f64>> = order
-        .iter()
-        .zip(&relative)
-        .filter(|(_, &r)| r < threshold)
-        .map(|(&k, _)| eigen.eigenvectors.column(k).into_owned())
-        .collect();
+    let null: Vec<DVector<f64>> =
+        order.iter().zip(&relative).filter(|(_, &r)| r < threshold).map(|(&k, _)| eigen.eigenvectors.column(k).into_owned()).collect();
     let (unobservable, unexplained) = name_null_space(&null, length_scale_mm, candidates);
     Observability {
         relative_singular_values: relative,
@@ -98,28 +86,15 @@ fn scaled_mount_information(h: &DMatrix<f64>, l: f64) -> DMatrix<f64> {
         let b = h.view((0, 6), (6, n - 6)).into_owned();
         let d = h.view((6, 6), (n - 6, n - 6)).into_owned();
         let eps = 1e-12 * d.amax().max(f64::MIN_POSITIVE);
-        let d_pinv = d
-            .pseudo_inverse(eps)
-            .unwrap_or_else(|_| DMatrix::zeros(n - 6, n - 6));
+        let d_pinv = d.pseudo_inverse(eps).unwrap_or_else(|_| DMatrix::zeros(n - 6, n - 6));
         s -= &b * d_pinv * b.transpose();
     }
-    let scale = DMatrix::from_diagonal(&DVector::from_vec(vec![
-        1.0,
-        1.0,
-        1.0,
-        1.0 / l,
-        1.0 / l,
-        1.0 / l,
-    ]));
+    let scale = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 1.0, 1.0, 1.0 / l, 1.0 / l, 1.0 / l]));
     &scale * s * &scale
 }
 
 /// Picks candidates inside the null space (scaled coordinates) until it is explained.
-fn name_null_space(
-    null: &[DVector<f64>],
-    l: f64,
-    candidates: &[Candidate],
-) -> (Vec<UnobservableDirection>, Vec<[f64; 6]>) {
+fn name_null_space(null: &[DVector<f64>], l: f64, candidates: &[Candidate]) -> (Vec<UnobservableDirection>, Vec<[f64; 6]>) {
     let mut named = Vec::new();
     let mut explained: Vec<DVector<f64>> = Vec::new();
     for c in candidates {
@@ -132,11 +107,7 @@ fn name_null_space(
         let fresh = remove_components(&explained, &in_null);
         if share >= 0.95 && fresh.norm() >= 0.3 {
             explained.push(fresh.normalize());
-            named.push(UnobservableDirection {
-                name: c.name.clone(),
-                hint: c.hint.clone(),
-                share,
-            });
+            named.push(UnobservableDirection { name: c.name.clone(), hint: c.hint.clone(), share });
         }
     }
     let unexplained = null
@@ -154,14 +125,7 @@ fn name_null_space(
 
 /// A step `(δt, δφ)` in scaled coordinates `(δt, L·δφ)`, unit length.
 fn scaled_unit(step: &[f64; 6], l: f64) -> DVector<f64> {
-    let v = DVector::from_vec(vec![
-        step[0],
-        step[1],
-        step[2],
-        step[3] * l,
-        step[4] * l,
-        step[5] * l,
-    ]);
+    let v = DVector::from_vec(vec![step[0], step[1], step[2], step[3] * l, step[4] * l, step[5] * l]);
     let n = v.norm();
     if n > 0.0 {
         v / n
@@ -172,9 +136,7 @@ fn scaled_unit(step: &[f64; 6], l: f64) -> DVector<f64> {
 
 /// Projection of `u` onto the span of the orthonormal `basis`.
 fn project(basis: &[DVector<f64>], u: &DVector<f64>) -> DVector<f64> {
-    basis
-        .iter()
-        .fold(DVector::zeros(u.len()), |acc, b| acc + b * b.dot(u))
+    basis.iter().fold(DVector::zeros(u.len()), |acc, b| acc + b * b.dot(u))
 }
 
 /// `v` minus its components along the orthonormal `basis`.
@@ -185,10 +147,7 @@ fn remove_components(basis: &[DVector<f64>], v: &DVector<f64>) -> DVector<f64> {
 /// Candidates every target shares: translations along and rotations about the sensor axes
 /// (given in the flange frame as the columns of the mount rotation), with `hint_for` giving
 /// the advice for each (`true` = translation, axis index 0–2).
-pub fn sensor_axis_candidates(
-    sensor_axes_in_flange: [[f64; 3]; 3],
-    hint_for: impl Fn(bool, usize) -> String,
-) -> Vec<Candidate> {
+pub fn sensor_axis_candidates(sensor_axes_in_flange: [[f64; 3]; 3], hint_for: impl Fn(bool, usize) -> String) -> Vec<Candidate> {
     let names = ["X", "Y", "Z"];
     let mut out = Vec::new();
     for (k, a) in sensor_axes_in_flange.iter().enumerate() {
@@ -218,16 +177,8 @@ mod tests {
         let mut h = DMatrix::<f64>::identity(6, 6);
         h[(5, 5)] = 0.0;
         let cands = vec![
-            Candidate {
-                name: "tx".into(),
-                hint: "a".into(),
-                step: [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            },
-            Candidate {
-                name: "rz".into(),
-                hint: "b".into(),
-                step: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
-            },
+            Candidate { name: "tx".into(), hint: "a".into(), step: [1.0, 0.0, 0.0, 0.0, 0.0, 0.0] },
+            Candidate { name: "rz".into(), hint: "b".into(), step: [0.0, 0.0, 0.0, 0.0, 0.0, 1.0] },
         ];
         let o = analyze(&h, 1.0, 1e-6, &cands);
         assert!(o.degenerate);
@@ -241,11 +192,7 @@ mod tests {
     #[test]
     fn a_target_parameter_that_absorbs_a_mount_direction_makes_it_unobservable() {
         // Residual rows: tx always appears together with a target offset d (r = tx − d + …).
-        let rows = [
-            [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
-            [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-        ];
+        let rows = [[1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]];
         let mut j = DMatrix::<f64>::zeros(6, 7);
         for (i, r) in rows.iter().enumerate() {
             for (k, v) in r.iter().enumerate() {
@@ -256,11 +203,7 @@ mod tests {
             j[(k, k)] = 1.0;
         }
         let h = j.transpose() * &j;
-        let cands = vec![Candidate {
-            name: "tx".into(),
-            hint: String::new(),
-            step: [1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        }];
+        let cands = vec![Candidate { name: "tx".into(), hint: String::new(), step: [1.0, 0.0, 0.0, 0.0, 0.0, 0.0] }];
         let o = analyze(&h, 100.0, 1e-6, &cands);
         assert!(o.degenerate);
         assert_eq!(o.unobservable.len(), 1);

@@ -26,9 +26,7 @@ use crate::mount::{collect_points, retract_mount, PosedPoints, MOUNT_PARAMETER_N
 use crate::observability::{analyze, sensor_axis_candidates, Candidate, Observability};
 use crate::report::{flag_outliers, outlier_indices, residual_stats, serialize_rows, PoseResidual};
 use crate::sphere::{length_scale, point_budget, robust_loss, sample_centroid, RobustLoss};
-use crate::uncertainty::{
-    jackknife_covariance, jacobian_covariance, leave_one_out, parameter_sigmas, Uncertainty,
-};
+use crate::uncertainty::{jackknife_covariance, jacobian_covariance, leave_one_out, parameter_sigmas, Uncertainty};
 
 /// Profiles of a flat plate, each with its robot pose, and a nominal mount to start from.
 #[derive(Debug, Clone)]
@@ -110,52 +108,26 @@ pub fn calibrate_plane(problem: &PlaneProblem, options: &PlaneOptions) -> Result
         return Err(Error::BadNominalMount);
     }
     let data = collect_points("plane", &problem.profiles, &problem.base_from_flange, 3, 3)?;
-    let line_rms: Vec<f64> = data
-        .ranges
-        .iter()
-        .map(|r| line_fit_rms(&data.samples[r.clone()]))
-        .collect();
+    let line_rms: Vec<f64> = data.ranges.iter().map(|r| line_fit_rms(&data.samples[r.clone()])).collect();
     let start = initial_plane(&data, &problem.nominal_flange_from_sensor)?;
-    let lsq = PlaneLsq {
-        data: &data,
-        anchor: start.1,
-    };
+    let lsq = PlaneLsq { data: &data, anchor: start.1 };
     let plain = minimize(&lsq, start.0, Loss::Squared, &options.lm);
     let (state, iterations, converged, loss) = match robust_loss(&lsq, &plain.state, options.loss) {
         Some(loss) => {
             let robust = minimize(&lsq, plain.state, loss, &options.lm);
-            (
-                robust.state,
-                plain.iterations + robust.iterations,
-                robust.converged,
-                loss,
-            )
+            (robust.state, plain.iterations + robust.iterations, robust.converged, loss)
         }
-        None => (
-            plain.state,
-            plain.iterations,
-            plain.converged,
-            Loss::Squared,
-        ),
+        None => (plain.state, plain.iterations, plain.converged, Loss::Squared),
     };
     let points = mapped(&data, &state.mount);
-    let (normal, offset, residuals) = fit_plane(&points).ok_or_else(|| Error::Singular {
-        stage: "plane metric fit",
-        detail: "points are collinear".into(),
-    })?;
+    let (normal, offset, residuals) =
+        fit_plane(&points).ok_or_else(|| Error::Singular { stage: "plane metric fit", detail: "points are collinear".into() })?;
     let mut per_pose = pose_table(&data, &residuals, &line_rms);
     flag_outliers(&mut per_pose, options.outlier_z);
     let observability = plane_observability(&lsq, &state, options.degeneracy_threshold);
     let uncertainty = plane_uncertainty(&lsq, &state, loss, &residuals, &line_rms, options);
     let rms_mm = residual_stats(&residuals).0;
-    let notes = crate::notes::calibration_notes(
-        rms_mm,
-        &per_pose,
-        &uncertainty,
-        &observability,
-        converged,
-        "line",
-    );
+    let notes = crate::notes::calibration_notes(rms_mm, &per_pose, &uncertainty, &observability, converged, "line");
     Ok(PlaneCalibration {
         flange_from_sensor: state.mount,
         plane_normal_in_base: normal.into(),
@@ -176,12 +148,7 @@ pub fn calibrate_plane(problem: &PlaneProblem, options: &PlaneOptions) -> Result
 /// Finite translation and unit rotation.
 fn pose_ok(pose: &Iso3) -> bool {
     let q = pose.rotation.coords;
-    pose.translation
-        .vector
-        .iter()
-        .chain(q.iter())
-        .all(|v| v.is_finite())
-        && (q.norm() - 1.0).abs() < 1e-6
+    pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
 /// Unknowns: mount, unit normal, offset along it from the anchor.
@@ -200,11 +167,7 @@ struct PlaneLsq<'a> {
 
 /// Orthonormal tangent basis of a unit vector (deterministic).
 fn tangent_basis(n: &Vector3) -> (Vector3, Vector3) {
-    let helper = if n.x.abs() < 0.6 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let helper = if n.x.abs() < 0.6 { Vector3::x() } else { Vector3::y() };
     let b1 = helper.cross(n).normalize();
     (b1, n.cross(&b1))
 }
@@ -228,41 +191,26 @@ impl LeastSquares for PlaneLsq<'_> {
             let [x, z] = self.data.samples[k];
             let pose = &self.data.poses[self.data.pose_of[k]];
             let q = rotation * Vector3::new(x, 0.0, z);
-            (
-                q,
-                pose.rotation * (q + t) + pose.translation - self.anchor,
-                &pose.rotation,
-            )
+            (q, pose.rotation * (q + t) + pose.translation - self.anchor, &pose.rotation)
         };
         match jacobian {
-            None => residuals
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(k, r)| *r = s.normal.dot(&point(k).1) - s.offset),
-            Some(jac) => residuals
-                .par_iter_mut()
-                .zip(jac.par_chunks_mut(9))
-                .enumerate()
-                .for_each(|(k, (r, row))| {
-                    let (q, p, rb) = point(k);
-                    *r = s.normal.dot(&p) - s.offset;
-                    let g = rb.transpose() * s.normal;
-                    row[..3].copy_from_slice(g.as_slice());
-                    row[3..6].copy_from_slice(q.cross(&g).as_slice());
-                    row[6] = b1.dot(&p);
-                    row[7] = b2.dot(&p);
-                    row[8] = -1.0;
-                }),
+            None => residuals.par_iter_mut().enumerate().for_each(|(k, r)| *r = s.normal.dot(&point(k).1) - s.offset),
+            Some(jac) => residuals.par_iter_mut().zip(jac.par_chunks_mut(9)).enumerate().for_each(|(k, (r, row))| {
+                let (q, p, rb) = point(k);
+                *r = s.normal.dot(&p) - s.offset;
+                let g = rb.transpose() * s.normal;
+                row[..3].copy_from_slice(g.as_slice());
+                row[3..6].copy_from_slice(q.cross(&g).as_slice());
+                row[6] = b1.dot(&p);
+                row[7] = b2.dot(&p);
+                row[8] = -1.0;
+            }),
         }
     }
 
     fn retract(&self, s: &PlaneState, d: &[f64]) -> PlaneState {
         let (b1, b2) = tangent_basis(&s.normal);
-        PlaneState {
-            mount: retract_mount(&s.mount, d),
-            normal: (s.normal + b1 * d[6] + b2 * d[7]).normalize(),
-            offset: s.offset + d[8],
-        }
+        PlaneState { mount: retract_mount(&s.mount, d), normal: (s.normal + b1 * d[6] + b2 * d[7]).normalize(), offset: s.offset + d[8] }
     }
 }
 
@@ -270,10 +218,7 @@ impl LeastSquares for PlaneLsq<'_> {
 fn mapped(data: &PosedPoints, mount: &Iso3) -> Vec<Vector3> {
     let rotation = *mount.rotation.to_rotation_matrix().matrix();
     let t = mount.translation.vector;
-    (0..data.samples.len())
-        .into_par_iter()
-        .map(|k| data.point_in_base(k, &rotation, &t))
-        .collect()
+    (0..data.samples.len()).into_par_iter().map(|k| data.point_in_base(k, &rotation, &t)).collect()
 }
 
 /// Least-squares plane (smallest principal axis through the centroid): normal, offset `n·p`
@@ -281,9 +226,7 @@ fn mapped(data: &PosedPoints, mount: &Iso3) -> Vec<Vector3> {
 fn fit_plane(points: &[Vector3]) -> Option<(Vector3, f64, Vec<f64>)> {
     let n = points.len().max(1) as f64;
     let centroid = points.iter().fold(Vector3::zeros(), |a, p| a + p) / n;
-    let scatter = points.iter().fold(Matrix3::zeros(), |a, p| {
-        a + (p - centroid) * (p - centroid).transpose()
-    });
+    let scatter = points.iter().fold(Matrix3::zeros(), |a, p| a + (p - centroid) * (p - centroid).transpose());
     let eigen = SymmetricEigen::new(scatter);
     let mut order = [0, 1, 2];
     order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
@@ -292,37 +235,22 @@ fn fit_plane(points: &[Vector3]) -> Option<(Vector3, f64, Vec<f64>)> {
     }
     let normal = eigen.eigenvectors.column(order[0]).into_owned().normalize();
     let offset = normal.dot(&centroid);
-    Some((
-        normal,
-        offset,
-        points.iter().map(|p| normal.dot(p) - offset).collect(),
-    ))
+    Some((normal, offset, points.iter().map(|p| normal.dot(p) - offset).collect()))
 }
 
 /// Start: plane through the points mapped with the nominal mount; returns the state and anchor.
 fn initial_plane(data: &PosedPoints, nominal: &Iso3) -> Result<(PlaneState, Vector3)> {
     let points = mapped(data, nominal);
-    let (normal, offset, _) = fit_plane(&points).ok_or_else(|| Error::Singular {
-        stage: "plane start",
-        detail: "points mapped with the nominal mount are collinear".into(),
-    })?;
+    let (normal, offset, _) = fit_plane(&points)
+        .ok_or_else(|| Error::Singular { stage: "plane start", detail: "points mapped with the nominal mount are collinear".into() })?;
     let anchor = normal * offset;
-    Ok((
-        PlaneState {
-            mount: *nominal,
-            normal,
-            offset: 0.0,
-        },
-        anchor,
-    ))
+    Ok((PlaneState { mount: *nominal, normal, offset: 0.0 }, anchor))
 }
 
 /// RMS distance of 2D samples from their total-least-squares line, mm.
 fn line_fit_rms(samples: &[[f64; 2]]) -> f64 {
     let n = samples.len().max(1) as f64;
-    let (mx, mz) = samples
-        .iter()
-        .fold((0.0, 0.0), |(a, b), [x, z]| (a + x / n, b + z / n));
+    let (mx, mz) = samples.iter().fold((0.0, 0.0), |(a, b), [x, z]| (a + x / n, b + z / n));
     let (sxx, sxz, szz) = samples.iter().fold((0.0, 0.0, 0.0), |(a, b, c), [x, z]| {
         let (dx, dz) = (x - mx, z - mz);
         (a + dx * dx, b + dx * dz, c + dz * dz)
@@ -340,25 +268,14 @@ fn pose_table(data: &PosedPoints, residuals: &[f64], line_rms: &[f64]) -> Vec<Po
         .enumerate()
         .map(|(index, range)| {
             let (rms_mm, mean_mm, max_mm) = residual_stats(&residuals[range.clone()]);
-            PoseResidual {
-                index,
-                points: range.len(),
-                rms_mm,
-                mean_mm,
-                max_mm,
-                circle_rms_mm: line_rms[index],
-                outlier: false,
-            }
+            PoseResidual { index, points: range.len(), rms_mm, mean_mm, max_mm, circle_rms_mm: line_rms[index], outlier: false }
         })
         .collect()
 }
 
 /// The plate normal as seen from the flange, averaged over poses (unit).
 fn normal_in_flange(data: &PosedPoints, normal: &Vector3) -> Vector3 {
-    let sum = data
-        .poses
-        .iter()
-        .fold(Vector3::zeros(), |a, p| a + p.rotation.transpose() * normal);
+    let sum = data.poses.iter().fold(Vector3::zeros(), |a, p| a + p.rotation.transpose() * normal);
     sum.try_normalize(1e-12).unwrap_or_else(Vector3::z)
 }
 
@@ -367,9 +284,7 @@ fn plane_candidates(data: &PosedPoints, state: &PlaneState) -> Vec<Candidate> {
     let n_f = normal_in_flange(data, &state.normal);
     let axes = state.mount.rotation.to_rotation_matrix().into_inner();
     let sensor_x = axes.column(0).into_owned();
-    let in_plane_1 = (sensor_x - n_f * n_f.dot(&sensor_x))
-        .try_normalize(1e-9)
-        .unwrap_or_else(|| tangent_basis(&n_f).0);
+    let in_plane_1 = (sensor_x - n_f * n_f.dot(&sensor_x)).try_normalize(1e-9).unwrap_or_else(|| tangent_basis(&n_f).0);
     let in_plane_2 = n_f.cross(&in_plane_1);
     let tilt = "tilt the sensor relative to the plate: add poses with the flange rotated by ≥ 15° about two different axes parallel to the plate, so the plate normal seen from the flange changes";
     let t = |v: Vector3| [v.x, v.y, v.z, 0.0, 0.0, 0.0];
@@ -379,7 +294,8 @@ fn plane_candidates(data: &PosedPoints, state: &PlaneState) -> Vec<Candidate> {
         Candidate { name: "translation along the plate (across the laser line)".into(), hint: tilt.into(), step: t(in_plane_2) },
         Candidate {
             name: "rotation about the plate normal".into(),
-            hint: "add poses tilted by ≥ 15° about an axis parallel to the plate (rotations about the plate normal itself do not help)".into(),
+            hint: "add poses tilted by ≥ 15° about an axis parallel to the plate (rotations about the plate normal itself do not help)"
+                .into(),
             step: [0.0, 0.0, 0.0, n_f.x, n_f.y, n_f.z],
         },
     ];
@@ -399,12 +315,7 @@ fn plane_candidates(data: &PosedPoints, state: &PlaneState) -> Vec<Candidate> {
 fn plane_observability(lsq: &PlaneLsq, state: &PlaneState, threshold: f64) -> Observability {
     let (r, j) = evaluate_full(lsq, state);
     let (h, _) = normal_equations(&r, &j, 9, Loss::Squared);
-    analyze(
-        &h,
-        length_scale(lsq.data),
-        threshold,
-        &plane_candidates(lsq.data, state),
-    )
+    analyze(&h, length_scale(lsq.data), threshold, &plane_candidates(lsq.data, state))
 }
 
 /// Jacobian σ, jackknife over poses, point budget.
@@ -424,26 +335,16 @@ fn plane_uncertainty(
             .into_par_iter()
             .map(|i| {
                 let subset = data.without_pose(i);
-                let sub = PlaneLsq {
-                    data: &subset,
-                    anchor: lsq.anchor,
-                };
+                let sub = PlaneLsq { data: &subset, anchor: lsq.anchor };
                 minimize(&sub, state.clone(), loss, &options.lm).state.mount
             })
             .collect()
     });
-    let jk_cov = left_out
-        .as_ref()
-        .map(|l| jackknife_covariance(&state.mount, l));
+    let jk_cov = left_out.as_ref().map(|l| jackknife_covariance(&state.mount, l));
     let mut names: Vec<&str> = MOUNT_PARAMETER_NAMES.to_vec();
     names.extend(["normal_a", "normal_b", "offset"]);
     let counts: Vec<usize> = data.ranges.iter().map(|r| r.len()).collect();
-    let pooled = line_rms
-        .iter()
-        .zip(&counts)
-        .map(|(r, &c)| r * r * c as f64)
-        .sum::<f64>()
-        / counts.iter().sum::<usize>().max(1) as f64;
+    let pooled = line_rms.iter().zip(&counts).map(|(r, &c)| r * r * c as f64).sum::<f64>() / counts.iter().sum::<usize>().max(1) as f64;
     let budget = point_budget(
         residual_stats(residuals).0,
         pooled.sqrt(),
@@ -467,23 +368,15 @@ mod tests {
     fn line_fit_rms_of_points_off_a_line() {
         // Pairs of points ±0.1 mm from the line z = x (perpendicular), at the same place along it.
         let s = 0.1 / 2f64.sqrt();
-        let pts: Vec<[f64; 2]> = (0..10)
-            .flat_map(|i| [[i as f64 - s, i as f64 + s], [i as f64 + s, i as f64 - s]])
-            .collect();
-        assert!(
-            (line_fit_rms(&pts) - 0.1).abs() < 1e-9,
-            "{}",
-            line_fit_rms(&pts)
-        );
+        let pts: Vec<[f64; 2]> = (0..10).flat_map(|i| [[i as f64 - s, i as f64 + s], [i as f64 + s, i as f64 - s]]).collect();
+        assert!((line_fit_rms(&pts) - 0.1).abs() < 1e-9, "{}", line_fit_rms(&pts));
     }
 
     #[test]
     fn plane_fit_of_a_tilted_square() {
         let n = Vector3::new(1.0, 2.0, 2.0) / 3.0;
         let (b1, b2) = tangent_basis(&n);
-        let pts: Vec<Vector3> = (0..25)
-            .map(|k| n * 7.0 + b1 * (k % 5) as f64 + b2 * (k / 5) as f64)
-            .collect();
+        let pts: Vec<Vector3> = (0..25).map(|k| n * 7.0 + b1 * (k % 5) as f64 + b2 * (k / 5) as f64).collect();
         let (normal, offset, res) = fit_plane(&pts).unwrap();
         assert!((normal.dot(&n).abs() - 1.0).abs() < 1e-12);
         assert!((offset * normal.dot(&n).signum() - 7.0).abs() < 1e-9);

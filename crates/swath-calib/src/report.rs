@@ -54,30 +54,15 @@ pub fn flag_outliers(per_pose: &mut [PoseResidual], limit: f64) {
 
 /// Indices of the poses flagged as outliers.
 pub fn outlier_indices(per_pose: &[PoseResidual]) -> Vec<usize> {
-    per_pose
-        .iter()
-        .filter(|p| p.outlier)
-        .map(|p| p.index)
-        .collect()
+    per_pose.iter().filter(|p| p.outlier).map(|p| p.index).collect()
 }
 
 /// An SVG bar chart of the per-pose residuals: RMS (blue, red when flagged), mean signed offset
 /// (orange) and the profile's own fit RMS (green), in mm, one group per pose.
 pub fn residual_svg(per_pose: &[PoseResidual]) -> String {
-    let (width, height, left, top, bottom) = (
-        80.0 + 40.0 * per_pose.len().max(1) as f64,
-        320.0,
-        60.0,
-        30.0,
-        40.0,
-    );
+    let (width, height, left, top, bottom) = (80.0 + 40.0 * per_pose.len().max(1) as f64, 320.0, 60.0, 30.0, 40.0);
     let plot_h = height - top - bottom;
-    let top_mm = per_pose
-        .iter()
-        .map(|p| p.rms_mm.max(p.mean_mm.abs()).max(p.circle_rms_mm))
-        .fold(0.0f64, f64::max)
-        .max(1e-6)
-        * 1.1;
+    let top_mm = per_pose.iter().map(|p| p.rms_mm.max(p.mean_mm.abs()).max(p.circle_rms_mm)).fold(0.0f64, f64::max).max(1e-6) * 1.1;
     let low_mm = per_pose.iter().map(|p| p.mean_mm).fold(0.0f64, f64::min) * 1.1;
     let span = top_mm - low_mm;
     let y_of = |mm: f64| top + plot_h * (top_mm - mm) / span;
@@ -101,19 +86,11 @@ pub fn residual_svg(per_pose: &[PoseResidual]) -> String {
         );
     }
     let zero = y_of(0.0);
-    let _ = writeln!(
-        s,
-        r##"<line x1="{left}" y1="{zero:.1}" x2="{:.1}" y2="{zero:.1}" stroke="#000"/>"##,
-        width - 10.0
-    );
+    let _ = writeln!(s, r##"<line x1="{left}" y1="{zero:.1}" x2="{:.1}" y2="{zero:.1}" stroke="#000"/>"##, width - 10.0);
     for (slot, p) in per_pose.iter().enumerate() {
         let x = left + 10.0 + 40.0 * slot as f64;
         let rms_color = if p.outlier { "#d62728" } else { "#1f77b4" };
-        for (dx, value, color) in [
-            (0.0, p.rms_mm, rms_color),
-            (10.0, p.mean_mm, "#ff7f0e"),
-            (20.0, p.circle_rms_mm, "#2ca02c"),
-        ] {
+        for (dx, value, color) in [(0.0, p.rms_mm, rms_color), (10.0, p.mean_mm, "#ff7f0e"), (20.0, p.circle_rms_mm, "#2ca02c")] {
             let (y0, y1) = (y_of(value.max(0.0)), y_of(value.min(0.0)));
             let _ = writeln!(
                 s,
@@ -123,19 +100,9 @@ pub fn residual_svg(per_pose: &[PoseResidual]) -> String {
                 p.index
             );
         }
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.1}" y="{:.1}">{}</text>"#,
-            x + 6.0,
-            height - bottom + 16.0,
-            p.index
-        );
+        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}">{}</text>"#, x + 6.0, height - bottom + 16.0, p.index);
     }
-    let _ = writeln!(
-        s,
-        r#"<text x="{left}" y="{:.1}">pose index (0-based)</text>"#,
-        height - 6.0
-    );
+    let _ = writeln!(s, r#"<text x="{left}" y="{:.1}">pose index (0-based)</text>"#, height - 6.0);
     s.push_str("</svg>\n");
     s
 }
@@ -155,10 +122,7 @@ pub fn residual_table(per_pose: &[PoseResidual]) -> String {
 }
 
 /// Serialises an [`swath_geom::Iso3`] as the nested 4×4 rows of [`swath_geom::matrix_rows`].
-pub fn serialize_rows<S: serde::Serializer>(
-    iso: &swath_geom::Iso3,
-    serializer: S,
-) -> Result<S::Ok, S::Error> {
+pub fn serialize_rows<S: serde::Serializer>(iso: &swath_geom::Iso3, serializer: S) -> Result<S::Ok, S::Error> {
     serde::Serialize::serialize(&swath_geom::matrix_rows(iso), serializer)
 }
 
@@ -167,24 +131,12 @@ mod tests {
     use super::*;
 
     fn pose(index: usize, rms_mm: f64) -> PoseResidual {
-        PoseResidual {
-            index,
-            points: 10,
-            rms_mm,
-            mean_mm: -rms_mm / 2.0,
-            max_mm: 2.0 * rms_mm,
-            circle_rms_mm: 0.01,
-            outlier: false,
-        }
+        PoseResidual { index, points: 10, rms_mm, mean_mm: -rms_mm / 2.0, max_mm: 2.0 * rms_mm, circle_rms_mm: 0.01, outlier: false }
     }
 
     #[test]
     fn one_pose_far_from_the_rest_is_flagged() {
-        let mut table: Vec<PoseResidual> = [0.10, 0.11, 0.09, 0.12, 0.10, 0.95]
-            .iter()
-            .enumerate()
-            .map(|(i, &r)| pose(i, r))
-            .collect();
+        let mut table: Vec<PoseResidual> = [0.10, 0.11, 0.09, 0.12, 0.10, 0.95].iter().enumerate().map(|(i, &r)| pose(i, r)).collect();
         flag_outliers(&mut table, 3.5);
         assert_eq!(outlier_indices(&table), vec![5]);
     }
@@ -197,11 +149,7 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 4);
         assert!(lines[2].ends_with(" *") && !lines[1].ends_with('*'));
-        assert!(
-            lines[1].contains("0.2500")
-                && lines[1].contains("-0.1250")
-                && lines[1].contains("0.5000")
-        );
+        assert!(lines[1].contains("0.2500") && lines[1].contains("-0.1250") && lines[1].contains("0.5000"));
     }
 
     #[test]

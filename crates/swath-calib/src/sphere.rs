@@ -26,16 +26,11 @@ use swath_geom::{Iso3, Vector3};
 use crate::circle::{fit_circle, Circle, CircleOptions};
 use crate::error::{Error, Result};
 use crate::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
-use crate::mount::{
-    collect_points, nearest_rotation, retract_mount, PosedPoints, MOUNT_PARAMETER_NAMES,
-};
+use crate::mount::{collect_points, nearest_rotation, retract_mount, PosedPoints, MOUNT_PARAMETER_NAMES};
 use crate::observability::{analyze, sensor_axis_candidates, Observability};
-use crate::report::{
-    flag_outliers, median, outlier_indices, residual_stats, serialize_rows, PoseResidual,
-};
+use crate::report::{flag_outliers, median, outlier_indices, residual_stats, serialize_rows, PoseResidual};
 use crate::uncertainty::{
-    jackknife_covariance, jacobian_covariance, leave_one_out, mount_block, parameter_sigmas,
-    point_sigma_mm, PointBudget, Uncertainty,
+    jackknife_covariance, jacobian_covariance, leave_one_out, mount_block, parameter_sigmas, point_sigma_mm, PointBudget, Uncertainty,
 };
 
 /// Which side of the laser plane (sensor X–Z) the sphere centre lies on.
@@ -160,12 +155,7 @@ pub struct SphereMetric {
 /// Maps all valid samples through `base_from_flange · flange_from_sensor`, fits ONE sphere of
 /// radius `radius_mm` (best centre, plain least squares) and returns the RMS point-to-sphere
 /// distance: the figure by which any mount (ours or another tool's) is judged.
-pub fn sphere_metric(
-    profiles: &[Profile],
-    base_from_flange: &[Iso3],
-    flange_from_sensor: &Iso3,
-    radius_mm: f64,
-) -> Result<SphereMetric> {
+pub fn sphere_metric(profiles: &[Profile], base_from_flange: &[Iso3], flange_from_sensor: &Iso3, radius_mm: f64) -> Result<SphereMetric> {
     if !(radius_mm.is_finite() && radius_mm > 0.0) {
         return Err(Error::BadRadius { radius_mm });
     }
@@ -173,18 +163,11 @@ pub fn sphere_metric(
     let points = mapped_points(&data, flange_from_sensor);
     let start = algebraic_sphere_center(&points).unwrap_or_else(|| centroid(&points));
     let (center, residuals) = fit_center(&points, radius_mm, start);
-    Ok(SphereMetric {
-        center_in_base: center.into(),
-        rms_mm: residual_stats(&residuals).0,
-        points: points.len(),
-    })
+    Ok(SphereMetric { center_in_base: center.into(), rms_mm: residual_stats(&residuals).0, points: points.len() })
 }
 
 /// Calibrates `flange_from_sensor` from profiles of a sphere (see the module doc).
-pub fn calibrate_sphere(
-    problem: &SphereProblem,
-    options: &SphereOptions,
-) -> Result<SphereCalibration> {
+pub fn calibrate_sphere(problem: &SphereProblem, options: &SphereOptions) -> Result<SphereCalibration> {
     if let Some(radius_mm) = problem.radius_mm.filter(|r| !(r.is_finite() && *r > 0.0)) {
         return Err(Error::BadRadius { radius_mm });
     }
@@ -198,12 +181,7 @@ pub fn calibrate_sphere(
     let mut per_pose = pose_table(&data, &residuals, &circles);
     flag_outliers(&mut per_pose, options.outlier_z);
     let uncertainty = sphere_uncertainty(&data, &fitted, fit_radius, &circles, &residuals, options);
-    let observability = sphere_observability(
-        &data,
-        &fitted.state,
-        fit_radius,
-        options.degeneracy_threshold,
-    );
+    let observability = sphere_observability(&data, &fitted.state, fit_radius, options.degeneracy_threshold);
     let mut calibration = SphereCalibration {
         flange_from_sensor: fitted.state.mount,
         sphere_center_in_base: center.into(),
@@ -268,28 +246,21 @@ impl LeastSquares for SphereLsq<'_> {
             (q, d, &pose.rotation)
         };
         match jacobian {
-            None => residuals
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(k, r)| *r = point(k).1.norm() - s.radius),
-            Some(jac) => residuals
-                .par_iter_mut()
-                .zip(jac.par_chunks_mut(n))
-                .enumerate()
-                .for_each(|(k, (r, row))| {
-                    let (q, d, rb) = point(k);
-                    let dist = d.norm().max(1e-300);
-                    *r = dist - s.radius;
-                    let normal = d / dist;
-                    let g = rb.transpose() * normal;
-                    let gq = q.cross(&g);
-                    row[..3].copy_from_slice(g.as_slice());
-                    row[3..6].copy_from_slice(gq.as_slice());
-                    row[6..9].copy_from_slice((-normal).as_slice());
-                    if n == 10 {
-                        row[9] = -1.0;
-                    }
-                }),
+            None => residuals.par_iter_mut().enumerate().for_each(|(k, r)| *r = point(k).1.norm() - s.radius),
+            Some(jac) => residuals.par_iter_mut().zip(jac.par_chunks_mut(n)).enumerate().for_each(|(k, (r, row))| {
+                let (q, d, rb) = point(k);
+                let dist = d.norm().max(1e-300);
+                *r = dist - s.radius;
+                let normal = d / dist;
+                let g = rb.transpose() * normal;
+                let gq = q.cross(&g);
+                row[..3].copy_from_slice(g.as_slice());
+                row[3..6].copy_from_slice(gq.as_slice());
+                row[6..9].copy_from_slice((-normal).as_slice());
+                if n == 10 {
+                    row[9] = -1.0;
+                }
+            }),
         }
     }
 
@@ -297,11 +268,7 @@ impl LeastSquares for SphereLsq<'_> {
         SphereState {
             mount: retract_mount(&s.mount, d),
             center: s.center + Vector3::new(d[6], d[7], d[8]),
-            radius: if self.fit_radius {
-                s.radius + d[9]
-            } else {
-                s.radius
-            },
+            radius: if self.fit_radius { s.radius + d[9] } else { s.radius },
         }
     }
 }
@@ -350,11 +317,7 @@ struct Fitted {
 
 /// Circle fit of every profile, in parallel.
 fn fit_circles(data: &PosedPoints, options: &CircleOptions) -> Result<Vec<Circle>> {
-    data.ranges
-        .par_iter()
-        .enumerate()
-        .map(|(i, r)| fit_circle(&data.samples[r.clone()], i, options))
-        .collect()
+    data.ranges.par_iter().enumerate().map(|(i, r)| fit_circle(&data.samples[r.clone()], i, options)).collect()
 }
 
 /// Sphere centres in the sensor frame, one per circle (step 2 of the module doc).
@@ -369,15 +332,9 @@ fn centers_in_sensor(circles: &[Circle], radius: f64, side: CenterSide) -> Resul
         .map(|(index, c)| {
             let slack = (0.02 * radius).max(0.5);
             if c.radius_mm > radius + slack {
-                return Err(Error::CircleLargerThanSphere {
-                    index,
-                    circle_radius_mm: c.radius_mm,
-                    sphere_radius_mm: radius,
-                });
+                return Err(Error::CircleLargerThanSphere { index, circle_radius_mm: c.radius_mm, sphere_radius_mm: radius });
             }
-            let y = (radius * radius - c.radius_mm * c.radius_mm)
-                .max(0.0)
-                .sqrt();
+            let y = (radius * radius - c.radius_mm * c.radius_mm).max(0.0).sqrt();
             Ok(Vector3::new(c.center_x_mm, sign * y, c.center_z_mm))
         })
         .collect()
@@ -403,10 +360,8 @@ fn hand_eye(data: &PosedPoints, centers: &[Vector3]) -> Result<(Iso3, Vector3, f
     }
     let u = crate::lm::solve_truncated(&(a.transpose() * &a), &(a.transpose() * &b), 1e-12);
     let m = Matrix3::from_row_slice(&u.as_slice()[..9]);
-    let rotation = nearest_rotation(&m).ok_or_else(|| Error::Singular {
-        stage: "sphere hand-eye start",
-        detail: "no rotation fits the circle centres".into(),
-    })?;
+    let rotation = nearest_rotation(&m)
+        .ok_or_else(|| Error::Singular { stage: "sphere hand-eye start", detail: "no rotation fits the circle centres".into() })?;
     // Re-solve t and C with the rotation fixed: R_B t − C = −t_B − R_B R c.
     let mut a2 = DMatrix::<f64>::zeros(3 * n, 6);
     let mut b2 = DVector::<f64>::zeros(3 * n);
@@ -422,27 +377,15 @@ fn hand_eye(data: &PosedPoints, centers: &[Vector3]) -> Result<(Iso3, Vector3, f
     }
     let v = crate::lm::solve_truncated(&(a2.transpose() * &a2), &(a2.transpose() * &b2), 1e-12);
     let residual = (&a2 * &v - &b2).norm() / ((3 * n) as f64).sqrt();
-    let mount = Iso3::from_parts(
-        Vector3::new(v[0], v[1], v[2]).into(),
-        nalgebra::UnitQuaternion::from_rotation_matrix(&rotation),
-    );
+    let mount = Iso3::from_parts(Vector3::new(v[0], v[1], v[2]).into(), nalgebra::UnitQuaternion::from_rotation_matrix(&rotation));
     Ok((mount, Vector3::new(v[3], v[4], v[5]), residual))
 }
 
 /// Start for the full fit; scans the radius when it is unknown.
-fn initial_guess(
-    data: &PosedPoints,
-    circles: &[Circle],
-    radius: Option<f64>,
-    side: CenterSide,
-) -> Result<SphereState> {
+fn initial_guess(data: &PosedPoints, circles: &[Circle], radius: Option<f64>, side: CenterSide) -> Result<SphereState> {
     if let Some(radius) = radius {
         let (mount, center, _) = hand_eye(data, &centers_in_sensor(circles, radius, side)?)?;
-        return Ok(SphereState {
-            mount,
-            center,
-            radius,
-        });
+        return Ok(SphereState { mount, center, radius });
     }
     let r_max = circles.iter().map(|c| c.radius_mm).fold(0.0, f64::max);
     let mut best: Option<(SphereState, f64)> = None;
@@ -450,55 +393,26 @@ fn initial_guess(
         let radius = r_max * (1.0 + 2.0 * step as f64 / 60.0);
         let (mount, center, residual) = hand_eye(data, &centers_in_sensor(circles, radius, side)?)?;
         if best.as_ref().is_none_or(|(_, b)| residual < *b) {
-            best = Some((
-                SphereState {
-                    mount,
-                    center,
-                    radius,
-                },
-                residual,
-            ));
+            best = Some((SphereState { mount, center, radius }, residual));
         }
     }
-    best.map(|(s, _)| s).ok_or_else(|| Error::Singular {
-        stage: "sphere radius scan",
-        detail: format!("largest circle radius {r_max} mm"),
-    })
+    best.map(|(s, _)| s).ok_or_else(|| Error::Singular { stage: "sphere radius scan", detail: format!("largest circle radius {r_max} mm") })
 }
 
 /// Plain least squares from `start`, then the robust stage of the options.
-fn solve(
-    data: &PosedPoints,
-    start: SphereState,
-    fit_radius: bool,
-    options: &SphereOptions,
-) -> Fitted {
+fn solve(data: &PosedPoints, start: SphereState, fit_radius: bool, options: &SphereOptions) -> Fitted {
     let problem = SphereLsq { data, fit_radius };
     let plain = minimize(&problem, start, Loss::Squared, &options.lm);
     let Some(loss) = robust_loss(&problem, &plain.state, options.loss) else {
-        return Fitted {
-            state: plain.state,
-            iterations: plain.iterations,
-            converged: plain.converged,
-            loss: Loss::Squared,
-        };
+        return Fitted { state: plain.state, iterations: plain.iterations, converged: plain.converged, loss: Loss::Squared };
     };
     let robust = minimize(&problem, plain.state, loss, &options.lm);
-    Fitted {
-        state: robust.state,
-        iterations: plain.iterations + robust.iterations,
-        converged: robust.converged,
-        loss,
-    }
+    Fitted { state: robust.state, iterations: plain.iterations + robust.iterations, converged: robust.converged, loss }
 }
 
 /// The robust loss with its scale from the residuals at `state` (`None` for plain LS or when
 /// the residuals are all zero).
-pub(crate) fn robust_loss<P: LeastSquares>(
-    problem: &P,
-    state: &P::State,
-    choice: RobustLoss,
-) -> Option<Loss> {
+pub(crate) fn robust_loss<P: LeastSquares>(problem: &P, state: &P::State, choice: RobustLoss) -> Option<Loss> {
     let mut residuals = vec![0.0; problem.residual_count()];
     problem.evaluate(state, &mut residuals, None);
     let abs: Vec<f64> = residuals.iter().map(|r| r.abs()).collect();
@@ -506,12 +420,8 @@ pub(crate) fn robust_loss<P: LeastSquares>(
     match choice {
         RobustLoss::None => None,
         _ if sigma <= 1e-12 => None,
-        RobustLoss::Huber { k_sigma } => Some(Loss::Huber {
-            scale: k_sigma * sigma,
-        }),
-        RobustLoss::Cauchy { k_sigma } => Some(Loss::Cauchy {
-            scale: k_sigma * sigma,
-        }),
+        RobustLoss::Huber { k_sigma } => Some(Loss::Huber { scale: k_sigma * sigma }),
+        RobustLoss::Cauchy { k_sigma } => Some(Loss::Cauchy { scale: k_sigma * sigma }),
     }
 }
 
@@ -519,10 +429,7 @@ pub(crate) fn robust_loss<P: LeastSquares>(
 fn mapped_points(data: &PosedPoints, flange_from_sensor: &Iso3) -> Vec<Vector3> {
     let rotation = *flange_from_sensor.rotation.to_rotation_matrix().matrix();
     let t = flange_from_sensor.translation.vector;
-    (0..data.samples.len())
-        .into_par_iter()
-        .map(|k| data.point_in_base(k, &rotation, &t))
-        .collect()
+    (0..data.samples.len()).into_par_iter().map(|k| data.point_in_base(k, &rotation, &t)).collect()
 }
 
 /// Plain least-squares centre of a sphere of fixed `radius` through `points`, and the signed
@@ -530,10 +437,7 @@ fn mapped_points(data: &PosedPoints, flange_from_sensor: &Iso3) -> Vec<Vector3> 
 fn fit_center(points: &[Vector3], radius: f64, start: Vector3) -> (Vector3, Vec<f64>) {
     let problem = CenterLsq { points, radius };
     let center = minimize(&problem, start, Loss::Squared, &LmOptions::default()).state;
-    let residuals = points
-        .iter()
-        .map(|p| (p - center).norm() - radius)
-        .collect();
+    let residuals = points.iter().map(|p| (p - center).norm() - radius).collect();
     (center, residuals)
 }
 
@@ -566,15 +470,7 @@ fn pose_table(data: &PosedPoints, residuals: &[f64], circles: &[Circle]) -> Vec<
         .enumerate()
         .map(|(index, (range, circle))| {
             let (rms_mm, mean_mm, max_mm) = residual_stats(&residuals[range.clone()]);
-            PoseResidual {
-                index,
-                points: range.len(),
-                rms_mm,
-                mean_mm,
-                max_mm,
-                circle_rms_mm: circle.rms_mm,
-                outlier: false,
-            }
+            PoseResidual { index, points: range.len(), rms_mm, mean_mm, max_mm, circle_rms_mm: circle.rms_mm, outlier: false }
         })
         .collect()
 }
@@ -596,19 +492,12 @@ fn sphere_uncertainty(
             .into_par_iter()
             .map(|i| {
                 let subset = data.without_pose(i);
-                let sub = SphereLsq {
-                    data: &subset,
-                    fit_radius,
-                };
-                minimize(&sub, fitted.state.clone(), fitted.loss, &options.lm)
-                    .state
-                    .mount
+                let sub = SphereLsq { data: &subset, fit_radius };
+                minimize(&sub, fitted.state.clone(), fitted.loss, &options.lm).state.mount
             })
             .collect()
     });
-    let jk_cov = left_out
-        .as_ref()
-        .map(|l| jackknife_covariance(&fitted.state.mount, l));
+    let jk_cov = left_out.as_ref().map(|l| jackknife_covariance(&fitted.state.mount, l));
     let mut names: Vec<&str> = MOUNT_PARAMETER_NAMES.to_vec();
     names.extend(["center_x", "center_y", "center_z"]);
     if fit_radius {
@@ -633,9 +522,7 @@ fn sphere_uncertainty(
 
 /// Pooled RMS of the per-profile circle fits (weighted by points), mm.
 fn rms_of_circles(circles: &[Circle]) -> f64 {
-    let (sum, n) = circles.iter().fold((0.0, 0usize), |(s, n), c| {
-        (s + c.rms_mm.powi(2) * c.points as f64, n + c.points)
-    });
+    let (sum, n) = circles.iter().fold((0.0, 0usize), |(s, n), c| (s + c.rms_mm.powi(2) * c.points as f64, n + c.points));
     (sum / n.max(1) as f64).sqrt()
 }
 
@@ -652,9 +539,7 @@ pub(crate) fn point_budget(
     let reference = Vector3::new(0.0, 0.0, reference_distance_mm);
     let jac_mount = jac_cov.map(mount_block);
     let chosen = jk_cov.copied().or(jac_mount);
-    let sigma_at = |cov: Option<nalgebra::Matrix6<f64>>, p: &Vector3| {
-        cov.map_or(f64::NAN, |c| point_sigma_mm(&c, mount, p))
-    };
+    let sigma_at = |cov: Option<nalgebra::Matrix6<f64>>, p: &Vector3| cov.map_or(f64::NAN, |c| point_sigma_mm(&c, mount, p));
     let calibration_mm = sigma_at(chosen, &reference);
     PointBudget {
         reference_distance_mm,
@@ -664,18 +549,12 @@ pub(crate) fn point_budget(
         calibration_jacobian_mm: sigma_at(jac_mount, &reference),
         calibration_at_data_mm: sigma_at(chosen, &data_centroid_in_sensor),
         total_mm: manipulator_mm + sensor_mm + calibration_mm,
-        root_sum_square_mm: (manipulator_mm.powi(2) + sensor_mm.powi(2) + calibration_mm.powi(2))
-            .sqrt(),
+        root_sum_square_mm: (manipulator_mm.powi(2) + sensor_mm.powi(2) + calibration_mm.powi(2)).sqrt(),
     }
 }
 
 /// Observability of the mount with the sphere centre (and radius) marginalised.
-fn sphere_observability(
-    data: &PosedPoints,
-    state: &SphereState,
-    fit_radius: bool,
-    threshold: f64,
-) -> Observability {
+fn sphere_observability(data: &PosedPoints, state: &SphereState, fit_radius: bool, threshold: f64) -> Observability {
     let problem = SphereLsq { data, fit_radius };
     let (r, j) = evaluate_full(&problem, state);
     let (h, _) = crate::lm::normal_equations(&r, &j, problem.parameter_count(), Loss::Squared);
@@ -686,7 +565,10 @@ fn sphere_observability(
         if translation {
             "add poses with the flange rotated by ≥ 15° about at least two different axes: with one orientation the mount offset cannot be told apart from the sphere position".to_string()
         } else {
-            format!("add poses that view the sphere from other directions: rotate the flange by ≥ 15° about an axis other than the sensor {}", names[k])
+            format!(
+                "add poses that view the sphere from other directions: rotate the flange by ≥ 15° about an axis other than the sensor {}",
+                names[k]
+            )
         }
     });
     analyze(&h, length_scale(data), threshold, &candidates)
@@ -695,17 +577,12 @@ fn sphere_observability(
 /// Centroid of all valid samples in the sensor frame (y = 0), mm.
 pub(crate) fn sample_centroid(data: &PosedPoints) -> Vector3 {
     let n = data.samples.len().max(1) as f64;
-    let (sx, sz) = data
-        .samples
-        .iter()
-        .fold((0.0, 0.0), |(a, b), [x, z]| (a + x, b + z));
+    let (sx, sz) = data.samples.iter().fold((0.0, 0.0), |(a, b), [x, z]| (a + x, b + z));
     Vector3::new(sx / n, 0.0, sz / n)
 }
 
 /// RMS distance of the samples from the sensor origin, mm (at least 1 mm).
 pub(crate) fn length_scale(data: &PosedPoints) -> f64 {
     let n = data.samples.len().max(1) as f64;
-    (data.samples.iter().map(|[x, z]| x * x + z * z).sum::<f64>() / n)
-        .sqrt()
-        .max(1.0)
+    (data.samples.iter().map(|[x, z]| x * x + z * z).sum::<f64>() / n).sqrt().max(1.0)
 }

@@ -95,26 +95,16 @@ pub fn jacobian_covariance(residuals: &[f64], jacobian: &[f64], n: usize) -> Opt
 /// units (mm, rad), relative to `full`.
 pub fn jackknife_covariance(full: &Iso3, left_out: &[Iso3]) -> Matrix6<f64> {
     let n = left_out.len() as f64;
-    let thetas: Vec<nalgebra::Vector6<f64>> = left_out
-        .iter()
-        .map(|m| nalgebra::Vector6::from(mount_difference(m, full)))
-        .collect();
+    let thetas: Vec<nalgebra::Vector6<f64>> = left_out.iter().map(|m| nalgebra::Vector6::from(mount_difference(m, full))).collect();
     let mean = thetas.iter().fold(nalgebra::Vector6::zeros(), |a, t| a + t) / n.max(1.0);
-    let scatter = thetas.iter().fold(Matrix6::zeros(), |a, t| {
-        a + (t - mean) * (t - mean).transpose()
-    });
+    let scatter = thetas.iter().fold(Matrix6::zeros(), |a, t| a + (t - mean) * (t - mean).transpose());
     scatter * ((n - 1.0) / n.max(1.0))
 }
 
 /// Largest mount shifts when one pose is left out (mm, degrees), with every shift listed.
 pub fn leave_one_out(full: &Iso3, left_out: &[Iso3]) -> LeaveOneOut {
-    let mut out = LeaveOneOut {
-        max_translation_mm: 0.0,
-        max_translation_pose: 0,
-        max_rotation_deg: 0.0,
-        max_rotation_pose: 0,
-        shifts: Vec::new(),
-    };
+    let mut out =
+        LeaveOneOut { max_translation_mm: 0.0, max_translation_pose: 0, max_rotation_deg: 0.0, max_rotation_pose: 0, shifts: Vec::new() };
     for (i, m) in left_out.iter().enumerate() {
         let d = mount_difference(m, full);
         let dt = Vector3::new(d[0], d[1], d[2]).norm();
@@ -125,32 +115,19 @@ pub fn leave_one_out(full: &Iso3, left_out: &[Iso3]) -> LeaveOneOut {
         if dr > out.max_rotation_deg {
             (out.max_rotation_deg, out.max_rotation_pose) = (dr, i);
         }
-        out.shifts.push([
-            d[0],
-            d[1],
-            d[2],
-            d[3].to_degrees(),
-            d[4].to_degrees(),
-            d[5].to_degrees(),
-        ]);
+        out.shifts.push([d[0], d[1], d[2], d[3].to_degrees(), d[4].to_degrees(), d[5].to_degrees()]);
     }
     out
 }
 
 /// 1σ radius (sqrt of the trace) of the sensor-frame point `point_in_sensor` (mm), mapped into
 /// the flange, under the mount covariance `cov` (6×6, step units mm / rad).
-pub fn point_sigma_mm(
-    cov: &Matrix6<f64>,
-    flange_from_sensor: &Iso3,
-    point_in_sensor: &Vector3,
-) -> f64 {
+pub fn point_sigma_mm(cov: &Matrix6<f64>, flange_from_sensor: &Iso3, point_in_sensor: &Vector3) -> f64 {
     let q = flange_from_sensor.rotation * point_in_sensor;
     // ∂p/∂δt = I, ∂p/∂δφ = −[q]×.
     let mut j = Matrix3x6::<f64>::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&Matrix3::identity());
-    j.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&(-q.cross_matrix()));
+    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-q.cross_matrix()));
     (j * cov * j.transpose()).trace().max(0.0).sqrt()
 }
 
@@ -160,11 +137,7 @@ pub fn mount_block(cov: &DMatrix<f64>) -> Matrix6<f64> {
 }
 
 /// σ per parameter: mount first (rotations converted to degrees), then the target's.
-pub fn parameter_sigmas(
-    names: &[&str],
-    jacobian_cov: Option<&DMatrix<f64>>,
-    jackknife_cov: Option<&Matrix6<f64>>,
-) -> Vec<ParameterSigma> {
+pub fn parameter_sigmas(names: &[&str], jacobian_cov: Option<&DMatrix<f64>>, jackknife_cov: Option<&Matrix6<f64>>) -> Vec<ParameterSigma> {
     names
         .iter()
         .enumerate()
@@ -196,10 +169,7 @@ mod tests {
         // Four leave-one-out mounts shifted ±a along x: θ̄ = 0, Σ(θ−θ̄)² = 4a², σ² = 3/4·4a² = 3a².
         let full = Iso3::identity();
         let a = 0.2;
-        let outs: Vec<Iso3> = [a, -a, a, -a]
-            .iter()
-            .map(|&x| Iso3::translation(x, 0.0, 0.0))
-            .collect();
+        let outs: Vec<Iso3> = [a, -a, a, -a].iter().map(|&x| Iso3::translation(x, 0.0, 0.0)).collect();
         let cov = jackknife_covariance(&full, &outs);
         assert!((cov[(0, 0)] - 3.0 * a * a).abs() < 1e-15);
         assert!(cov[(1, 1)].abs() < 1e-30);

@@ -11,10 +11,7 @@ use swath_cloud::Profile;
 use swath_geom::{Iso3, Vector3};
 
 fn true_mount() -> Iso3 {
-    Iso3::from_parts(
-        Vector3::new(12.5, -30.25, 140.75).into(),
-        UnitQuaternion::from_euler_angles(0.1, -0.2, 2.5),
-    )
+    Iso3::from_parts(Vector3::new(12.5, -30.25, 140.75).into(), UnitQuaternion::from_euler_angles(0.1, -0.2, 2.5))
 }
 
 /// The plate: unit normal and offset, points p with n·p = d (mm).
@@ -42,11 +39,7 @@ fn profile_on_plate(base_from_sensor: &Iso3) -> Profile {
 /// A sensor looking down at the plate from `height` mm, tilted by `tilt` (rotation vector, rad).
 fn sensor_pose(tilt: Vector3, lateral: (f64, f64), height: f64) -> Iso3 {
     let (n, d) = plate();
-    let down = UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(
-        std::f64::consts::PI,
-        0.0,
-        0.0,
-    ));
+    let down = UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(std::f64::consts::PI, 0.0, 0.0));
     let rotation = UnitQuaternion::from_scaled_axis(tilt) * down;
     let position = n * (d + height) + Vector3::new(lateral.0, lateral.1, 0.0);
     Iso3::from_parts(position.into(), rotation)
@@ -62,17 +55,11 @@ fn problem_from(sensors: &[Iso3], nominal: Iso3) -> PlaneProblem {
 
 fn perturbed_nominal() -> Iso3 {
     let turn = UnitQuaternion::from_scaled_axis(Vector3::new(0.02, -0.015, 0.03));
-    Iso3::from_parts(
-        (true_mount().translation.vector + Vector3::new(2.0, -1.5, 3.0)).into(),
-        turn * true_mount().rotation,
-    )
+    Iso3::from_parts((true_mount().translation.vector + Vector3::new(2.0, -1.5, 3.0)).into(), turn * true_mount().rotation)
 }
 
 fn fast() -> PlaneOptions {
-    PlaneOptions {
-        jackknife: false,
-        ..PlaneOptions::default()
-    }
+    PlaneOptions { jackknife: false, ..PlaneOptions::default() }
 }
 
 #[test]
@@ -80,12 +67,7 @@ fn tilted_poses_recover_the_mount_from_a_rough_start() {
     let mut rng = ChaCha8Rng::seed_from_u64(11);
     let sensors: Vec<Iso3> = (0..12)
         .map(|_| {
-            let axis = Vector3::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            )
-            .normalize();
+            let axis = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)).normalize();
             sensor_pose(
                 axis * rng.random_range(0.2..0.45),
                 (rng.random_range(-50.0..50.0), rng.random_range(-50.0..50.0)),
@@ -110,22 +92,9 @@ fn tilted_poses_recover_the_mount_from_a_rough_start() {
 fn pure_translations_are_degenerate_and_the_directions_are_named() {
     let tilt = Vector3::new(0.1, 0.15, 0.05);
     // Positions spread in all three directions (collinear ones would hide the plate normal too).
-    let lateral = [
-        (0.0, 0.0),
-        (40.0, 5.0),
-        (-30.0, 25.0),
-        (15.0, -35.0),
-        (-20.0, -15.0),
-        (35.0, 30.0),
-        (5.0, 40.0),
-        (-40.0, -5.0),
-    ];
+    let lateral = [(0.0, 0.0), (40.0, 5.0), (-30.0, 25.0), (15.0, -35.0), (-20.0, -15.0), (35.0, 30.0), (5.0, 40.0), (-40.0, -5.0)];
     let heights = [20.0, 35.0, 25.0, 40.0, 22.0, 30.0, 28.0, 38.0];
-    let sensors: Vec<Iso3> = lateral
-        .iter()
-        .zip(heights)
-        .map(|(&l, h)| sensor_pose(tilt, l, h))
-        .collect();
+    let sensors: Vec<Iso3> = lateral.iter().zip(heights).map(|(&l, h)| sensor_pose(tilt, l, h)).collect();
     let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &fast()).unwrap();
     let o = &cal.observability;
     assert!(o.degenerate);
@@ -143,24 +112,9 @@ fn pure_translations_are_degenerate_and_the_directions_are_named() {
     );
     assert!(o.unexplained.is_empty(), "{o:?}");
     // Two of six directions remain observable: the two tilts of the laser plane against the plate.
-    assert_eq!(
-        o.relative_singular_values
-            .iter()
-            .filter(|s| **s >= o.threshold)
-            .count(),
-        2,
-        "{o:?}"
-    );
+    assert_eq!(o.relative_singular_values.iter().filter(|s| **s >= o.threshold).count(), 2, "{o:?}");
     assert!(o.unobservable.iter().all(|d| d.hint.contains("15°")));
-    assert!(
-        cal.notes
-            .iter()
-            .filter(|n| n.starts_with("DEGENERATE"))
-            .count()
-            == 4,
-        "{:?}",
-        cal.notes
-    );
+    assert!(cal.notes.iter().filter(|n| n.starts_with("DEGENERATE")).count() == 4, "{:?}", cal.notes);
 }
 
 #[test]
@@ -169,21 +123,12 @@ fn tilts_about_one_axis_leave_the_translation_along_it_unobservable() {
     // so a mount shift along the tilt axis (seen from the flange) never changes a residual.
     // Here the tilt axis is the laser line (sensor X looks along base X).
     let sensors: Vec<Iso3> = (0..8)
-        .map(|k| {
-            sensor_pose(
-                Vector3::new(-0.35 + 0.1 * k as f64, 0.0, 0.0),
-                (5.0 * k as f64, 3.0 * k as f64),
-                25.0 + k as f64,
-            )
-        })
+        .map(|k| sensor_pose(Vector3::new(-0.35 + 0.1 * k as f64, 0.0, 0.0), (5.0 * k as f64, 3.0 * k as f64), 25.0 + k as f64))
         .collect();
     let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &fast()).unwrap();
     assert!(cal.observability.degenerate, "{:?}", cal.observability);
     assert!(
-        cal.observability
-            .unobservable
-            .iter()
-            .any(|d| d.name == "translation along the plate (along the laser line)"),
+        cal.observability.unobservable.iter().any(|d| d.name == "translation along the plate (along the laser line)"),
         "{:?}",
         cal.observability
     );
@@ -191,32 +136,14 @@ fn tilts_about_one_axis_leave_the_translation_along_it_unobservable() {
 
 #[test]
 fn plane_input_errors() {
-    let sensors: Vec<Iso3> = (0..4)
-        .map(|k| sensor_pose(Vector3::new(0.1 * k as f64, 0.0, 0.0), (0.0, 0.0), 30.0))
-        .collect();
+    let sensors: Vec<Iso3> = (0..4).map(|k| sensor_pose(Vector3::new(0.1 * k as f64, 0.0, 0.0), (0.0, 0.0), 30.0)).collect();
     let mut p = problem_from(&sensors, perturbed_nominal());
     p.nominal_flange_from_sensor.translation.vector.x = f64::INFINITY;
-    assert_eq!(
-        calibrate_plane(&p, &fast()).unwrap_err(),
-        Error::BadNominalMount
-    );
+    assert_eq!(calibrate_plane(&p, &fast()).unwrap_err(), Error::BadNominalMount);
     let mut p = problem_from(&sensors[..2], perturbed_nominal());
-    assert_eq!(
-        calibrate_plane(&p, &fast()).unwrap_err(),
-        Error::TooFewPoses {
-            method: "plane",
-            needed: 3,
-            got: 2
-        }
-    );
+    assert_eq!(calibrate_plane(&p, &fast()).unwrap_err(), Error::TooFewPoses { method: "plane", needed: 3, got: 2 });
     p.profiles.push(p.profiles[0].clone());
-    assert_eq!(
-        calibrate_plane(&p, &fast()).unwrap_err(),
-        Error::CountMismatch {
-            profiles: 3,
-            poses: 2
-        }
-    );
+    assert_eq!(calibrate_plane(&p, &fast()).unwrap_err(), Error::CountMismatch { profiles: 3, poses: 2 });
 }
 
 #[test]
@@ -224,20 +151,11 @@ fn plane_result_serialises_with_jackknife() {
     let mut rng = ChaCha8Rng::seed_from_u64(12);
     let sensors: Vec<Iso3> = (0..6)
         .map(|_| {
-            let axis = Vector3::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                0.2,
-            )
-            .normalize();
+            let axis = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), 0.2).normalize();
             sensor_pose(axis * 0.35, (rng.random_range(-20.0..20.0), 0.0), 30.0)
         })
         .collect();
-    let cal = calibrate_plane(
-        &problem_from(&sensors, perturbed_nominal()),
-        &PlaneOptions::default(),
-    )
-    .unwrap();
+    let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &PlaneOptions::default()).unwrap();
     let json = serde_json::to_value(&cal).unwrap();
     assert_eq!(json["flange_from_sensor"].as_array().unwrap().len(), 4);
     let loo = cal.uncertainty.leave_one_out.as_ref().unwrap();

@@ -13,10 +13,7 @@ use swath_geom::{Iso3, Vector3};
 const RADIUS: f64 = 40.0;
 
 fn true_mount() -> Iso3 {
-    Iso3::from_parts(
-        Vector3::new(12.5, -30.25, 140.75).into(),
-        UnitQuaternion::from_euler_angles(0.1, -0.2, 2.5),
-    )
+    Iso3::from_parts(Vector3::new(12.5, -30.25, 140.75).into(), UnitQuaternion::from_euler_angles(0.1, -0.2, 2.5))
 }
 
 fn center_in_base() -> Vector3 {
@@ -28,22 +25,10 @@ fn center_in_base() -> Vector3 {
 /// facing the sensor (θ ∈ [−1, 1] rad from −Z) is sampled. The robot pose follows from
 /// `base_from_sensor = base_from_flange · flange_from_sensor`.
 fn capture(rng: &mut ChaCha8Rng, n: usize) -> (Profile, Iso3) {
-    let c_s = Vector3::new(
-        rng.random_range(-5.0..5.0),
-        -rng.random_range(5.0..30.0),
-        rng.random_range(-5.0..5.0),
-    );
-    let axis = Vector3::new(
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-    );
+    let c_s = Vector3::new(rng.random_range(-5.0..5.0), -rng.random_range(5.0..30.0), rng.random_range(-5.0..5.0));
+    let axis = Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
     let rotation = UnitQuaternion::from_scaled_axis(axis.normalize() * rng.random_range(0.0..0.7))
-        * UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(
-            std::f64::consts::PI,
-            0.0,
-            0.0,
-        ));
+        * UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(std::f64::consts::PI, 0.0, 0.0));
     let base_from_sensor = Iso3::from_parts((center_in_base() - rotation * c_s).into(), rotation);
     let r = (RADIUS * RADIUS - c_s.y * c_s.y).sqrt();
     let (x, z): (Vec<f32>, Vec<f32>) = (0..n)
@@ -52,36 +37,22 @@ fn capture(rng: &mut ChaCha8Rng, n: usize) -> (Profile, Iso3) {
             ((c_s.x + r * t.sin()) as f32, (c_s.z - r * t.cos()) as f32)
         })
         .unzip();
-    (
-        Profile::new(0, 0, x, z).unwrap(),
-        base_from_sensor * true_mount().inverse(),
-    )
+    (Profile::new(0, 0, x, z).unwrap(), base_from_sensor * true_mount().inverse())
 }
 
 fn problem(seed: u64, poses: usize, radius_mm: Option<f64>) -> SphereProblem {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let (profiles, base_from_flange) = (0..poses).map(|_| capture(&mut rng, 300)).unzip();
-    SphereProblem {
-        profiles,
-        base_from_flange,
-        radius_mm,
-        center_side: CenterSide::NegativeY,
-    }
+    SphereProblem { profiles, base_from_flange, radius_mm, center_side: CenterSide::NegativeY }
 }
 
 fn fast() -> SphereOptions {
-    SphereOptions {
-        jackknife: false,
-        ..SphereOptions::default()
-    }
+    SphereOptions { jackknife: false, ..SphereOptions::default() }
 }
 
 fn mount_error(a: &Iso3) -> (f64, f64) {
     let b = true_mount();
-    (
-        (a.translation.vector - b.translation.vector).norm(),
-        (a.rotation * b.rotation.inverse()).angle(),
-    )
+    ((a.translation.vector - b.translation.vector).norm(), (a.rotation * b.rotation.inverse()).angle())
 }
 
 #[test]
@@ -113,11 +84,7 @@ fn a_pose_with_a_robot_error_is_flagged_by_index() {
     p.base_from_flange[7] = Iso3::translation(1.5, 0.0, 0.0) * p.base_from_flange[7];
     let cal = calibrate_sphere(&p, &fast()).unwrap();
     assert_eq!(cal.outlier_poses, vec![7], "{:?}", cal.per_pose);
-    assert!(
-        cal.notes.iter().any(|n| n.contains("7 (")),
-        "{:?}",
-        cal.notes
-    );
+    assert!(cal.notes.iter().any(|n| n.contains("7 (")), "{:?}", cal.notes);
 }
 
 #[test]
@@ -131,9 +98,7 @@ fn pure_translations_leave_the_mount_offset_unobservable() {
         // Move the flange by a pure translation; the sensor sees the sphere shifted by −shift.
         let shift = Vector3::new(3.0 * k as f64, -2.0 * k as f64, 1.5 * (k % 3) as f64);
         let pose = Iso3::translation(shift.x, shift.y, shift.z) * pose0;
-        let c_s = (pose * true_mount())
-            .inverse_transform_point(&center_in_base().into())
-            .coords;
+        let c_s = (pose * true_mount()).inverse_transform_point(&center_in_base().into()).coords;
         let r = (RADIUS * RADIUS - c_s.y * c_s.y).sqrt();
         let (x, z) = (0..200)
             .map(|i| {
@@ -144,33 +109,12 @@ fn pure_translations_leave_the_mount_offset_unobservable() {
         profiles.push(Profile::new(0, 0, x, z).unwrap());
         poses.push(pose);
     }
-    let p = SphereProblem {
-        profiles,
-        base_from_flange: poses,
-        radius_mm: Some(RADIUS),
-        center_side: CenterSide::NegativeY,
-    };
+    let p = SphereProblem { profiles, base_from_flange: poses, radius_mm: Some(RADIUS), center_side: CenterSide::NegativeY };
     let cal = calibrate_sphere(&p, &fast()).unwrap();
     assert!(cal.observability.degenerate);
-    let names: Vec<&str> = cal
-        .observability
-        .unobservable
-        .iter()
-        .map(|d| d.name.as_str())
-        .collect();
-    assert_eq!(
-        names
-            .iter()
-            .filter(|n| n.starts_with("translation"))
-            .count(),
-        3,
-        "{names:?}"
-    );
-    assert!(
-        cal.notes.iter().any(|n| n.starts_with("DEGENERATE")),
-        "{:?}",
-        cal.notes
-    );
+    let names: Vec<&str> = cal.observability.unobservable.iter().map(|d| d.name.as_str()).collect();
+    assert_eq!(names.iter().filter(|n| n.starts_with("translation")).count(), 3, "{names:?}");
+    assert!(cal.notes.iter().any(|n| n.starts_with("DEGENERATE")), "{:?}", cal.notes);
 }
 
 #[test]
@@ -180,47 +124,21 @@ fn bad_inputs_are_clear_errors() {
     let mut p = good.clone();
     p.profiles.truncate(2);
     p.base_from_flange.truncate(2);
-    assert_eq!(
-        calibrate_sphere(&p, &opts).unwrap_err(),
-        Error::TooFewPoses {
-            method: "sphere",
-            needed: 3,
-            got: 2
-        }
-    );
+    assert_eq!(calibrate_sphere(&p, &opts).unwrap_err(), Error::TooFewPoses { method: "sphere", needed: 3, got: 2 });
     let mut p = good.clone();
     p.base_from_flange.pop();
-    assert_eq!(
-        calibrate_sphere(&p, &opts).unwrap_err(),
-        Error::CountMismatch {
-            profiles: 4,
-            poses: 3
-        }
-    );
+    assert_eq!(calibrate_sphere(&p, &opts).unwrap_err(), Error::CountMismatch { profiles: 4, poses: 3 });
     let mut p = good.clone();
     p.profiles[2].x_mm.iter_mut().for_each(|v| *v = f32::NAN);
     let e = calibrate_sphere(&p, &opts).unwrap_err();
-    assert_eq!(
-        e,
-        Error::TooFewSamples {
-            index: 2,
-            valid: 0,
-            needed: 3
-        }
-    );
+    assert_eq!(e, Error::TooFewSamples { index: 2, valid: 0, needed: 3 });
     assert!(e.to_string().contains("profile 2"));
     let mut p = good.clone();
     p.base_from_flange[1].translation.vector.y = f64::NAN;
-    assert_eq!(
-        calibrate_sphere(&p, &opts).unwrap_err(),
-        Error::NonFinitePose { index: 1 }
-    );
+    assert_eq!(calibrate_sphere(&p, &opts).unwrap_err(), Error::NonFinitePose { index: 1 });
     let mut p = good;
     p.radius_mm = Some(-3.0);
-    assert_eq!(
-        calibrate_sphere(&p, &opts).unwrap_err(),
-        Error::BadRadius { radius_mm: -3.0 }
-    );
+    assert_eq!(calibrate_sphere(&p, &opts).unwrap_err(), Error::BadRadius { radius_mm: -3.0 });
 }
 
 #[test]
@@ -265,10 +183,7 @@ fn with_robot_pose_error_the_jackknife_covers_the_truth_and_the_jacobian_does_no
         *pose = Iso3::translation(shift.x, shift.y, shift.z) * *pose;
     }
     for profile in &mut p.profiles {
-        profile
-            .z_mm
-            .iter_mut()
-            .for_each(|z| *z += point_noise.sample(&mut rng) as f32);
+        profile.z_mm.iter_mut().for_each(|z| *z += point_noise.sample(&mut rng) as f32);
     }
     let cal = calibrate_sphere(&p, &SphereOptions::default()).unwrap();
     let truth = true_mount().translation.vector;
@@ -277,15 +192,8 @@ fn with_robot_pose_error_the_jackknife_covers_the_truth_and_the_jacobian_does_no
         let sigma = &cal.uncertainty.parameters[k];
         let jk = sigma.jackknife_sigma.unwrap();
         let error = (cal.flange_from_sensor.translation.vector[k] - truth[k]).abs();
-        eprintln!(
-            "{}: error {error:.4} mm, jackknife σ {jk:.4} mm, Jacobian σ {:.4} mm",
-            sigma.name, sigma.jacobian_sigma
-        );
-        assert!(
-            error < 4.0 * jk,
-            "{}: error {error} mm, jackknife σ {jk} mm",
-            sigma.name
-        );
+        eprintln!("{}: error {error:.4} mm, jackknife σ {jk:.4} mm, Jacobian σ {:.4} mm", sigma.name, sigma.jacobian_sigma);
+        assert!(error < 4.0 * jk, "{}: error {error} mm, jackknife σ {jk} mm", sigma.name);
         assert!(jk > 3.0 * sigma.jacobian_sigma, "{sigma:?}");
         worst_in_jacobian_sigmas = worst_in_jacobian_sigmas.max(error / sigma.jacobian_sigma);
     }

@@ -66,10 +66,8 @@ struct CalibrationToml {
 impl Calibration {
     /// Parses a calibration file's TOML text; `source_name` names the input in errors.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
-        let raw: CalibrationToml = toml::from_str(text).map_err(|e| Error::Parse {
-            message: e.to_string(),
-            source_name: source_name.to_string(),
-        })?;
+        let raw: CalibrationToml =
+            toml::from_str(text).map_err(|e| Error::Parse { message: e.to_string(), source_name: source_name.to_string() })?;
         let calibration = Self {
             flange_from_sensor: raw.flange_from_sensor.to_iso("flange_from_sensor")?,
             time_offset_ms: raw.time_offset_ms,
@@ -85,35 +83,16 @@ impl Calibration {
     /// Checks a finite offset, finite non-negative sigmas and residuals and an RFC 3339 `created`.
     pub fn validate(&self) -> Result<()> {
         if !self.time_offset_ms.is_finite() {
-            return Err(Error::bad_value(
-                "time_offset_ms",
-                self.time_offset_ms,
-                "must be a finite number of ms",
-            ));
+            return Err(Error::bad_value("time_offset_ms", self.time_offset_ms, "must be a finite number of ms"));
         }
         let s = &self.sigma;
-        let sigmas = s
-            .translation_mm
-            .iter()
-            .chain(&s.rotation_deg)
-            .chain([&s.time_offset_ms]);
+        let sigmas = s.translation_mm.iter().chain(&s.rotation_deg).chain([&s.time_offset_ms]);
         if let Some(bad) = sigmas.copied().find(|v| !(v.is_finite() && *v >= 0.0)) {
-            return Err(Error::bad_value(
-                "sigma",
-                bad,
-                "every sigma must be finite and ≥ 0",
-            ));
+            return Err(Error::bad_value("sigma", bad, "every sigma must be finite and ≥ 0"));
         }
         let r = &self.residuals;
-        if let Some(bad) = [r.rms_mm, r.max_mm]
-            .into_iter()
-            .find(|v| !(v.is_finite() && *v >= 0.0))
-        {
-            return Err(Error::bad_value(
-                "residuals",
-                bad,
-                "residuals must be finite and ≥ 0 mm",
-            ));
+        if let Some(bad) = [r.rms_mm, r.max_mm].into_iter().find(|v| !(v.is_finite() && *v >= 0.0)) {
+            return Err(Error::bad_value("residuals", bad, "residuals must be finite and ≥ 0 mm"));
         }
         check_rfc3339(&self.created)
     }
@@ -133,11 +112,8 @@ impl Calibration {
 
     /// Reads a calibration file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            action: "read",
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| Error::Io { action: "read", path: path.display().to_string(), source })?;
         Self::from_toml_str(&text, &path.display().to_string())
     }
 
@@ -159,13 +135,7 @@ impl Calibration {
 /// Accepts an RFC 3339 date-time with a time zone (`2026-12-12T11:00:00Z`,
 /// `2026-12-12T12:00:00.5+01:00`) or a full date (`2026-12-12`).
 fn check_rfc3339(created: &str) -> Result<()> {
-    let bad = || {
-        Error::bad_value(
-            "created",
-            created,
-            "must be an RFC 3339 date-time such as 2026-12-12T11:00:00Z",
-        )
-    };
+    let bad = || Error::bad_value("created", created, "must be an RFC 3339 date-time such as 2026-12-12T11:00:00Z");
     let parsed = toml::value::Datetime::from_str(created).map_err(|_| bad())?;
     let full_date_time = parsed.date.is_some() && parsed.time.is_some() && parsed.offset.is_some();
     let date_only = parsed.date.is_some() && parsed.time.is_none();

@@ -54,10 +54,7 @@ impl Default for CellConfig {
             world_from_base: Iso3::identity(),
             flange_from_tcp: Iso3::identity(),
             flange_from_sensor: Iso3::translation(0.0, 0.0, 100.0),
-            parts: vec![Part {
-                name: "part".to_string(),
-                base_from_part: Iso3::translation(1000.0, 0.0, 0.0),
-            }],
+            parts: vec![Part { name: "part".to_string(), base_from_part: Iso3::translation(1000.0, 0.0, 0.0) }],
             home_base_from_tcp: Iso3::from_parts(
                 Translation3::new(1000.0, 0.0, 600.0),
                 UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0),
@@ -109,11 +106,7 @@ fn parse_convention(name: Option<&str>, default: Convention) -> Result<Conventio
         None => Ok(default),
         Some(name) => name.parse().map_err(|_| {
             let known: Vec<&str> = Convention::ALL.iter().map(|c| c.name()).collect();
-            Error::bad_value(
-                "robot_convention",
-                name,
-                format!("expected one of {}", known.join(", ")),
-            )
+            Error::bad_value("robot_convention", name, format!("expected one of {}", known.join(", ")))
         }),
     }
 }
@@ -126,53 +119,27 @@ impl CellConfig {
     /// Parses a cell configuration from TOML text; missing keys take the defaults of
     /// [`CellConfig::default`], unknown keys are an error. `source_name` names the input in errors.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
-        let raw: CellToml = toml::from_str(text).map_err(|e| Error::Parse {
-            message: e.to_string(),
-            source_name: source_name.to_string(),
-        })?;
+        let raw: CellToml =
+            toml::from_str(text).map_err(|e| Error::Parse { message: e.to_string(), source_name: source_name.to_string() })?;
         let d = Self::default();
         let parts = match &raw.parts {
             None => d.parts.clone(),
             Some(parts) => parts
                 .iter()
                 .map(|p| {
-                    Ok(Part {
-                        name: p.name.clone(),
-                        base_from_part: p
-                            .base_from_part
-                            .to_iso(&format!("parts.{}.base_from_part", p.name))?,
-                    })
+                    Ok(Part { name: p.name.clone(), base_from_part: p.base_from_part.to_iso(&format!("parts.{}.base_from_part", p.name))? })
                 })
                 .collect::<Result<Vec<_>>>()?,
         };
         let config = Self {
             name: raw.name.unwrap_or(d.name),
-            world_from_base: transform_or(
-                raw.world_from_base.as_ref(),
-                "world_from_base",
-                d.world_from_base,
-            )?,
-            flange_from_tcp: transform_or(
-                raw.flange_from_tcp.as_ref(),
-                "flange_from_tcp",
-                d.flange_from_tcp,
-            )?,
-            flange_from_sensor: transform_or(
-                raw.flange_from_sensor.as_ref(),
-                "flange_from_sensor",
-                d.flange_from_sensor,
-            )?,
-            home_base_from_tcp: transform_or(
-                raw.home_base_from_tcp.as_ref(),
-                "home_base_from_tcp",
-                d.home_base_from_tcp,
-            )?,
+            world_from_base: transform_or(raw.world_from_base.as_ref(), "world_from_base", d.world_from_base)?,
+            flange_from_tcp: transform_or(raw.flange_from_tcp.as_ref(), "flange_from_tcp", d.flange_from_tcp)?,
+            flange_from_sensor: transform_or(raw.flange_from_sensor.as_ref(), "flange_from_sensor", d.flange_from_sensor)?,
+            home_base_from_tcp: transform_or(raw.home_base_from_tcp.as_ref(), "home_base_from_tcp", d.home_base_from_tcp)?,
             parts,
             time_offset_ms: raw.time_offset_ms.unwrap_or(d.time_offset_ms),
-            robot_convention: parse_convention(
-                raw.robot_convention.as_deref(),
-                d.robot_convention,
-            )?,
+            robot_convention: parse_convention(raw.robot_convention.as_deref(), d.robot_convention)?,
             pose_rate_hz: raw.pose_rate_hz.unwrap_or(d.pose_rate_hz),
             sensor_model: raw.sensor_model.unwrap_or(d.sensor_model),
         };
@@ -183,18 +150,10 @@ impl CellConfig {
     /// Checks the scalar values: a finite positive pose rate and a finite time offset.
     pub fn validate(&self) -> Result<()> {
         if !(self.pose_rate_hz.is_finite() && self.pose_rate_hz > 0.0) {
-            return Err(Error::bad_value(
-                "pose_rate_hz",
-                self.pose_rate_hz,
-                "must be a finite rate > 0 Hz",
-            ));
+            return Err(Error::bad_value("pose_rate_hz", self.pose_rate_hz, "must be a finite rate > 0 Hz"));
         }
         if !self.time_offset_ms.is_finite() {
-            return Err(Error::bad_value(
-                "time_offset_ms",
-                self.time_offset_ms,
-                "must be a finite number of ms",
-            ));
+            return Err(Error::bad_value("time_offset_ms", self.time_offset_ms, "must be a finite number of ms"));
         }
         Ok(())
     }
@@ -214,10 +173,7 @@ impl CellConfig {
             parts: Some(
                 self.parts
                     .iter()
-                    .map(|p| PartToml {
-                        name: p.name.clone(),
-                        base_from_part: TransformToml::from_iso(&p.base_from_part),
-                    })
+                    .map(|p| PartToml { name: p.name.clone(), base_from_part: TransformToml::from_iso(&p.base_from_part) })
                     .collect(),
             ),
         };
@@ -226,11 +182,8 @@ impl CellConfig {
 
     /// Reads a cell configuration from a TOML file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            action: "read",
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| Error::Io { action: "read", path: path.display().to_string(), source })?;
         Self::from_toml_str(&text, &path.display().to_string())
     }
 
@@ -245,11 +198,7 @@ impl CellConfig {
 
     /// This configuration with a calibration applied: its `flange_from_sensor` and time offset.
     pub fn with_calibration(&self, calibration: &Calibration) -> Self {
-        Self {
-            flange_from_sensor: calibration.flange_from_sensor,
-            time_offset_ms: calibration.time_offset_ms,
-            ..self.clone()
-        }
+        Self { flange_from_sensor: calibration.flange_from_sensor, time_offset_ms: calibration.time_offset_ms, ..self.clone() }
     }
 
     /// The clock offset δ in nanoseconds (rounded to the nearest ns).

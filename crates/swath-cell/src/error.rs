@@ -50,19 +50,12 @@ pub enum Error {
 impl Error {
     /// A [`Error::BadValue`] from its parts.
     pub fn bad_value(key: &str, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
-        Error::BadValue {
-            key: key.to_string(),
-            value: value.to_string(),
-            reason: reason.into(),
-        }
+        Error::BadValue { key: key.to_string(), value: value.to_string(), reason: reason.into() }
     }
 
     /// A [`Error::BadTransform`] from its parts.
     pub fn bad_transform(key: &str, reason: impl Into<String>) -> Self {
-        Error::BadTransform {
-            key: key.to_string(),
-            reason: reason.into(),
-        }
+        Error::BadTransform { key: key.to_string(), reason: reason.into() }
     }
 }
 

@@ -41,9 +41,7 @@ impl TransformToml {
         let t = iso.translation.vector;
         Self {
             xyz_mm: Some([t.x, t.y, t.z].map(no_negative_zero)),
-            rpy_deg: Some(
-                [roll.to_degrees(), pitch.to_degrees(), yaw.to_degrees()].map(no_negative_zero),
-            ),
+            rpy_deg: Some([roll.to_degrees(), pitch.to_degrees(), yaw.to_degrees()].map(no_negative_zero)),
             kuka: None,
             matrix: None,
         }
@@ -52,15 +50,9 @@ impl TransformToml {
     /// The rigid transform this table describes; `key` names it in errors.
     pub fn to_iso(&self, key: &str) -> Result<Iso3> {
         let euler = self.xyz_mm.is_some() || self.rpy_deg.is_some();
-        let forms = [euler, self.kuka.is_some(), self.matrix.is_some()]
-            .iter()
-            .filter(|f| **f)
-            .count();
+        let forms = [euler, self.kuka.is_some(), self.matrix.is_some()].iter().filter(|f| **f).count();
         if forms != 1 {
-            return Err(Error::bad_transform(
-                key,
-                format!("give exactly one form (xyz_mm/rpy_deg, kuka or matrix), found {forms}"),
-            ));
+            return Err(Error::bad_transform(key, format!("give exactly one form (xyz_mm/rpy_deg, kuka or matrix), found {forms}")));
         }
         if let Some(k) = self.kuka {
             check_finite(key, &k)?;
@@ -84,20 +76,13 @@ fn no_negative_zero(v: f64) -> f64 {
 
 fn check_finite(key: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(Error::bad_transform(
-            key,
-            format!("value {i} is not finite ({})", values[i]),
-        )),
+        Some(i) => Err(Error::bad_transform(key, format!("value {i} is not finite ({})", values[i]))),
         None => Ok(()),
     }
 }
 
 fn iso_from_xyz_rpy_deg(xyz_mm: [f64; 3], rpy_deg: [f64; 3]) -> Iso3 {
-    let rotation = UnitQuaternion::from_euler_angles(
-        rpy_deg[0].to_radians(),
-        rpy_deg[1].to_radians(),
-        rpy_deg[2].to_radians(),
-    );
+    let rotation = UnitQuaternion::from_euler_angles(rpy_deg[0].to_radians(), rpy_deg[1].to_radians(), rpy_deg[2].to_radians());
     Iso3::from_parts(Translation3::new(xyz_mm[0], xyz_mm[1], xyz_mm[2]), rotation)
 }
 
@@ -108,35 +93,21 @@ pub fn iso_from_rows(key: &str, rows: &[[f64; 4]; 4]) -> Result<Iso3> {
         check_finite(key, row)?;
     }
     let m = Matrix4::from_fn(|r, c| rows[r][c]);
-    let bottom_error = (m.row(3) - nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0))
-        .abs()
-        .max();
+    let bottom_error = (m.row(3) - nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0)).abs().max();
     if bottom_error > RIGID_TOLERANCE {
-        return Err(Error::bad_transform(
-            key,
-            format!("last row must be [0, 0, 0, 1], off by {bottom_error:e}"),
-        ));
+        return Err(Error::bad_transform(key, format!("last row must be [0, 0, 0, 1], off by {bottom_error:e}")));
     }
     let r: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
     let orthonormal_error = (r.transpose() * r - Matrix3::identity()).abs().max();
     if orthonormal_error > RIGID_TOLERANCE {
-        return Err(Error::bad_transform(
-            key,
-            format!("rotation is not orthonormal: |RᵀR − I| = {orthonormal_error:e}"),
-        ));
+        return Err(Error::bad_transform(key, format!("rotation is not orthonormal: |RᵀR − I| = {orthonormal_error:e}")));
     }
     let det = r.determinant();
     if det < 0.0 {
-        return Err(Error::bad_transform(
-            key,
-            format!("rotation is a reflection (det = {det})"),
-        ));
+        return Err(Error::bad_transform(key, format!("rotation is a reflection (det = {det})")));
     }
     let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
-    Ok(Iso3::from_parts(
-        Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]),
-        rotation,
-    ))
+    Ok(Iso3::from_parts(Translation3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]), rotation))
 }
 
 #[cfg(test)]
@@ -145,33 +116,18 @@ mod tests {
 
     #[test]
     fn kuka_form_is_rz_a_ry_b_rx_c() {
-        let t = TransformToml {
-            kuka: Some([1.0, 2.0, 3.0, 30.0, -20.0, 10.0]),
-            ..Default::default()
-        };
+        let t = TransformToml { kuka: Some([1.0, 2.0, 3.0, 30.0, -20.0, 10.0]), ..Default::default() };
         let iso = t.to_iso("k").unwrap();
         let expect = Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), 30f64.to_radians())
             * Rotation3::from_axis_angle(&nalgebra::Vector3::y_axis(), -20f64.to_radians())
             * Rotation3::from_axis_angle(&nalgebra::Vector3::x_axis(), 10f64.to_radians());
-        assert!(
-            (iso.rotation.to_rotation_matrix().matrix() - expect.matrix())
-                .abs()
-                .max()
-                < 1e-12
-        );
-        assert_eq!(
-            iso.translation.vector,
-            nalgebra::Vector3::new(1.0, 2.0, 3.0)
-        );
+        assert!((iso.rotation.to_rotation_matrix().matrix() - expect.matrix()).abs().max() < 1e-12);
+        assert_eq!(iso.translation.vector, nalgebra::Vector3::new(1.0, 2.0, 3.0));
     }
 
     #[test]
     fn two_forms_at_once_are_rejected() {
-        let t = TransformToml {
-            xyz_mm: Some([0.0; 3]),
-            kuka: Some([0.0; 6]),
-            ..Default::default()
-        };
+        let t = TransformToml { xyz_mm: Some([0.0; 3]), kuka: Some([0.0; 6]), ..Default::default() };
         assert!(matches!(t.to_iso("x"), Err(Error::BadTransform { .. })));
     }
 }

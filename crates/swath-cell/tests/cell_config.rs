@@ -17,11 +17,7 @@ fn assert_cells_close(a: &CellConfig, b: &CellConfig) {
     assert_eq!(a.time_offset_ms, b.time_offset_ms);
     assert_iso_close(&a.world_from_base, &b.world_from_base, "world_from_base");
     assert_iso_close(&a.flange_from_tcp, &b.flange_from_tcp, "flange_from_tcp");
-    assert_iso_close(
-        &a.flange_from_sensor,
-        &b.flange_from_sensor,
-        "flange_from_sensor",
-    );
+    assert_iso_close(&a.flange_from_sensor, &b.flange_from_sensor, "flange_from_sensor");
     assert_iso_close(&a.home_base_from_tcp, &b.home_base_from_tcp, "home");
     assert_eq!(a.parts.len(), b.parts.len());
     for (p, q) in a.parts.iter().zip(&b.parts) {
@@ -67,11 +63,7 @@ fn the_three_transform_forms_agree_with_a_hand_written_matrix() {
     "#;
     let c = CellConfig::from_toml_str(text, "forms").unwrap();
     let p = c.flange_from_sensor * nalgebra::Point3::new(1.0, 0.0, 0.0);
-    assert_relative_eq!(
-        p.coords,
-        nalgebra::Vector3::new(10.0, 21.0, 30.0),
-        epsilon = 1e-12
-    );
+    assert_relative_eq!(p.coords, nalgebra::Vector3::new(10.0, 21.0, 30.0), epsilon = 1e-12);
     assert_iso_close(&c.world_from_base, &c.flange_from_sensor, "rpy vs matrix");
     assert_iso_close(&c.flange_from_tcp, &c.flange_from_sensor, "kuka vs matrix");
 }
@@ -79,8 +71,7 @@ fn the_three_transform_forms_agree_with_a_hand_written_matrix() {
 #[test]
 fn kuka_abc_is_rz_ry_rx_in_degrees() {
     // A = 0, B = 90, C = 0: Ry(90°) maps x → −z.
-    let c =
-        CellConfig::from_toml_str("flange_from_tcp = { kuka = [0, 0, 0, 0, 90, 0] }", "k").unwrap();
+    let c = CellConfig::from_toml_str("flange_from_tcp = { kuka = [0, 0, 0, 0, 90, 0] }", "k").unwrap();
     let v = c.flange_from_tcp.rotation * nalgebra::Vector3::x();
     assert_relative_eq!(v, nalgebra::Vector3::new(0.0, 0.0, -1.0), epsilon = 1e-12);
 }
@@ -90,10 +81,7 @@ fn unknown_keys_are_rejected_with_their_name() {
     let err = CellConfig::from_toml_str("pose_rate = 250.0", "typo.toml").unwrap_err();
     let msg = err.to_string();
     assert!(matches!(err, Error::Parse { .. }));
-    assert!(
-        msg.contains("pose_rate") && msg.contains("typo.toml"),
-        "{msg}"
-    );
+    assert!(msg.contains("pose_rate") && msg.contains("typo.toml"), "{msg}");
     let err = CellConfig::from_toml_str("world_from_base = { xyz = [0, 0, 0] }", "t").unwrap_err();
     assert!(err.to_string().contains("xyz"), "{err}");
 }
@@ -102,38 +90,18 @@ fn unknown_keys_are_rejected_with_their_name() {
 fn non_rigid_matrices_and_double_forms_are_rejected() {
     let scaled = "flange_from_sensor = { matrix = [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]] }";
     let err = CellConfig::from_toml_str(scaled, "s").unwrap_err();
-    assert!(
-        matches!(&err, Error::BadTransform { key, .. } if key == "flange_from_sensor"),
-        "{err}"
-    );
+    assert!(matches!(&err, Error::BadTransform { key, .. } if key == "flange_from_sensor"), "{err}");
     let mirror = "flange_from_sensor = { matrix = [[-1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]] }";
-    assert!(CellConfig::from_toml_str(mirror, "m")
-        .unwrap_err()
-        .to_string()
-        .contains("reflection"));
+    assert!(CellConfig::from_toml_str(mirror, "m").unwrap_err().to_string().contains("reflection"));
     let both = "flange_from_sensor = { xyz_mm = [0, 0, 0], kuka = [0, 0, 0, 0, 0, 0] }";
-    assert!(matches!(
-        CellConfig::from_toml_str(both, "b"),
-        Err(Error::BadTransform { .. })
-    ));
+    assert!(matches!(CellConfig::from_toml_str(both, "b"), Err(Error::BadTransform { .. })));
 }
 
 #[test]
 fn bad_scalars_are_rejected() {
-    assert!(
-        CellConfig::from_toml_str("robot_convention = \"kawasaki\"", "c")
-            .unwrap_err()
-            .to_string()
-            .contains("kawasaki")
-    );
-    assert!(matches!(
-        CellConfig::from_toml_str("pose_rate_hz = -5.0", "r"),
-        Err(Error::BadValue { .. })
-    ));
-    assert!(matches!(
-        CellConfig::from_toml_str("pose_rate_hz = nan", "r"),
-        Err(Error::BadValue { .. })
-    ));
+    assert!(CellConfig::from_toml_str("robot_convention = \"kawasaki\"", "c").unwrap_err().to_string().contains("kawasaki"));
+    assert!(matches!(CellConfig::from_toml_str("pose_rate_hz = -5.0", "r"), Err(Error::BadValue { .. })));
+    assert!(matches!(CellConfig::from_toml_str("pose_rate_hz = nan", "r"), Err(Error::BadValue { .. })));
 }
 
 #[test]
@@ -148,35 +116,17 @@ fn parts_are_read_in_order() {
     "#;
     let c = CellConfig::from_toml_str(text, "parts").unwrap();
     assert_eq!(c.parts.len(), 2);
-    assert_eq!(
-        c.part("node").unwrap().base_from_part.translation.vector,
-        nalgebra::Vector3::new(1200.0, -50.0, 10.0)
-    );
-    assert_relative_eq!(
-        c.part("plate").unwrap().base_from_part.rotation.angle(),
-        std::f64::consts::FRAC_PI_4,
-        epsilon = 1e-12
-    );
+    assert_eq!(c.part("node").unwrap().base_from_part.translation.vector, nalgebra::Vector3::new(1200.0, -50.0, 10.0));
+    assert_relative_eq!(c.part("plate").unwrap().base_from_part.rotation.angle(), std::f64::consts::FRAC_PI_4, epsilon = 1e-12);
 }
 
 fn sample_calibration() -> Calibration {
     Calibration {
-        flange_from_sensor: Iso3::new(
-            nalgebra::Vector3::new(1.5, -2.0, 101.25),
-            nalgebra::Vector3::new(0.01, -0.02, 0.005),
-        ),
+        flange_from_sensor: Iso3::new(nalgebra::Vector3::new(1.5, -2.0, 101.25), nalgebra::Vector3::new(0.01, -0.02, 0.005)),
         time_offset_ms: 12.5,
-        sigma: CalibrationSigma {
-            translation_mm: [0.01, 0.02, 0.03],
-            rotation_deg: [0.001, 0.002, 0.003],
-            time_offset_ms: 0.1,
-        },
+        sigma: CalibrationSigma { translation_mm: [0.01, 0.02, 0.03], rotation_deg: [0.001, 0.002, 0.003], time_offset_ms: 0.1 },
         source: vec!["sphere-sweeps.mcap".into()],
-        residuals: ResidualStats {
-            rms_mm: 0.012,
-            max_mm: 0.05,
-            count: 12000,
-        },
+        residuals: ResidualStats { rms_mm: 0.012, max_mm: 0.05, count: 12000 },
         created: "2026-12-12T11:00:00Z".into(),
     }
 }
@@ -188,15 +138,8 @@ fn calibration_file_round_trips_and_applies_to_the_cell() {
     let cal = sample_calibration();
     cal.save(&path).unwrap();
     let back = Calibration::load(&path).unwrap();
-    assert_iso_close(
-        &back.flange_from_sensor,
-        &cal.flange_from_sensor,
-        "flange_from_sensor",
-    );
-    assert_eq!(
-        (back.time_offset_ms, back.sigma, back.residuals),
-        (cal.time_offset_ms, cal.sigma, cal.residuals)
-    );
+    assert_iso_close(&back.flange_from_sensor, &cal.flange_from_sensor, "flange_from_sensor");
+    assert_eq!((back.time_offset_ms, back.sigma, back.residuals), (cal.time_offset_ms, cal.sigma, cal.residuals));
     assert_eq!((&back.source, &back.created), (&cal.source, &cal.created));
     let cell = CellConfig::default().with_calibration(&back);
     assert_iso_close(&cell.flange_from_sensor, &cal.flange_from_sensor, "applied");
@@ -208,31 +151,18 @@ fn calibration_with_bad_date_or_negative_sigma_is_rejected() {
     let mut cal = sample_calibration();
     cal.created = "12/12/2026".into();
     let text = cal.to_toml_string().unwrap();
-    assert!(Calibration::from_toml_str(&text, "c")
-        .unwrap_err()
-        .to_string()
-        .contains("RFC 3339"));
+    assert!(Calibration::from_toml_str(&text, "c").unwrap_err().to_string().contains("RFC 3339"));
     let mut cal = sample_calibration();
     cal.sigma.time_offset_ms = -1.0;
     let text = cal.to_toml_string().unwrap();
-    assert!(matches!(
-        Calibration::from_toml_str(&text, "c"),
-        Err(Error::BadValue { .. })
-    ));
-    assert!(matches!(
-        Calibration::load(std::path::Path::new("/nonexistent/c.toml")),
-        Err(Error::Io { .. })
-    ));
+    assert!(matches!(Calibration::from_toml_str(&text, "c"), Err(Error::BadValue { .. })));
+    assert!(matches!(Calibration::load(std::path::Path::new("/nonexistent/c.toml")), Err(Error::Io { .. })));
 }
 
 /// The ```toml blocks of docs/cell.md, in order.
 fn doc_toml_blocks() -> Vec<String> {
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/cell.md"))
-        .expect("docs/cell.md is readable");
-    doc.split("```toml\n")
-        .skip(1)
-        .map(|b| b.split("```").next().unwrap_or_default().to_string())
-        .collect()
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/cell.md")).expect("docs/cell.md is readable");
+    doc.split("```toml\n").skip(1).map(|b| b.split("```").next().unwrap_or_default().to_string()).collect()
 }
 
 #[test]

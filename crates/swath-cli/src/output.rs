@@ -25,12 +25,7 @@ impl Table {
     pub fn render(&self) -> String {
         let cols = self.header.len().max(self.rows.iter().map(Vec::len).max().unwrap_or(0));
         let width = |c: usize| {
-            std::iter::once(&self.header)
-                .chain(&self.rows)
-                .filter_map(|r| r.get(c))
-                .map(|s| s.chars().count())
-                .max()
-                .unwrap_or(0)
+            std::iter::once(&self.header).chain(&self.rows).filter_map(|r| r.get(c)).map(|s| s.chars().count()).max().unwrap_or(0)
         };
         let widths: Vec<usize> = (0..cols).map(width).collect();
         let line = |cells: &[String]| {

@@ -30,7 +30,23 @@ fn real_sphere_capture_calibrates_to_at_most_0_125_mm() {
     let svg = tmp.path().join("residuals.svg");
     let lines = format!("{}/line_*.yml", dir.display());
     let poses = dir.join("poses_xyzwpr.txt");
-    let (ok, stdout, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40", "--out", s(&calib), "--svg", s(&svg), "--json"]);
+    let (ok, stdout, stderr) = swath(&[
+        "calibrate",
+        "sphere",
+        "--lines",
+        &lines,
+        "--poses",
+        s(&poses),
+        "--pose-format",
+        "fanuc",
+        "--radius",
+        "40",
+        "--out",
+        s(&calib),
+        "--svg",
+        s(&svg),
+        "--json",
+    ]);
     assert!(ok, "{stderr}");
     let result = json(&stdout);
     let rms = result["rms_mm"].as_f64().expect("rms_mm");
@@ -44,7 +60,8 @@ fn real_sphere_capture_calibrates_to_at_most_0_125_mm() {
     // The calibration file feeds `swath build --calib`: the mapped points lie on one sphere of
     // radius 40 mm (checked here by an independent least-squares sphere fit).
     let cloud = tmp.path().join("sphere.xyz");
-    let (ok, _, stderr) = swath(&["build", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--calib", s(&calib), "--out", s(&cloud)]);
+    let (ok, _, stderr) =
+        swath(&["build", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--calib", s(&calib), "--out", s(&cloud)]);
     assert!(ok, "{stderr}");
     let points = read_xyz(&cloud);
     assert!(points.len() > 30_000);
@@ -72,7 +89,14 @@ fn plate_scans_recover_the_mount_that_generated_them() {
     let start = Pose { xyz: [10.0, -5.0, 100.0], wpr: [0.0, 0.0, 90.0] }.matrix();
     let mut args: Vec<String> = ["calibrate", "plane", "--lines"].iter().map(|v| v.to_string()).collect();
     args.push(format!("{}/plate_*.yml", tmp.path().display()));
-    args.extend(["--poses".to_string(), poses.display().to_string(), "--pose-format".into(), "fanuc".into(), "--json".into(), "--initial".into()]);
+    args.extend([
+        "--poses".to_string(),
+        poses.display().to_string(),
+        "--pose-format".into(),
+        "fanuc".into(),
+        "--json".into(),
+        "--initial".into(),
+    ]);
     args.extend(start.iter().flatten().map(|v| v.to_string()));
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let (ok, stdout, stderr) = swath(&refs);
@@ -176,7 +200,8 @@ fn write_plate_capture(dir: &Path, mount: &Pose, flange_poses: &[Pose]) -> PathB
             let z = -(base_from_sensor[2][3] + x * base_from_sensor[2][0]) / base_from_sensor[2][2];
             values.push(format!("{x:e}, 0., {z:e}"));
         }
-        std::fs::write(dir.join(format!("plate_{:02}.yml", i + 1)), format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", values.join(", "))).expect("write yml");
+        std::fs::write(dir.join(format!("plate_{:02}.yml", i + 1)), format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", values.join(", ")))
+            .expect("write yml");
         pose_text.push_str(&format!("{} {} {} {} {} {}\n", pose.xyz[0], pose.xyz[1], pose.xyz[2], pose.wpr[0], pose.wpr[1], pose.wpr[2]));
     }
     let path = dir.join("plate_poses.txt");
@@ -189,7 +214,8 @@ fn read_xyz(path: &Path) -> Vec<[f64; 3]> {
         .expect("read")
         .lines()
         .filter_map(|l| {
-            let v: Vec<f64> = l.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).take(3).map_while(|t| t.parse().ok()).collect();
+            let v: Vec<f64> =
+                l.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).take(3).map_while(|t| t.parse().ok()).collect();
             (v.len() == 3).then(|| [v[0], v[1], v[2]])
         })
         .collect()
@@ -221,8 +247,9 @@ fn solve4(mut a: [[f64; 4]; 4], mut b: [f64; 4]) -> [f64; 4] {
         b.swap(col, pivot);
         for row in col + 1..4 {
             let f = a[row][col] / a[col][col];
-            for k in col..4 {
-                a[row][k] -= f * a[col][k];
+            let pivot_row = a[col];
+            for (k, value) in a[row].iter_mut().enumerate().skip(col) {
+                *value -= f * pivot_row[k];
             }
             b[row] -= f * b[col];
         }

@@ -21,7 +21,8 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     let out = dir.path().join("out");
     let (ok, _, stderr) = swath(&["demo", "--out", out.to_str().expect("utf8"), "--spacing-mm", "3", "--samples", "320", "--json"]);
     assert!(ok, "{stderr}");
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
     assert_eq!(summary["sweeps"].as_array().expect("sweeps").len(), 6);
     let scene = info(&out.join("scene.stl"));
     assert!(scene["triangles"].as_u64().expect("triangles") > 100);
@@ -50,7 +51,20 @@ fn demo_on_a_user_mesh_about_a_given_centre() {
     // A 100 mm cube, top face at z = 50, written by hand as ASCII STL (12 triangles).
     let (lo, hi) = (-50.0f32, 50.0f32);
     let v = |i: u32| [if i & 1 == 0 { lo } else { hi } + 800.0, if i & 2 == 0 { lo } else { hi }, if i & 4 == 0 { lo } else { hi }];
-    let faces = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+    let faces = [
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
     let mut stl = String::from("solid cube\n");
     for f in faces {
         stl.push_str("facet normal 0 0 0\nouter loop\n");
@@ -65,10 +79,22 @@ fn demo_on_a_user_mesh_about_a_given_centre() {
     std::fs::write(&part, stl).expect("write stl");
     let out = dir.path().join("out");
     let (ok, _, stderr) = swath(&[
-        "demo", "--scene", part.to_str().expect("utf8"), "--center", "800,0,50", "--out", out.to_str().expect("utf8"), "--spacing-mm", "5", "--samples", "200", "--json",
+        "demo",
+        "--scene",
+        part.to_str().expect("utf8"),
+        "--center",
+        "800,0,50",
+        "--out",
+        out.to_str().expect("utf8"),
+        "--spacing-mm",
+        "5",
+        "--samples",
+        "200",
+        "--json",
     ]);
     assert!(ok, "{stderr}");
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
     assert_eq!(summary["center_mm"], serde_json::json!([800.0, 0.0, 50.0]));
     assert!(summary["valid_points"].as_u64().expect("points") > 1000);
     assert!(summary["accuracy"]["rms_mm"].as_f64().expect("rms") < 0.05);

@@ -14,7 +14,8 @@ fn json(text: &str) -> serde_json::Value {
 #[test]
 fn kuka_to_matrix_matches_hand_computed_rotation() {
     // Rz(90°)·Ry(0)·Rx(−90°), multiplied out by hand.
-    let (ok, stdout, stderr) = swath(&["pose", "convert", "--from", "kuka", "--to", "matrix", "100", "200", "300", "90", "0", "-90", "--json"]);
+    let (ok, stdout, stderr) =
+        swath(&["pose", "convert", "--from", "kuka", "--to", "matrix", "100", "200", "300", "90", "0", "-90", "--json"]);
     assert!(ok, "{stderr}");
     let m = json(&stdout)["matrix"].clone();
     let expect = [[0.0, 0.0, -1.0, 100.0], [1.0, 0.0, 0.0, 200.0], [0.0, -1.0, 0.0, 300.0], [0.0, 0.0, 0.0, 1.0]];
@@ -44,7 +45,8 @@ fn matrix_back_to_fanuc_gives_the_same_rotation_in_canonical_range() {
 #[test]
 fn ur_pose_is_metres_and_rotation_vector() {
     // 90° about Z as a rotation vector; 0.1 m = 100 mm.
-    let (ok, stdout, stderr) = swath(&["pose", "convert", "--from", "ur", "--to", "kuka", "0.1", "-0.2", "0.3", "0", "0", "1.5707963267948966", "--json"]);
+    let (ok, stdout, stderr) =
+        swath(&["pose", "convert", "--from", "ur", "--to", "kuka", "0.1", "-0.2", "0.3", "0", "0", "1.5707963267948966", "--json"]);
     assert!(ok, "{stderr}");
     let pose: Vec<f64> = json(&stdout)["pose"].as_array().expect("pose").iter().map(|v| v.as_f64().expect("num")).collect();
     let expect = [100.0, -200.0, 300.0, 90.0, 0.0, 0.0];

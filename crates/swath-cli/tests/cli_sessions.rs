@@ -21,7 +21,20 @@ fn a_simulated_session_replays_to_the_same_cloud_bit_for_bit() {
     let session = dir.path().join("s.mcap");
     let direct = dir.path().join("direct.ply");
     let replay = dir.path().join("replay.ply");
-    let (ok, _, stderr) = swath(&["simulate", "--out", p(&session), "--sweeps", "0,3", "--spacing-mm", "4", "--samples", "300", "--cloud-out", p(&direct), "--json"]);
+    let (ok, _, stderr) = swath(&[
+        "simulate",
+        "--out",
+        p(&session),
+        "--sweeps",
+        "0,3",
+        "--spacing-mm",
+        "4",
+        "--samples",
+        "300",
+        "--cloud-out",
+        p(&direct),
+        "--json",
+    ]);
     assert!(ok, "{stderr}");
     let (ok, stdout, stderr) = swath(&["build", p(&session), "--out", p(&replay), "--json"]);
     assert!(ok, "{stderr}");
@@ -36,7 +49,24 @@ fn an_uncorrected_latency_ruins_the_cloud_and_the_offset_repairs_it() {
     let dir = tempfile::tempdir().expect("tempdir");
     let session = dir.path().join("late.mcap");
     // 20 ms latency recorded as an uncalibrated cell (offset 0) at 250 mm/s: a 5 mm shift.
-    let (ok, _, stderr) = swath(&["simulate", "--out", p(&session), "--sweeps", "1", "--spacing-mm", "4", "--samples", "300", "--speed-mm-s", "250", "--latency-ms", "20", "--record-offset-ms", "0", "--json"]);
+    let (ok, _, stderr) = swath(&[
+        "simulate",
+        "--out",
+        p(&session),
+        "--sweeps",
+        "1",
+        "--spacing-mm",
+        "4",
+        "--samples",
+        "300",
+        "--speed-mm-s",
+        "250",
+        "--latency-ms",
+        "20",
+        "--record-offset-ms",
+        "0",
+        "--json",
+    ]);
     assert!(ok, "{stderr}");
     let out = dir.path().join("c.ply");
     let (ok, stdout, stderr) = swath(&["build", p(&session), "--out", p(&out), "--json"]);
@@ -56,17 +86,33 @@ fn a_plain_text_recording_builds_where_the_maths_says() {
     // moving along base X from 0 to 100 mm in one second; each profile sees the floor at 380 mm.
     let profiles = dir.path().join("profiles.csv");
     let poses = dir.path().join("poses.csv");
-    std::fs::write(&profiles, "t_ns,seq,x0,z0,x1,z1,x2,z2\n250000000,0,-10,380,0,380,10,380\n500000000,1,-10,380,NaN,NaN,10,380\n").expect("write");
+    std::fs::write(&profiles, "t_ns,seq,x0,z0,x1,z1,x2,z2\n250000000,0,-10,380,0,380,10,380\n500000000,1,-10,380,NaN,NaN,10,380\n")
+        .expect("write");
     std::fs::write(&poses, "t_ns,X,Y,Z,A,B,C\n0,0,0,500,0,0,180\n1000000000,100,0,500,0,0,180\n").expect("write");
     let out = dir.path().join("cloud.xyz");
-    let (ok, stdout, stderr) = swath(&["build", "--profiles", p(&profiles), "--poses", p(&poses), "--pose-format", "kuka", "--max-gap-ms", "1500", "--out", p(&out), "--json"]);
+    let (ok, stdout, stderr) = swath(&[
+        "build",
+        "--profiles",
+        p(&profiles),
+        "--poses",
+        p(&poses),
+        "--pose-format",
+        "kuka",
+        "--max-gap-ms",
+        "1500",
+        "--out",
+        p(&out),
+        "--json",
+    ]);
     assert!(ok, "{stderr}");
     assert_eq!(json(&stdout)["valid_points"], 5);
     let text = std::fs::read_to_string(&out).expect("read cloud");
     let rows: Vec<Vec<f64>> = text
         .lines()
         .filter(|l| !l.starts_with('#') && l.chars().next().is_some_and(|c| c.is_ascii_digit() || c == '-'))
-        .map(|l| l.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).take(3).map(|v| v.parse().expect("number")).collect())
+        .map(|l| {
+            l.split(|c: char| c == ',' || c.is_whitespace()).filter(|s| !s.is_empty()).take(3).map(|v| v.parse().expect("number")).collect()
+        })
         .collect();
     assert_eq!(rows.len(), 5);
     // Default cell: the sensor is 100 mm out along the flange Z (docs/cell.md), which points

@@ -115,10 +115,7 @@ pub fn map_profiles(profiles: &[Profile], world_from_sensor: &[RowPose], options
 
 fn check_shape(profiles: &[Profile], poses: &[RowPose]) -> Result<usize> {
     if profiles.len() != poses.len() {
-        return Err(Error::BadProfile {
-            seq: 0,
-            what: format!("{} profiles but {} poses", profiles.len(), poses.len()),
-        });
+        return Err(Error::BadProfile { seq: 0, what: format!("{} profiles but {} poses", profiles.len(), poses.len()) });
     }
     let cols = profiles.first().map_or(0, Profile::len);
     for p in profiles {
@@ -144,12 +141,10 @@ mod tests {
 
     #[test]
     fn maps_sensor_plane_through_pose_like_nalgebra() {
-        let world_from_sensor = Iso3::from_parts(
-            Translation3::new(100.0, -20.0, 400.0),
-            UnitQuaternion::from_euler_angles(0.3, -0.7, 1.2),
-        );
+        let world_from_sensor = Iso3::from_parts(Translation3::new(100.0, -20.0, 400.0), UnitQuaternion::from_euler_angles(0.3, -0.7, 1.2));
         let p = Profile::new(0, 0, vec![1.5, f32::NAN, -30.0], vec![380.0, 1.0, 420.5]).unwrap();
-        let out = map_profiles(&[p.clone()], &[Some(world_from_sensor)], &MapOptions { with_sensor_position: true, scan_id: Some(3) }).unwrap();
+        let out =
+            map_profiles(std::slice::from_ref(&p), &[Some(world_from_sensor)], &MapOptions { with_sensor_position: true, scan_id: Some(3) }).unwrap();
         for i in [0, 2] {
             let expect = world_from_sensor * nalgebra::Point3::new(p.x_mm[i] as f64, 0.0, p.z_mm[i] as f64);
             let got = out.cloud.positions[i];
@@ -166,7 +161,8 @@ mod tests {
     #[test]
     fn unposed_rows_are_kept_and_reported() {
         let p = Profile::new(0, 0, vec![0.0; 4], vec![1.0; 4]).unwrap();
-        let out = map_profiles(&[p.clone(), p.clone(), p], &[Some(Iso3::identity()), None, Some(Iso3::identity())], &MapOptions::default()).unwrap();
+        let out = map_profiles(&[p.clone(), p.clone(), p], &[Some(Iso3::identity()), None, Some(Iso3::identity())], &MapOptions::default())
+            .unwrap();
         assert_eq!(out.unposed_rows, vec![1]);
         assert_eq!(out.cloud.len(), 12);
         assert_eq!(out.cloud.valid_count(), 8);

@@ -35,21 +35,12 @@ impl Profile {
     /// measured from the sensor's +Z axis towards +X. Non-finite or non-positive ranges are invalid.
     pub fn from_polar(stamp_nanos: i64, seq: u64, range_mm: &[f32], angle_rad: &[f32]) -> Result<Self> {
         if range_mm.len() != angle_rad.len() {
-            return Err(Error::BadProfile {
-                seq,
-                what: format!("{} ranges but {} angles", range_mm.len(), angle_rad.len()),
-            });
+            return Err(Error::BadProfile { seq, what: format!("{} ranges but {} angles", range_mm.len(), angle_rad.len()) });
         }
         let (x_mm, z_mm) = range_mm
             .iter()
             .zip(angle_rad)
-            .map(|(&r, &a)| {
-                if r.is_finite() && r > 0.0 {
-                    (r * a.sin(), r * a.cos())
-                } else {
-                    (f32::NAN, f32::NAN)
-                }
-            })
+            .map(|(&r, &a)| if r.is_finite() && r > 0.0 { (r * a.sin(), r * a.cos()) } else { (f32::NAN, f32::NAN) })
             .unzip();
         Ok(Self { stamp_nanos, seq, x_mm, z_mm, intensity: None, width: None })
     }

@@ -46,7 +46,9 @@ pub enum Error {
         stamp_nanos: i64,
     },
     /// Query before the first or after the last pose by more than the allowed extrapolation.
-    #[error("stamp {stamp_nanos} ns is outside the pose buffer [{first_nanos}, {last_nanos}] ns by more than {max_extrapolation_nanos} ns")]
+    #[error(
+        "stamp {stamp_nanos} ns is outside the pose buffer [{first_nanos}, {last_nanos}] ns by more than {max_extrapolation_nanos} ns"
+    )]
     OutOfRange {
         /// The queried stamp.
         stamp_nanos: i64,

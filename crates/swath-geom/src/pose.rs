@@ -84,14 +84,8 @@ pub enum Convention {
 
 impl Convention {
     /// All conventions, in declaration order.
-    pub const ALL: [Convention; 6] = [
-        Convention::Kuka,
-        Convention::Fanuc,
-        Convention::Abb,
-        Convention::Ur,
-        Convention::Urdf,
-        Convention::Matrix,
-    ];
+    pub const ALL: [Convention; 6] =
+        [Convention::Kuka, Convention::Fanuc, Convention::Abb, Convention::Ur, Convention::Urdf, Convention::Matrix];
 
     /// Lower-case name as accepted by [`FromStr`], e.g. `"kuka"`.
     pub fn name(self) -> &'static str {
@@ -127,22 +121,14 @@ impl FromStr for Convention {
     /// Parses a convention name, ignoring case and surrounding white space.
     fn from_str(s: &str) -> Result<Self> {
         let wanted = s.trim().to_ascii_lowercase();
-        Convention::ALL
-            .into_iter()
-            .find(|c| c.name() == wanted)
-            .ok_or_else(|| Error::UnknownConvention(s.to_string()))
+        Convention::ALL.into_iter().find(|c| c.name() == wanted).ok_or_else(|| Error::UnknownConvention(s.to_string()))
     }
 }
 
 /// A KUKA pose `[X, Y, Z, A, B, C]` (mm, degrees; R = Rz(A)·Ry(B)·Rx(C)) as an [`Iso3`] (mm).
 pub fn iso_from_kuka(xyzabc: [f64; 6]) -> Iso3 {
     let [x, y, z, a, b, c] = xyzabc;
-    iso_from_zyx(
-        Vector3::new(x, y, z),
-        a.to_radians(),
-        b.to_radians(),
-        c.to_radians(),
-    )
+    iso_from_zyx(Vector3::new(x, y, z), a.to_radians(), b.to_radians(), c.to_radians())
 }
 
 /// An [`Iso3`] (mm) as a canonical KUKA pose `[X, Y, Z, A, B, C]` (mm, degrees):
@@ -156,12 +142,7 @@ pub fn kuka_from_iso(pose: &Iso3) -> [f64; 6] {
 /// A FANUC pose `[X, Y, Z, W, P, R]` (mm, degrees; R = Rz(R)·Ry(P)·Rx(W)) as an [`Iso3`] (mm).
 pub fn iso_from_fanuc(xyzwpr: [f64; 6]) -> Iso3 {
     let [x, y, z, w, p, r] = xyzwpr;
-    iso_from_zyx(
-        Vector3::new(x, y, z),
-        r.to_radians(),
-        p.to_radians(),
-        w.to_radians(),
-    )
+    iso_from_zyx(Vector3::new(x, y, z), r.to_radians(), p.to_radians(), w.to_radians())
 }
 
 /// An [`Iso3`] (mm) as a canonical FANUC pose `[X, Y, Z, W, P, R]` (mm, degrees):
@@ -203,10 +184,7 @@ pub fn abb_from_iso(pose: &Iso3) -> [f64; 7] {
 pub fn iso_from_ur(pose: [f64; 6]) -> Iso3 {
     let [x, y, z, rx, ry, rz] = pose;
     let translation = Translation3::new(x * MM_PER_M, y * MM_PER_M, z * MM_PER_M);
-    Iso3::from_parts(
-        translation,
-        quaternion_from_rotation_vector(Vector3::new(rx, ry, rz)),
-    )
+    Iso3::from_parts(translation, quaternion_from_rotation_vector(Vector3::new(rx, ry, rz)))
 }
 
 /// An [`Iso3`] (mm) as a Universal Robots pose `[X, Y, Z, Rx, Ry, Rz]` (**metres**; rotation
@@ -266,11 +244,7 @@ pub fn iso_from_matrix(m: &Matrix4) -> Result<Iso3> {
 /// ```
 pub fn iso_from_values(convention: Convention, values: &[f64]) -> Result<Iso3> {
     if values.len() != convention.value_count() {
-        return Err(Error::WrongValueCount {
-            convention: convention.name(),
-            expected: convention.value_count(),
-            got: values.len(),
-        });
+        return Err(Error::WrongValueCount { convention: convention.name(), expected: convention.value_count(), got: values.len() });
     }
     check_finite(convention, values)?;
     match convention {
@@ -314,11 +288,7 @@ fn rotation_matrix(pose: &Iso3) -> Matrix3<f64> {
 /// Canonical (Z, Y, X) angles in degrees of a pose's rotation.
 fn zyx_degrees(pose: &Iso3) -> (f64, f64, f64) {
     let (z, y, x) = zyx_radians(&rotation_matrix(pose));
-    (
-        wrap_degrees(z.to_degrees()),
-        y.to_degrees().clamp(-90.0, 90.0),
-        wrap_degrees(x.to_degrees()),
-    )
+    (wrap_degrees(z.to_degrees()), y.to_degrees().clamp(-90.0, 90.0), wrap_degrees(x.to_degrees()))
 }
 
 /// Canonical (Z, Y, X) angles in radians with R = Rz(z)·Ry(y)·Rx(x).
@@ -397,27 +367,17 @@ fn rotation_vector_from_quaternion(q: &UnitQuat) -> Vector3 {
 
 fn check_finite(convention: Convention, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NotFinite {
-            convention: convention.name(),
-            index,
-            value: values[index],
-        }),
+        Some(index) => Err(Error::NotFinite { convention: convention.name(), index, value: values[index] }),
         None => Ok(()),
     }
 }
 
 fn check_last_row(m: &Matrix4) -> Result<()> {
     let row = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]];
-    let deviation = row
-        .iter()
-        .zip([0.0, 0.0, 0.0, 1.0])
-        .map(|(got, want)| (got - want).abs())
-        .fold(0.0, f64::max);
+    let deviation = row.iter().zip([0.0, 0.0, 0.0, 1.0]).map(|(got, want)| (got - want).abs()).fold(0.0, f64::max);
     if deviation > LAST_ROW_TOLERANCE {
         return Err(Error::NotRigid {
-            reason: format!(
-                "last row is {row:?}, expected [0, 0, 0, 1] (deviation {deviation:e}, limit {LAST_ROW_TOLERANCE:e})"
-            ),
+            reason: format!("last row is {row:?}, expected [0, 0, 0, 1] (deviation {deviation:e}, limit {LAST_ROW_TOLERANCE:e})"),
         });
     }
     Ok(())
@@ -427,16 +387,12 @@ fn check_orthonormal(r: &Matrix3<f64>) -> Result<()> {
     let deviation = (r.transpose() * r - Matrix3::identity()).abs().max();
     if deviation > ORTHONORMAL_TOLERANCE {
         return Err(Error::NotRigid {
-            reason: format!(
-                "rotation block is not orthonormal: max |RᵀR − I| = {deviation:e} (limit {ORTHONORMAL_TOLERANCE:e})"
-            ),
+            reason: format!("rotation block is not orthonormal: max |RᵀR − I| = {deviation:e} (limit {ORTHONORMAL_TOLERANCE:e})"),
         });
     }
     let det = r.determinant();
     if (det - 1.0).abs() > ORTHONORMAL_TOLERANCE {
-        return Err(Error::NotRigid {
-            reason: format!("rotation block has determinant {det}, expected +1 (a reflection?)"),
-        });
+        return Err(Error::NotRigid { reason: format!("rotation block has determinant {det}, expected +1 (a reflection?)") });
     }
     Ok(())
 }
@@ -474,10 +430,7 @@ mod tests {
             assert_eq!(c.name().parse::<Convention>(), Ok(c));
             assert_eq!(c.name().to_uppercase().parse::<Convention>(), Ok(c));
         }
-        assert_eq!(
-            "staubli".parse::<Convention>(),
-            Err(Error::UnknownConvention("staubli".into()))
-        );
+        assert_eq!("staubli".parse::<Convention>(), Err(Error::UnknownConvention("staubli".into())));
     }
 
     #[test]

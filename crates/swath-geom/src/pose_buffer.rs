@@ -43,11 +43,7 @@ pub struct PoseBufferConfig {
 
 impl Default for PoseBufferConfig {
     fn default() -> Self {
-        PoseBufferConfig {
-            max_gap_nanos: 100_000_000,
-            max_extrapolation_nanos: 0,
-            capacity: 1 << 20,
-        }
+        PoseBufferConfig { max_gap_nanos: 100_000_000, max_extrapolation_nanos: 0, capacity: 1 << 20 }
     }
 }
 
@@ -82,11 +78,7 @@ enum Bracket {
 impl PoseBuffer {
     /// An empty buffer with the given limits.
     pub fn new(config: PoseBufferConfig) -> Self {
-        PoseBuffer {
-            config,
-            poses: VecDeque::new(),
-            dropped: 0,
-        }
+        PoseBuffer { config, poses: VecDeque::new(), dropped: 0 }
     }
 
     /// The limits this buffer was made with.
@@ -192,9 +184,7 @@ impl PoseBuffer {
     }
 
     /// The poses held as `(stamp_nanos, pose)`, oldest first.
-    pub fn iter(
-        &self,
-    ) -> impl DoubleEndedIterator<Item = (StampNanos, Iso3)> + ExactSizeIterator + '_ {
+    pub fn iter(&self) -> impl DoubleEndedIterator<Item = (StampNanos, Iso3)> + ExactSizeIterator + '_ {
         self.poses.iter().copied()
     }
 
@@ -223,20 +213,13 @@ impl PoseBuffer {
                 max_extrapolation_nanos: self.max_extrapolation_nanos(),
             });
         }
-        Ok(if stamp_nanos < first {
-            Bracket::BeforeFirst
-        } else {
-            Bracket::AfterLast
-        })
+        Ok(if stamp_nanos < first { Bracket::BeforeFirst } else { Bracket::AfterLast })
     }
 
     /// The two poses to extrapolate from, starting at `lo`; needs two poses.
     fn end_pair(&self, stamp_nanos: StampNanos, lo: usize) -> Result<(usize, usize)> {
         if self.poses.len() < 2 {
-            return Err(Error::CannotExtrapolate {
-                stamp_nanos,
-                pose_stamp_nanos: self.poses.front().map_or(0, |&(s, _)| s),
-            });
+            return Err(Error::CannotExtrapolate { stamp_nanos, pose_stamp_nanos: self.poses.front().map_or(0, |&(s, _)| s) });
         }
         Ok((lo, lo + 1))
     }

@@ -40,27 +40,13 @@ fn filled(stamps: impl IntoIterator<Item = i64>, config: PoseBufferConfig) -> Po
 #[test]
 fn midpoint_of_rz0_and_rz90_is_rz45_with_mean_translation() {
     let mut b = buffer(PoseBufferConfig::default());
-    b.insert(
-        0,
-        Iso3::from_parts(Vector3::new(0.0, 0.0, 0.0).into(), rz(0.0)),
-    );
-    b.insert(
-        10 * MS,
-        Iso3::from_parts(Vector3::new(10.0, -20.0, 4.0).into(), rz(FRAC_PI_2)),
-    );
+    b.insert(0, Iso3::from_parts(Vector3::new(0.0, 0.0, 0.0).into(), rz(0.0)));
+    b.insert(10 * MS, Iso3::from_parts(Vector3::new(10.0, -20.0, 4.0).into(), rz(FRAC_PI_2)));
     let mid = b.query(5 * MS).expect("inside");
     // cos 45° = sin 45° = 1/√2: x ↦ (1/√2, 1/√2, 0).
     let h = 0.5_f64.sqrt();
-    assert_relative_eq!(
-        mid.rotation * Vector3::x(),
-        Vector3::new(h, h, 0.0),
-        epsilon = 1e-12
-    );
-    assert_relative_eq!(
-        mid.translation.vector,
-        Vector3::new(5.0, -10.0, 2.0),
-        epsilon = 1e-12
-    );
+    assert_relative_eq!(mid.rotation * Vector3::x(), Vector3::new(h, h, 0.0), epsilon = 1e-12);
+    assert_relative_eq!(mid.translation.vector, Vector3::new(5.0, -10.0, 2.0), epsilon = 1e-12);
 }
 
 #[test]
@@ -69,11 +55,7 @@ fn interpolation_reproduces_constant_rate_motion() {
     for s in [1, 333_333, 12_345_678, 50 * MS + 1, 99 * MS + 999_999] {
         let got = b.query(s).expect("inside");
         let want = trajectory(s);
-        assert_relative_eq!(
-            got.translation.vector,
-            want.translation.vector,
-            epsilon = 1e-9
-        ); // mm
+        assert_relative_eq!(got.translation.vector, want.translation.vector, epsilon = 1e-9); // mm
         assert!(got.rotation.angle_to(&want.rotation) < 1e-12, "stamp {s}");
     }
 }
@@ -89,10 +71,7 @@ fn exact_stamps_return_the_stored_pose() {
 fn out_of_order_inserts_answer_like_in_order() {
     let n = 101_i64; // prime, so i ↦ 37·i mod n is a permutation
     let in_order = filled((0..n).map(|i| i * MS), PoseBufferConfig::default());
-    let shuffled = filled(
-        (0..n).map(|i| (37 * i % n) * MS),
-        PoseBufferConfig::default(),
-    );
+    let shuffled = filled((0..n).map(|i| (37 * i % n) * MS), PoseBufferConfig::default());
     assert_eq!(shuffled.len(), in_order.len());
     assert!(shuffled.iter().zip(in_order.iter()).all(|(a, b)| a == b));
     for s in (0..n * MS).step_by(777_777) {
@@ -112,17 +91,10 @@ fn duplicate_stamp_replaces_the_pose() {
 
 #[test]
 fn gap_longer_than_allowed_is_an_error() {
-    let config = PoseBufferConfig {
-        max_gap_nanos: 20 * MS,
-        ..PoseBufferConfig::default()
-    };
+    let config = PoseBufferConfig { max_gap_nanos: 20 * MS, ..PoseBufferConfig::default() };
     let b = filled([0, 10 * MS, 40 * MS, 50 * MS], config);
     assert!(b.query(5 * MS).is_ok());
-    let expected = Error::Gap {
-        stamp_nanos: 25 * MS,
-        gap_nanos: 30 * MS,
-        max_gap_nanos: 20 * MS,
-    };
+    let expected = Error::Gap { stamp_nanos: 25 * MS, gap_nanos: 30 * MS, max_gap_nanos: 20 * MS };
     assert_eq!(b.query(25 * MS), Err(expected.clone()));
     assert_eq!(b.nearest(25 * MS), Err(expected));
 }
@@ -130,12 +102,7 @@ fn gap_longer_than_allowed_is_an_error() {
 #[test]
 fn out_of_range_without_extrapolation() {
     let b = filled([10 * MS, 20 * MS], PoseBufferConfig::default());
-    let expected = |stamp_nanos| Error::OutOfRange {
-        stamp_nanos,
-        first_nanos: 10 * MS,
-        last_nanos: 20 * MS,
-        max_extrapolation_nanos: 0,
-    };
+    let expected = |stamp_nanos| Error::OutOfRange { stamp_nanos, first_nanos: 10 * MS, last_nanos: 20 * MS, max_extrapolation_nanos: 0 };
     assert_eq!(b.query(10 * MS - 1), Err(expected(10 * MS - 1)));
     assert_eq!(b.query(20 * MS + 1), Err(expected(20 * MS + 1)));
     assert_eq!(b.nearest(20 * MS + 1), Err(expected(20 * MS + 1)));
@@ -143,52 +110,31 @@ fn out_of_range_without_extrapolation() {
 
 #[test]
 fn bounded_extrapolation_continues_the_motion() {
-    let config = PoseBufferConfig {
-        max_extrapolation_nanos: 5 * MS,
-        ..PoseBufferConfig::default()
-    };
+    let config = PoseBufferConfig { max_extrapolation_nanos: 5 * MS, ..PoseBufferConfig::default() };
     let b = filled((10..=20).map(|i| i * MS), config);
     for s in [5 * MS, 8 * MS, 23 * MS, 25 * MS] {
         let got = b.query(s).expect("within extrapolation");
         let want = trajectory(s);
-        assert_relative_eq!(
-            got.translation.vector,
-            want.translation.vector,
-            epsilon = 1e-9
-        ); // mm
+        assert_relative_eq!(got.translation.vector, want.translation.vector, epsilon = 1e-9); // mm
         assert!(got.rotation.angle_to(&want.rotation) < 1e-12, "stamp {s}");
     }
     assert_eq!(b.nearest(25 * MS), Ok(trajectory(20 * MS)));
-    assert!(
-        matches!(b.query(25 * MS + 1), Err(Error::OutOfRange { max_extrapolation_nanos, .. }) if max_extrapolation_nanos == 5 * MS)
-    );
+    assert!(matches!(b.query(25 * MS + 1), Err(Error::OutOfRange { max_extrapolation_nanos, .. }) if max_extrapolation_nanos == 5 * MS));
     assert!(matches!(b.query(5 * MS - 1), Err(Error::OutOfRange { .. })));
 }
 
 #[test]
 fn extrapolation_needs_two_poses() {
-    let config = PoseBufferConfig {
-        max_extrapolation_nanos: 5 * MS,
-        ..PoseBufferConfig::default()
-    };
+    let config = PoseBufferConfig { max_extrapolation_nanos: 5 * MS, ..PoseBufferConfig::default() };
     let b = filled([10 * MS], config);
     assert_eq!(b.query(10 * MS), Ok(trajectory(10 * MS)));
-    assert_eq!(
-        b.query(12 * MS),
-        Err(Error::CannotExtrapolate {
-            stamp_nanos: 12 * MS,
-            pose_stamp_nanos: 10 * MS
-        })
-    );
+    assert_eq!(b.query(12 * MS), Err(Error::CannotExtrapolate { stamp_nanos: 12 * MS, pose_stamp_nanos: 10 * MS }));
 }
 
 #[test]
 fn capacity_bounds_memory_and_counts_drops() {
     let capacity = 64;
-    let config = PoseBufferConfig {
-        capacity,
-        ..PoseBufferConfig::default()
-    };
+    let config = PoseBufferConfig { capacity, ..PoseBufferConfig::default() };
     let mut b = buffer(config);
     for i in 0..(10 * capacity as i64) {
         b.insert(i * MS, trajectory(i * MS));
@@ -226,17 +172,8 @@ fn extreme_stamps_do_not_overflow() {
     let mut b = buffer(PoseBufferConfig::default());
     b.insert(i64::MIN, Iso3::identity());
     b.insert(i64::MAX, Iso3::identity());
-    assert!(matches!(
-        b.query(0),
-        Err(Error::Gap {
-            gap_nanos: i64::MAX,
-            ..
-        })
-    ));
-    let wide = PoseBufferConfig {
-        max_gap_nanos: i64::MAX,
-        ..PoseBufferConfig::default()
-    };
+    assert!(matches!(b.query(0), Err(Error::Gap { gap_nanos: i64::MAX, .. })));
+    let wide = PoseBufferConfig { max_gap_nanos: i64::MAX, ..PoseBufferConfig::default() };
     let mut b = buffer(wide);
     b.insert(i64::MIN, Iso3::translation(0.0, 0.0, 0.0));
     b.insert(i64::MAX, Iso3::translation(2.0, 0.0, 0.0));

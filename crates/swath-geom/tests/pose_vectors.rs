@@ -9,10 +9,7 @@ use nalgebra::Matrix3;
 use swath_geom::pose::{iso_from_matrix, iso_from_values, values_from_iso, Convention};
 use swath_geom::{matrix_rows, Iso3, Matrix4};
 
-const VECTORS: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../testdata/poses/vectors.json"
-);
+const VECTORS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../testdata/poses/vectors.json");
 
 #[derive(serde::Deserialize)]
 struct Vectors {
@@ -95,20 +92,13 @@ fn independent_pose(conv: Convention, v: &[f64]) -> (Matrix3<f64>, [f64; 3]) {
     let t = [v[0], v[1], v[2]];
     let m = [v[0] * 1000.0, v[1] * 1000.0, v[2] * 1000.0];
     match conv {
-        Convention::Kuka => (
-            rz(v[3].to_radians()) * ry(v[4].to_radians()) * rx(v[5].to_radians()),
-            t,
-        ),
-        Convention::Fanuc => (
-            rz(v[5].to_radians()) * ry(v[4].to_radians()) * rx(v[3].to_radians()),
-            t,
-        ),
+        Convention::Kuka => (rz(v[3].to_radians()) * ry(v[4].to_radians()) * rx(v[5].to_radians()), t),
+        Convention::Fanuc => (rz(v[5].to_radians()) * ry(v[4].to_radians()) * rx(v[3].to_radians()), t),
         Convention::Abb => (quaternion_matrix(v[3], v[4], v[5], v[6]), t),
         Convention::Ur => (rodrigues([v[3], v[4], v[5]]), m),
         Convention::Urdf => (rz(v[5]) * ry(v[4]) * rx(v[3]), m),
         Convention::Matrix => {
-            let rows: [[f64; 4]; 4] =
-                std::array::from_fn(|r| std::array::from_fn(|c| v[4 * r + c]));
+            let rows: [[f64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| v[4 * r + c]));
             (rotation_of(&rows), translation_of(&rows))
         }
     }
@@ -116,12 +106,7 @@ fn independent_pose(conv: Convention, v: &[f64]) -> (Matrix3<f64>, [f64; 3]) {
 
 fn assert_translation_close(name: &str, got: [f64; 3], want: [f64; 3], tol_mm: f64) {
     for i in 0..3 {
-        assert!(
-            (got[i] - want[i]).abs() <= tol_mm,
-            "{name}: translation[{i}] {} vs {} mm",
-            got[i],
-            want[i]
-        );
+        assert!((got[i] - want[i]).abs() <= tol_mm, "{name}: translation[{i}] {} vs {} mm", got[i], want[i]);
     }
 }
 
@@ -135,16 +120,10 @@ fn iso_from_values_matches_scipy_matrix() {
             let pose = iso_from_values(convention(&conv_name), &values).expect("valid pose");
             let rows = matrix_rows(&pose);
             let err = max_abs_diff(&rotation_of(&rows), &rotation_of(&case.matrix));
-            assert!(
-                err <= 1e-12,
-                "{} via {conv_name}: rotation off by {err:e}",
-                case.name
-            );
+            assert!(err <= 1e-12, "{} via {conv_name}: rotation off by {err:e}", case.name);
             // 1e-12 mm, plus one ulp of the value for the m→mm scaling.
             let want = translation_of(&case.matrix);
-            let tol = want
-                .iter()
-                .fold(1e-12_f64, |t, v| t.max(v.abs() * 4.0 * f64::EPSILON));
+            let tol = want.iter().fold(1e-12_f64, |t, v| t.max(v.abs() * 4.0 * f64::EPSILON));
             assert_translation_close(&case.name, translation_of(&rows), want, tol);
         }
     }
@@ -159,18 +138,12 @@ fn check_canonical(name: &str, conv: Convention, v: &[f64]) {
     match conv {
         Convention::Kuka | Convention::Fanuc => {
             assert!(v[4].abs() <= 90.0, "{name} {conv}: middle angle {}", v[4]);
-            assert!(
-                in_half_open(v[3], 180.0) && in_half_open(v[5], 180.0),
-                "{name} {conv}: {v:?}"
-            );
+            assert!(in_half_open(v[3], 180.0) && in_half_open(v[5], 180.0), "{name} {conv}: {v:?}");
         }
         Convention::Urdf => {
             let pi = std::f64::consts::PI;
             assert!(v[4].abs() <= pi / 2.0, "{name}: pitch {}", v[4]);
-            assert!(
-                in_half_open(v[3], pi) && in_half_open(v[5], pi),
-                "{name}: {v:?}"
-            );
+            assert!(in_half_open(v[3], pi) && in_half_open(v[5], pi), "{name}: {v:?}");
         }
         Convention::Abb => {
             assert!(v[3] >= 0.0, "{name}: w = {}", v[3]);
@@ -179,10 +152,7 @@ fn check_canonical(name: &str, conv: Convention, v: &[f64]) {
         }
         Convention::Ur => {
             let angle = (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]).sqrt();
-            assert!(
-                angle <= std::f64::consts::PI + 1e-15,
-                "{name}: angle {angle}"
-            );
+            assert!(angle <= std::f64::consts::PI + 1e-15, "{name}: angle {angle}");
         }
         _ => {}
     }
@@ -205,11 +175,7 @@ fn values_from_iso_reproduce_scipy_rotation() {
             assert_eq!(v.len(), conv.value_count());
             let (got_r, got_t) = independent_pose(conv, &v);
             let err = max_abs_diff(&got_r, &want_r);
-            assert!(
-                err <= 1e-9,
-                "{} {conv}: rotation off by {err:e} ({v:?})",
-                case.name
-            );
+            assert!(err <= 1e-9, "{} {conv}: rotation off by {err:e} ({v:?})", case.name);
             assert_translation_close(&case.name, got_t, translation_of(&case.matrix), 1e-9);
             check_canonical(&case.name, conv, &v);
         }
@@ -220,13 +186,7 @@ fn values_from_iso_reproduce_scipy_rotation() {
                 let scipy = &case.values[conv.name()];
                 for i in 3..6 {
                     let d = angle_diff_deg(ours[i], scipy[i]);
-                    assert!(
-                        d < tol,
-                        "{} {conv}[{i}]: {} vs scipy {}",
-                        case.name,
-                        ours[i],
-                        scipy[i]
-                    );
+                    assert!(d < tol, "{} {conv}[{i}]: {} vs scipy {}", case.name, ours[i], scipy[i]);
                 }
             }
         }
@@ -245,8 +205,7 @@ fn triple_tolerance_deg(b_deg: f64) -> f64 {
 fn euler_triples_recover_the_source_angles() {
     let mut checked = 0;
     for case in load() {
-        let Ok(conv @ (Convention::Kuka | Convention::Fanuc)) = case.source.parse::<Convention>()
-        else {
+        let Ok(conv @ (Convention::Kuka | Convention::Fanuc)) = case.source.parse::<Convention>() else {
             continue;
         };
         let src = &case.source_values;
@@ -258,13 +217,7 @@ fn euler_triples_recover_the_source_angles() {
         let tol = triple_tolerance_deg(src[4]);
         for i in 3..6 {
             let d = angle_diff_deg(ours[i], src[i]);
-            assert!(
-                d < tol,
-                "{} [{i}]: {} vs source {} (tol {tol:e})",
-                case.name,
-                ours[i],
-                src[i]
-            );
+            assert!(d < tol, "{} [{i}]: {} vs source {} (tol {tol:e})", case.name, ours[i], src[i]);
         }
         checked += 1;
     }
@@ -281,12 +234,7 @@ fn gimbal_lock_cases_put_rotation_in_a() {
         let pose = iso_from_matrix(&Matrix4::from_fn(|r, c| case.matrix[r][c])).expect("rigid");
         let kuka = values_from_iso(Convention::Kuka, &pose);
         assert_eq!(kuka[5], 0.0, "{}: C", case.name);
-        assert!(
-            (kuka[4].abs() - 90.0).abs() < 1e-9,
-            "{}: B = {}",
-            case.name,
-            kuka[4]
-        );
+        assert!((kuka[4].abs() - 90.0).abs() < 1e-9, "{}: B = {}", case.name, kuka[4]);
         let fanuc = values_from_iso(Convention::Fanuc, &pose);
         assert_eq!(fanuc[3], 0.0, "{}: W", case.name);
     }

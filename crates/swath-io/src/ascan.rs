@@ -22,44 +22,21 @@ pub struct AScans {
 
 /// Parses an A-scan CSV (see the module doc). `source_name` names the input in errors.
 pub fn parse_ascan_csv(bytes: &[u8], source_name: &str) -> Result<AScans> {
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        Error::malformed(
-            source_name,
-            Location::Byte(e.valid_up_to() as u64),
-            "UTF-8 text",
-            "invalid UTF-8",
-        )
-    })?;
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| Error::malformed(source_name, Location::Byte(e.valid_up_to() as u64), "UTF-8 text", "invalid UTF-8"))?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text); // a byte-order mark is not data
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
+    let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
     let Some((_, header)) = lines.next() else {
-        return Err(Error::malformed(
-            source_name,
-            Location::Header,
-            "a header 't_us,<trace names…>'",
-            "an empty input",
-        ));
+        return Err(Error::malformed(source_name, Location::Header, "a header 't_us,<trace names…>'", "an empty input"));
     };
     let names = parse_header(header, source_name)?;
-    let mut scans = AScans {
-        time_us: Vec::new(),
-        names,
-        traces: Vec::new(),
-    };
+    let mut scans = AScans { time_us: Vec::new(), names, traces: Vec::new() };
     scans.traces = vec![Vec::new(); scans.names.len()];
     for (index, line) in lines {
         push_row(&mut scans, line, index + 1, source_name)?;
     }
     if scans.time_us.is_empty() {
-        return Err(Error::malformed(
-            source_name,
-            Location::Whole,
-            "at least one data row after the header",
-            "none",
-        ));
+        return Err(Error::malformed(source_name, Location::Whole, "at least one data row after the header", "none"));
     }
     Ok(scans)
 }
@@ -75,20 +52,10 @@ fn parse_header(header: &str, source_name: &str) -> Result<Vec<String>> {
     let fields: Vec<&str> = header.split(',').map(str::trim).collect();
     let first = fields.first().copied().unwrap_or("");
     if !first.eq_ignore_ascii_case("t_us") {
-        return Err(Error::malformed(
-            source_name,
-            Location::Line(1),
-            "first header column 't_us'",
-            format!("'{first}'"),
-        ));
+        return Err(Error::malformed(source_name, Location::Line(1), "first header column 't_us'", format!("'{first}'")));
     }
     if fields.len() < 2 {
-        return Err(Error::malformed(
-            source_name,
-            Location::Line(1),
-            "at least one trace column after 't_us'",
-            "none",
-        ));
+        return Err(Error::malformed(source_name, Location::Line(1), "at least one trace column after 't_us'", "none"));
     }
     Ok(fields[1..].iter().map(|s| s.to_string()).collect())
 }
@@ -108,17 +75,9 @@ fn push_row(scans: &mut AScans, line: &str, line_number: usize, source_name: &st
     }
     for (column, field) in line.split(',').enumerate() {
         let field = field.trim();
-        let value = field
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| {
-                Error::malformed(
-                    source_name,
-                    at,
-                    format!("a finite number in column {}", column + 1),
-                    format!("'{field}'"),
-                )
+        let value =
+            field.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
+                Error::malformed(source_name, at, format!("a finite number in column {}", column + 1), format!("'{field}'"))
             })?;
         match column {
             0 => scans.time_us.push(value),

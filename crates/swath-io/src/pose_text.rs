@@ -29,22 +29,13 @@ pub struct PoseRow {
 /// Splits the input into pose rows of numbers (comments and blank lines skipped), checking that
 /// every field is a finite number.
 pub fn parse_pose_rows(bytes: &[u8], source_name: &str) -> Result<Vec<PoseRow>> {
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        Error::malformed(
-            source_name,
-            Location::Byte(e.valid_up_to() as u64),
-            "UTF-8 text",
-            "invalid UTF-8",
-        )
-    })?;
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| Error::malformed(source_name, Location::Byte(e.valid_up_to() as u64), "UTF-8 text", "invalid UTF-8"))?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text); // a byte-order mark is not data
     let mut rows = Vec::new();
     for (index, raw) in text.lines().enumerate() {
         let content = raw.split('#').next().unwrap_or("");
-        let fields: Vec<&str> = content
-            .split(|c: char| c == ',' || c.is_whitespace())
-            .filter(|f| !f.is_empty())
-            .collect();
+        let fields: Vec<&str> = content.split(|c: char| c == ',' || c.is_whitespace()).filter(|f| !f.is_empty()).collect();
         if fields.is_empty() {
             continue;
         }
@@ -55,23 +46,13 @@ pub fn parse_pose_rows(bytes: &[u8], source_name: &str) -> Result<Vec<PoseRow>> 
                 f.parse::<f64>()
                     .ok()
                     .filter(|v| v.is_finite())
-                    .ok_or_else(|| {
-                        Error::malformed(source_name, at, "a finite number", format!("'{f}'"))
-                    })
+                    .ok_or_else(|| Error::malformed(source_name, at, "a finite number", format!("'{f}'")))
             })
             .collect::<Result<Vec<f64>>>()?;
-        rows.push(PoseRow {
-            line: index + 1,
-            values,
-        });
+        rows.push(PoseRow { line: index + 1, values });
     }
     if rows.is_empty() {
-        return Err(Error::malformed(
-            source_name,
-            Location::Whole,
-            "at least one pose row",
-            "no rows (empty or only comments)",
-        ));
+        return Err(Error::malformed(source_name, Location::Whole, "at least one pose row", "no rows (empty or only comments)"));
     }
     Ok(rows)
 }
@@ -80,14 +61,8 @@ pub fn parse_pose_rows(bytes: &[u8], source_name: &str) -> Result<Vec<PoseRow>> 
 /// KUKA `x y z a b c`, ABB `x y z qw qx qy qz`, UR metres + rotation vector, URDF, a row-major
 /// 4×4 `matrix`) into `base_from_flange` transforms (mm). Errors name the line: a wrong column
 /// count for the convention, a bad number, or an invalid pose (e.g. a non-rigid matrix).
-pub fn parse_pose_text(
-    bytes: &[u8],
-    source_name: &str,
-    convention: Convention,
-) -> Result<Vec<Iso3>> {
-    parse_pose_text_with(bytes, source_name, convention.value_count(), |values| {
-        iso_from_values(convention, values)
-    })
+pub fn parse_pose_text(bytes: &[u8], source_name: &str, convention: Convention) -> Result<Vec<Iso3>> {
+    parse_pose_text_with(bytes, source_name, convention.value_count(), |values| iso_from_values(convention, values))
 }
 
 /// Reads a pose text file in a robot `convention` (see [`parse_pose_text`]).
@@ -99,12 +74,7 @@ pub fn read_pose_text_file(path: &Path, convention: Convention) -> Result<Vec<Is
 /// Parses pose rows of exactly `columns` values each and converts them with `to_iso`
 /// (e.g. a robot convention from `swath_geom::pose`). A wrong column count or a conversion
 /// failure is an error naming the line.
-pub fn parse_pose_text_with<F>(
-    bytes: &[u8],
-    source_name: &str,
-    columns: usize,
-    to_iso: F,
-) -> Result<Vec<Iso3>>
+pub fn parse_pose_text_with<F>(bytes: &[u8], source_name: &str, columns: usize, to_iso: F) -> Result<Vec<Iso3>>
 where
     F: Fn(&[f64]) -> std::result::Result<Iso3, swath_geom::Error>,
 {
@@ -120,8 +90,7 @@ where
                     format!("{} values", row.values.len()),
                 ));
             }
-            to_iso(&row.values)
-                .map_err(|e| Error::malformed(source_name, at, "a valid pose", e.to_string()))
+            to_iso(&row.values).map_err(|e| Error::malformed(source_name, at, "a valid pose", e.to_string()))
         })
         .collect()
 }

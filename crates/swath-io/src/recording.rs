@@ -58,11 +58,7 @@ pub fn parse_profile_csv(bytes: &[u8], source_name: &str) -> Result<Vec<Profile>
 
 /// Parses a pose CSV of `convention` (see the module docs) into `(stamp_nanos, pose)` pairs,
 /// poses in mm; `source_name` names the input in errors.
-pub fn parse_pose_csv(
-    bytes: &[u8],
-    source_name: &str,
-    convention: Convention,
-) -> Result<Vec<(i64, Iso3)>> {
+pub fn parse_pose_csv(bytes: &[u8], source_name: &str, convention: Convention) -> Result<Vec<(i64, Iso3)>> {
     let text = utf8(bytes, source_name)?;
     let mut poses = Vec::new();
     let mut values = Vec::with_capacity(convention.value_count());
@@ -81,14 +77,8 @@ pub fn parse_pose_csv(
                 format!("{} values after t_ns", values.len()),
             ));
         }
-        let pose = iso_from_values(convention, &values).map_err(|e| {
-            Error::malformed(
-                source_name,
-                Location::Line(line_no),
-                format!("a valid {convention} pose"),
-                e.to_string(),
-            )
-        })?;
+        let pose = iso_from_values(convention, &values)
+            .map_err(|e| Error::malformed(source_name, Location::Line(line_no), format!("a valid {convention} pose"), e.to_string()))?;
         poses.push((stamp, pose));
     }
     Ok(poses)
@@ -148,11 +138,7 @@ pub fn write_profile_csv_file(path: &Path, profiles: &[Profile]) -> Result<()> {
 }
 
 /// Writes a pose CSV file in `convention`.
-pub fn write_pose_csv_file(
-    path: &Path,
-    poses: &[(i64, Iso3)],
-    convention: Convention,
-) -> Result<()> {
+pub fn write_pose_csv_file(path: &Path, poses: &[(i64, Iso3)], convention: Convention) -> Result<()> {
     std::fs::write(path, write_pose_csv(poses, convention)).map_err(|e| Error::io("write", path, e))
 }
 
@@ -174,14 +160,8 @@ pub fn value_names(convention: Convention) -> Vec<String> {
 }
 
 fn utf8<'a>(bytes: &'a [u8], source_name: &str) -> Result<&'a str> {
-    std::str::from_utf8(bytes).map_err(|e| {
-        Error::malformed(
-            source_name,
-            Location::Byte(e.valid_up_to() as u64),
-            "UTF-8 text",
-            "invalid UTF-8",
-        )
-    })
+    std::str::from_utf8(bytes)
+        .map_err(|e| Error::malformed(source_name, Location::Byte(e.valid_up_to() as u64), "UTF-8 text", "invalid UTF-8"))
 }
 
 /// Non-blank, non-comment, non-header lines with their 1-based numbers. Only the first
@@ -189,27 +169,19 @@ fn utf8<'a>(bytes: &'a [u8], source_name: &str) -> Result<&'a str> {
 fn data_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     let is_content = |l: &str| !(l.is_empty() || l.starts_with('#'));
     let first_content = text.lines().map(str::trim).position(is_content);
-    text.lines()
-        .map(str::trim)
-        .enumerate()
-        .filter_map(move |(i, l)| {
-            let header = Some(i) == first_content && l.starts_with("t_ns");
-            (is_content(l) && !header).then_some((i + 1, l))
-        })
+    text.lines().map(str::trim).enumerate().filter_map(move |(i, l)| {
+        let header = Some(i) == first_content && l.starts_with("t_ns");
+        (is_content(l) && !header).then_some((i + 1, l))
+    })
 }
 
 fn parse_profile_line(line: &str, line_no: usize, source_name: &str) -> Result<Profile> {
     let mut fields = line.split(',').map(str::trim);
     let stamp_nanos = parse_stamp(fields.next().unwrap_or(""), line_no, source_name)?;
     let seq_text = fields.next().unwrap_or("");
-    let seq = seq_text.parse::<u64>().map_err(|_| {
-        Error::malformed(
-            source_name,
-            Location::Line(line_no),
-            "a sequence number (unsigned integer)",
-            quoted(seq_text),
-        )
-    })?;
+    let seq = seq_text
+        .parse::<u64>()
+        .map_err(|_| Error::malformed(source_name, Location::Line(line_no), "a sequence number (unsigned integer)", quoted(seq_text)))?;
     let rest: Vec<&str> = fields.collect();
     if !rest.chunks_exact(2).remainder().is_empty() {
         return Err(Error::malformed(
@@ -225,25 +197,13 @@ fn parse_profile_line(line: &str, line_no: usize, source_name: &str) -> Result<P
         x_mm.push(parse_sample(pair[0], line_no, source_name)?);
         z_mm.push(parse_sample(pair[1], line_no, source_name)?);
     }
-    Ok(Profile {
-        stamp_nanos,
-        seq,
-        x_mm,
-        z_mm,
-        intensity: None,
-        width: None,
-    })
+    Ok(Profile { stamp_nanos, seq, x_mm, z_mm, intensity: None, width: None })
 }
 
 fn parse_stamp(field: &str, line_no: usize, source_name: &str) -> Result<i64> {
-    field.parse::<i64>().map_err(|_| {
-        Error::malformed(
-            source_name,
-            Location::Line(line_no),
-            "a time stamp t_ns (integer nanoseconds)",
-            quoted(field),
-        )
-    })
+    field
+        .parse::<i64>()
+        .map_err(|_| Error::malformed(source_name, Location::Line(line_no), "a time stamp t_ns (integer nanoseconds)", quoted(field)))
 }
 
 fn parse_sample(field: &str, line_no: usize, source_name: &str) -> Result<f32> {
@@ -252,24 +212,14 @@ fn parse_sample(field: &str, line_no: usize, source_name: &str) -> Result<f32> {
     }
     match field.parse::<f32>() {
         Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(Error::malformed(
-            source_name,
-            Location::Line(line_no),
-            "a finite number (mm), NaN or empty",
-            quoted(field),
-        )),
+        _ => Err(Error::malformed(source_name, Location::Line(line_no), "a finite number (mm), NaN or empty", quoted(field))),
     }
 }
 
 fn parse_finite(field: &str, line_no: usize, source_name: &str) -> Result<f64> {
     match field.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(Error::malformed(
-            source_name,
-            Location::Line(line_no),
-            "a finite pose value",
-            quoted(field),
-        )),
+        _ => Err(Error::malformed(source_name, Location::Line(line_no), "a finite pose value", quoted(field))),
     }
 }
 

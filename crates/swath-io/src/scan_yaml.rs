@@ -36,14 +36,8 @@ struct Token {
 /// Parses one OpenCV YAML scan line into a [`Profile`] (x, z in mm, sensor frame; stamp and
 /// sequence number 0). `source_name` names the input in errors.
 pub fn parse_scan_line_yaml(bytes: &[u8], source_name: &str) -> Result<Profile> {
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        Error::malformed(
-            source_name,
-            Location::Byte(e.valid_up_to() as u64),
-            "UTF-8 text",
-            "invalid UTF-8",
-        )
-    })?;
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| Error::malformed(source_name, Location::Byte(e.valid_up_to() as u64), "UTF-8 text", "invalid UTF-8"))?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(text); // a byte-order mark is not data
     let lines: Vec<&str> = text.lines().collect();
     let (key_line, key, rest) = find_sequence_key(&lines, source_name)?;
@@ -63,17 +57,10 @@ pub fn read_scan_line_yaml_file(path: &Path) -> Result<Profile> {
 
 /// Finds the first top-level `key: [` or `key: !!opencv-matrix`; returns its 0-based line
 /// index, the key and the text after the colon.
-fn find_sequence_key<'a>(
-    lines: &[&'a str],
-    source_name: &str,
-) -> Result<(usize, &'a str, &'a str)> {
+fn find_sequence_key<'a>(lines: &[&'a str], source_name: &str) -> Result<(usize, &'a str, &'a str)> {
     for (i, line) in lines.iter().enumerate() {
         let trimmed = line.trim();
-        if trimmed.is_empty()
-            || trimmed.starts_with('%')
-            || trimmed.starts_with('#')
-            || trimmed == "---"
-        {
+        if trimmed.is_empty() || trimmed.starts_with('%') || trimmed.starts_with('#') || trimmed == "---" {
             continue;
         }
         if let Some((key, rest)) = line.split_once(':') {
@@ -83,35 +70,16 @@ fn find_sequence_key<'a>(
             }
         }
     }
-    let found = if lines.iter().all(|l| l.trim().is_empty()) {
-        "an empty input"
-    } else {
-        "no key holding a sequence"
-    };
-    Err(Error::malformed(
-        source_name,
-        Location::Whole,
-        "a key holding a sequence `[ x0, y0, z0, … ]`",
-        found,
-    ))
+    let found = if lines.iter().all(|l| l.trim().is_empty()) { "an empty input" } else { "no key holding a sequence" };
+    Err(Error::malformed(source_name, Location::Whole, "a key holding a sequence `[ x0, y0, z0, … ]`", found))
 }
 
 /// Parses the flow sequence that starts with `[` in `first_rest` (on line `start`) and may run
 /// over following lines. Returns the numbers and the 0-based index of the line holding `]`.
-fn read_flow_sequence(
-    lines: &[&str],
-    start: usize,
-    first_rest: &str,
-    source_name: &str,
-) -> Result<(Vec<Token>, usize)> {
+fn read_flow_sequence(lines: &[&str], start: usize, first_rest: &str, source_name: &str) -> Result<(Vec<Token>, usize)> {
     let mut tokens = Vec::new();
     let Some(open) = first_rest.find('[') else {
-        return Err(Error::malformed(
-            source_name,
-            Location::Line(start + 1),
-            "'['",
-            first_rest.trim(),
-        ));
+        return Err(Error::malformed(source_name, Location::Line(start + 1), "'['", first_rest.trim()));
     };
     let mut segment = &first_rest[open + 1..];
     let mut index = start;
@@ -124,12 +92,7 @@ fn read_flow_sequence(
         if let Some(after) = closed {
             let after = after.trim();
             if !after.is_empty() && !after.starts_with('#') {
-                return Err(Error::malformed(
-                    source_name,
-                    Location::Line(index + 1),
-                    "end of line after ']'",
-                    after,
-                ));
+                return Err(Error::malformed(source_name, Location::Line(index + 1), "end of line after ']'", after));
             }
             return Ok((tokens, index));
         }
@@ -150,18 +113,9 @@ fn read_flow_sequence(
 
 /// Splits `body` on commas and whitespace and parses every piece as a YAML float.
 fn parse_numbers(body: &str, line: usize, source_name: &str, out: &mut Vec<Token>) -> Result<()> {
-    for piece in body
-        .split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|p| !p.is_empty())
-    {
-        let value = parse_yaml_float(piece).ok_or_else(|| {
-            Error::malformed(
-                source_name,
-                Location::Line(line),
-                "a number (or .Nan / .Inf)",
-                format!("'{piece}'"),
-            )
-        })?;
+    for piece in body.split(|c: char| c == ',' || c.is_whitespace()).filter(|p| !p.is_empty()) {
+        let value = parse_yaml_float(piece)
+            .ok_or_else(|| Error::malformed(source_name, Location::Line(line), "a number (or .Nan / .Inf)", format!("'{piece}'")))?;
         out.push(Token { value, line });
     }
     Ok(())
@@ -179,12 +133,7 @@ fn parse_yaml_float(piece: &str) -> Option<f64> {
 
 /// Reads an `!!opencv-matrix` block under `key` (line `key_line`): its `rows`, `cols`, `dt`
 /// and `data` entries; checks the element count.
-fn read_opencv_matrix(
-    lines: &[&str],
-    key_line: usize,
-    key: &str,
-    source_name: &str,
-) -> Result<Vec<Token>> {
+fn read_opencv_matrix(lines: &[&str], key_line: usize, key: &str, source_name: &str) -> Result<Vec<Token>> {
     let mut rows = None;
     let mut cols = None;
     let mut channels = 1usize;
@@ -214,9 +163,7 @@ fn read_opencv_matrix(
                     return Err(Error::malformed(
                         source_name,
                         at,
-                        format!(
-                            "{expected} values ({rows} rows × {cols} cols × {channels} channels)"
-                        ),
+                        format!("{expected} values ({rows} rows × {cols} cols × {channels} channels)"),
                         format!("{} values", tokens.len()),
                     ));
                 }
@@ -226,33 +173,17 @@ fn read_opencv_matrix(
         }
         index += 1;
     }
-    Err(Error::malformed(
-        source_name,
-        Location::Line(key_line + 1),
-        format!("a 'data: [ … ]' entry in matrix '{key}'"),
-        "end of input",
-    ))
+    Err(Error::malformed(source_name, Location::Line(key_line + 1), format!("a 'data: [ … ]' entry in matrix '{key}'"), "end of input"))
 }
 
 /// A non-negative integer field of a matrix header.
 fn parse_count(value: &str, at: Location, field: &str, source_name: &str) -> Result<usize> {
-    value.trim().parse::<usize>().map_err(|_| {
-        Error::malformed(
-            source_name,
-            at,
-            format!("an integer '{field}'"),
-            value.trim(),
-        )
-    })
+    value.trim().parse::<usize>().map_err(|_| Error::malformed(source_name, at, format!("an integer '{field}'"), value.trim()))
 }
 
 /// Channel count of an OpenCV `dt` string such as `f`, `d` or `3f`.
 fn channels_of(dt: &str) -> usize {
-    let digits: String = dt
-        .trim_matches('"')
-        .chars()
-        .take_while(char::is_ascii_digit)
-        .collect();
+    let digits: String = dt.trim_matches('"').chars().take_while(char::is_ascii_digit).collect();
     digits.parse().unwrap_or(1)
 }
 
@@ -260,12 +191,7 @@ fn channels_of(dt: &str) -> usize {
 /// finite |y| above [`Y_TOLERANCE_MM`] is an error.
 fn profile_from_triplets(tokens: &[Token], key_line: usize, source_name: &str) -> Result<Profile> {
     if tokens.is_empty() {
-        return Err(Error::malformed(
-            source_name,
-            Location::Line(key_line + 1),
-            "at least one (x, y, z) sample",
-            "an empty sequence",
-        ));
+        return Err(Error::malformed(source_name, Location::Line(key_line + 1), "at least one (x, y, z) sample", "an empty sequence"));
     }
     if !tokens.len().is_multiple_of(3) {
         let last = tokens.last().map_or(key_line + 1, |t| t.line);
@@ -306,8 +232,7 @@ mod tests {
 
     #[test]
     fn nan_samples_stay_in_place() {
-        let text =
-            "%YAML:1.0\n---\nscan_line: [ 1., 0., 2., .Nan, .Nan, .Nan,\n  3.5e+00, 0., -4. ]\n";
+        let text = "%YAML:1.0\n---\nscan_line: [ 1., 0., 2., .Nan, .Nan, .Nan,\n  3.5e+00, 0., -4. ]\n";
         let p = parse_scan_line_yaml(text.as_bytes(), "t").unwrap();
         assert_eq!(p.len(), 3);
         assert_eq!((p.x_mm[0], p.z_mm[0]), (1.0, 2.0));
@@ -322,19 +247,9 @@ mod tests {
         assert_eq!(p.x_mm, vec![1.0, 3.0]);
         assert_eq!(p.z_mm, vec![2.0, 4.0]);
         let three_channel = "pts: !!opencv-matrix\n   rows: 1\n   cols: 2\n   dt: \"3f\"\n   data: [ 1., 0., 2., 3., 0., 4. ]\n";
-        assert_eq!(
-            parse_scan_line_yaml(three_channel.as_bytes(), "t")
-                .unwrap()
-                .x_mm,
-            vec![1.0, 3.0]
-        );
+        assert_eq!(parse_scan_line_yaml(three_channel.as_bytes(), "t").unwrap().x_mm, vec![1.0, 3.0]);
         let bad = text.replace("rows: 2", "rows: 3");
-        let err = parse_scan_line_yaml(bad.as_bytes(), "t")
-            .unwrap_err()
-            .to_string();
-        assert!(
-            err.contains("9 values") && err.contains("found 6 values"),
-            "{err}"
-        );
+        let err = parse_scan_line_yaml(bad.as_bytes(), "t").unwrap_err().to_string();
+        assert!(err.contains("9 values") && err.contains("found 6 values"), "{err}");
     }
 }

@@ -6,11 +6,7 @@ use swath_testdata::real_data;
 
 use swath_geom::pose::Convention;
 use swath_geom::Iso3;
-use swath_io::pose_text::{
-    parse_pose_rows, parse_pose_text, parse_pose_text_with, read_pose_text_file,
-    read_pose_text_file_with,
-};
-
+use swath_io::pose_text::{parse_pose_rows, parse_pose_text, parse_pose_text_with, read_pose_text_file, read_pose_text_file_with};
 
 /// Translation only: enough to check that rows reach the converter in order.
 fn translation_only(v: &[f64]) -> Result<Iso3, swath_geom::Error> {
@@ -22,8 +18,7 @@ fn real_fanuc_file_has_15_rows_of_6() {
     let Some(dir) = real_data("sphere-r40-15poses") else {
         return;
     };
-    let poses =
-        read_pose_text_file_with(&dir.join("poses_xyzwpr.txt"), 6, translation_only).unwrap();
+    let poses = read_pose_text_file_with(&dir.join("poses_xyzwpr.txt"), 6, translation_only).unwrap();
     assert_eq!(poses.len(), 15);
     // Row 1 is "-683.432 1182.213 591.413 …", row 15 "-446.113 1157.804 591.257 …".
     assert_eq!(poses[0].translation.vector.x, -683.432);
@@ -40,16 +35,9 @@ fn comments_commas_and_blank_lines() {
 
 #[test]
 fn wrong_column_count_and_bad_numbers_name_the_line() {
-    let e = parse_pose_text_with(b"1 2 3 4 5 6\n1 2 3 4 5\n", "m", 6, translation_only)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.starts_with("line 2:") && e.contains("6 values per pose") && e.contains("5 values"),
-        "{e}"
-    );
-    let e = parse_pose_rows(b"1 2 3\n# c\n1 2 x3\n", "m")
-        .unwrap_err()
-        .to_string();
+    let e = parse_pose_text_with(b"1 2 3 4 5 6\n1 2 3 4 5\n", "m", 6, translation_only).unwrap_err().to_string();
+    assert!(e.starts_with("line 2:") && e.contains("6 values per pose") && e.contains("5 values"), "{e}");
+    let e = parse_pose_rows(b"1 2 3\n# c\n1 2 x3\n", "m").unwrap_err().to_string();
     assert!(e.starts_with("line 3:") && e.contains("'x3'"), "{e}");
     let e = parse_pose_rows(b"1 nan 3\n", "m").unwrap_err().to_string();
     assert!(e.starts_with("line 1:") && e.contains("'nan'"), "{e}");
@@ -81,29 +69,10 @@ fn real_fanuc_poses_through_the_convention() {
 
 #[test]
 fn convention_column_counts_are_enforced_per_line() {
-    let e = parse_pose_text(b"0 0 0 1 0 0 0\n0 0 0 1 0 0\n", "m", Convention::Abb)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.starts_with("line 2:") && e.contains("7 values per pose"),
-        "{e}"
-    );
-    let e = parse_pose_text(
-        b"1 0 0 0 0 2 0 0 0 0 1 0 0 0 0 1\n",
-        "m",
-        Convention::Matrix,
-    )
-    .unwrap_err()
-    .to_string();
+    let e = parse_pose_text(b"0 0 0 1 0 0 0\n0 0 0 1 0 0\n", "m", Convention::Abb).unwrap_err().to_string();
+    assert!(e.starts_with("line 2:") && e.contains("7 values per pose"), "{e}");
+    let e = parse_pose_text(b"1 0 0 0 0 2 0 0 0 0 1 0 0 0 0 1\n", "m", Convention::Matrix).unwrap_err().to_string();
     assert!(e.starts_with("line 1:") && e.contains("valid pose"), "{e}");
-    let ok = parse_pose_text(
-        b"1 0 0 5 0 1 0 6 0 0 1 7 0 0 0 1\n",
-        "m",
-        Convention::Matrix,
-    )
-    .unwrap();
-    assert_eq!(
-        ok[0].translation.vector,
-        swath_geom::Vector3::new(5.0, 6.0, 7.0)
-    );
+    let ok = parse_pose_text(b"1 0 0 5 0 1 0 6 0 0 1 7 0 0 0 1\n", "m", Convention::Matrix).unwrap();
+    assert_eq!(ok[0].translation.vector, swath_geom::Vector3::new(5.0, 6.0, 7.0));
 }

@@ -110,7 +110,8 @@ mod tests {
 
     #[test]
     fn counter_clockwise_triangle_normal_points_up() {
-        let m = TriMesh { vertices: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], triangles: vec![[0, 1, 2]], vertex_normals: None };
+        let m =
+            TriMesh { vertices: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], triangles: vec![[0, 1, 2]], vertex_normals: None };
         assert_eq!(m.face_normal(0), [0.0, 0.0, 1.0]);
     }
 }

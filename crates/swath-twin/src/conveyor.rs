@@ -33,11 +33,7 @@ pub struct ConveyorModel {
 
 impl Default for ConveyorModel {
     fn default() -> Self {
-        Self {
-            speed_mm_s: 100.0,
-            counts_per_mm: 100.0,
-            encoder_start: 0,
-        }
+        Self { speed_mm_s: 100.0, counts_per_mm: 100.0, encoder_start: 0 }
     }
 }
 
@@ -55,16 +51,9 @@ impl ConveyorModel {
 
     /// Checks speed and resolution are finite and > 0.
     pub fn validate(&self) -> Result<()> {
-        for (what, v) in [
-            ("conveyor speed (mm/s)", self.speed_mm_s),
-            ("conveyor encoder counts per mm", self.counts_per_mm),
-        ] {
+        for (what, v) in [("conveyor speed (mm/s)", self.speed_mm_s), ("conveyor encoder counts per mm", self.counts_per_mm)] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::BadParameter {
-                    what: what.into(),
-                    value: v,
-                    why: "must be finite and > 0".into(),
-                });
+                return Err(Error::BadParameter { what: what.into(), value: v, why: "must be finite and > 0".into() });
             }
         }
         Ok(())
@@ -107,21 +96,13 @@ pub struct ConveyorRecording {
 
 /// Simulates a conveyor capture (see the module docs); `surface` is the scene in the belt
 /// frame at t₀.
-pub fn simulate_conveyor<S: SimulatedSensor>(
-    surface: &Surface<'_>,
-    sensor: &S,
-    config: &ConveyorSweepConfig,
-) -> Result<ConveyorRecording> {
+pub fn simulate_conveyor<S: SimulatedSensor>(surface: &Surface<'_>, sensor: &S, config: &ConveyorSweepConfig) -> Result<ConveyorRecording> {
     let belt = config.conveyor;
     belt.validate()?;
     if config.trigger_counts == 0 || !(config.length_mm.is_finite() && config.length_mm >= 0.0) {
         return Err(Error::BadParameter {
             what: "conveyor trigger counts / length (mm)".into(),
-            value: if config.trigger_counts == 0 {
-                0.0
-            } else {
-                config.length_mm
-            },
+            value: if config.trigger_counts == 0 { 0.0 } else { config.length_mm },
             why: "trigger must be ≥ 1 count and length finite and ≥ 0".into(),
         });
     }
@@ -136,34 +117,12 @@ pub fn simulate_conveyor<S: SimulatedSensor>(
         });
     }
     let true_belt_mm: Vec<f64> = (0..count).map(|k| k as f64 * spacing_mm).collect();
-    let true_exposure_nanos: Vec<i64> = true_belt_mm
-        .iter()
-        .map(|b| config.start_time_nanos + (b / belt.speed_mm_s * 1e9).round() as i64)
-        .collect();
-    let true_scene_from_sensor: Vec<Iso3> = true_belt_mm
-        .iter()
-        .map(|&b| Iso3::translation(-b, 0.0, 0.0) * config.base_from_sensor)
-        .collect();
-    let encoder_counts = (0..count as u32)
-        .map(|k| {
-            belt.encoder_start
-                .wrapping_add(k.wrapping_mul(config.trigger_counts))
-        })
-        .collect();
-    let stamps = config
-        .profile_stamping
-        .stamps(&true_exposure_nanos, mix64(config.seed ^ 2))?;
-    let profiles = measure_all(
-        &reseeded(sensor, config.seed),
-        surface,
-        &true_scene_from_sensor,
-        &stamps,
-    )?;
-    Ok(ConveyorRecording {
-        profiles,
-        encoder_counts,
-        true_belt_mm,
-        true_scene_from_sensor,
-        true_exposure_nanos,
-    })
+    let true_exposure_nanos: Vec<i64> =
+        true_belt_mm.iter().map(|b| config.start_time_nanos + (b / belt.speed_mm_s * 1e9).round() as i64).collect();
+    let true_scene_from_sensor: Vec<Iso3> =
+        true_belt_mm.iter().map(|&b| Iso3::translation(-b, 0.0, 0.0) * config.base_from_sensor).collect();
+    let encoder_counts = (0..count as u32).map(|k| belt.encoder_start.wrapping_add(k.wrapping_mul(config.trigger_counts))).collect();
+    let stamps = config.profile_stamping.stamps(&true_exposure_nanos, mix64(config.seed ^ 2))?;
+    let profiles = measure_all(&reseeded(sensor, config.seed), surface, &true_scene_from_sensor, &stamps)?;
+    Ok(ConveyorRecording { profiles, encoder_counts, true_belt_mm, true_scene_from_sensor, true_exposure_nanos })
 }

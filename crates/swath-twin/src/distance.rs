@@ -1,7 +1,8 @@
 //! Ground-truth accuracy: unsigned distances from measured points to the true surface.
 //!
 //! Points and surface share one frame (for a [`Scene`], the robot base frame), mm. The search
-//! runs over the [`Raycaster`]'s f64 BVH in parallel (rayon), one closest-point query per point.
+//! runs over the [`Raycaster`]'s f64 BVH in parallel (rayon) over fixed chunks of points, each
+//! query bounded from the start by its predecessor's closest triangle.
 
 use crate::error::Result;
 use crate::raycast::Raycaster;
@@ -24,18 +25,20 @@ pub struct DistanceStats {
     pub max_mm: f64,
 }
 
+/// Points per parallel work item: consecutive points share their search bound (see
+/// [`Raycaster::closest_distances`]); fixed chunks keep the result independent of scheduling.
+const CHUNK_POINTS: usize = 4096;
+
 /// Unsigned distance (mm) from every point to the surface of `surface`; a point with a NaN or
-/// infinite coordinate gets NaN. Parallel over the points.
+/// infinite coordinate gets NaN. Parallel over fixed chunks of points; fastest when the points
+/// come in scan order (neighbours close together).
 pub fn distances_to_surface(surface: &Raycaster, points: &[[f32; 3]]) -> Vec<f32> {
-    points
-        .par_iter()
-        .with_min_len(1024)
-        .map(|p| {
-            surface
-                .closest_point(p.map(f64::from))
-                .map_or(f32::NAN, |c| c.distance_mm as f32)
-        })
-        .collect()
+    let mut distances = vec![0.0f32; points.len()];
+    distances
+        .par_chunks_mut(CHUNK_POINTS)
+        .zip(points.par_chunks(CHUNK_POINTS))
+        .for_each(|(out, chunk)| surface.closest_distances(chunk, out));
+    distances
 }
 
 /// [`distances_to_surface`] against a mesh (builds its BVH first; errors on an empty or invalid mesh).
@@ -53,13 +56,7 @@ pub fn stats(distances: &[f32]) -> DistanceStats {
     let mut finite: Vec<f32> = distances.iter().copied().filter(|d| !d.is_nan()).collect();
     let count = finite.len();
     if count == 0 {
-        return DistanceStats {
-            count,
-            mean_mm: 0.0,
-            rms_mm: 0.0,
-            p99_mm: 0.0,
-            max_mm: 0.0,
-        };
+        return DistanceStats { count, mean_mm: 0.0, rms_mm: 0.0, p99_mm: 0.0, max_mm: 0.0 };
     }
     let n = count as f64;
     let mean_mm = finite.iter().map(|&d| f64::from(d)).sum::<f64>() / n;
@@ -68,13 +65,7 @@ pub fn stats(distances: &[f32]) -> DistanceStats {
     // Nearest rank: the ⌈0.99·n⌉-th smallest value.
     let rank = ((0.99 * n).ceil() as usize).clamp(1, count) - 1;
     let (_, p99, _) = finite.select_nth_unstable_by(rank, f32::total_cmp);
-    DistanceStats {
-        count,
-        mean_mm,
-        rms_mm,
-        p99_mm: f64::from(*p99),
-        max_mm,
-    }
+    DistanceStats { count, mean_mm, rms_mm, p99_mm: f64::from(*p99), max_mm }
 }
 
 #[cfg(test)]

@@ -42,16 +42,11 @@ pub use conveyor::{simulate_conveyor, ConveyorModel, ConveyorRecording, Conveyor
 pub use distance::{distances_to_surface, stats, DistanceStats};
 pub use error::{Error, Result};
 pub use lidar::LidarModel;
-pub use motion::{
-    spherical_sweeps, steel_node_sweeps, ArcOrientation, ArcPath, LinearPath, MotionProfile, Path,
-    Trajectory,
-};
+pub use motion::{spherical_sweeps, steel_node_sweeps, ArcOrientation, ArcPath, LinearPath, MotionProfile, Path, Trajectory};
 pub use profiler::ProfilerModel;
 pub use raycast::{Closest, Hit, Raycaster};
 pub use robot::{PoseSample, RobotStreamModel};
-pub use rotary::{
-    simulate_rotary, vertical_scan_mount, RotaryRecording, RotaryStage, RotarySweepConfig,
-};
+pub use rotary::{simulate_rotary, vertical_scan_mount, RotaryRecording, RotaryStage, RotarySweepConfig};
 pub use scanner::{Scanner, ScannerInfo, ScannerKind, Simulated, SimulatedSensor, Surface};
 pub use scene::{builtin_scene, builtin_scene_names, Material, Part, Scene};
 pub use sweep::{simulate_sweep, simulate_sweep_on, Stamping, SweepConfig, SweepRecording};

@@ -62,14 +62,7 @@ impl LidarModel {
     /// Hokuyo UHG-08LX: 270° field in 0.36° steps (751 beams, −135° … +135°), 100–8000 mm,
     /// accuracy ±30 mm modelled as σ = 10 mm, 67 ms per scan, incidence up to 85°.
     pub fn hokuyo_uhg08lx() -> Self {
-        Self::fan(
-            "Hokuyo UHG-08LX (simulated)",
-            270.0,
-            0.36,
-            [100.0, 8000.0],
-            10.0,
-            67_000_000,
-        )
+        Self::fan("Hokuyo UHG-08LX (simulated)", 270.0, 0.36, [100.0, 8000.0], 10.0, 67_000_000)
     }
 
     /// SICK LMS400 at 0.1° resolution (701 beams over 70°, −35° … +35°), 700–3000 mm, range
@@ -77,14 +70,7 @@ impl LidarModel {
     /// the conservative figure, not verified against a data sheet here), 250 Hz scan rate (the
     /// device offers roughly 150–500 Hz).
     pub fn sick_lms400() -> Self {
-        Self::fan(
-            "SICK LMS400 (simulated)",
-            70.0,
-            0.1,
-            [700.0, 3000.0],
-            4.0,
-            4_000_000,
-        )
+        Self::fan("SICK LMS400 (simulated)", 70.0, 0.1, [700.0, 3000.0], 4.0, 4_000_000)
     }
 
     /// The LMS400 at another angular resolution, degrees (the device offers 0.1°–1°).
@@ -103,14 +89,7 @@ impl LidarModel {
         Ok(model)
     }
 
-    fn fan(
-        name: &str,
-        field_deg: f64,
-        step_deg: f64,
-        range_mm: [f64; 2],
-        sigma_mm: f64,
-        period_nanos: i64,
-    ) -> Self {
+    fn fan(name: &str, field_deg: f64, step_deg: f64, range_mm: [f64; 2], sigma_mm: f64, period_nanos: i64) -> Self {
         let beams = (field_deg / step_deg).round() as usize + 1;
         Self {
             name: name.into(),
@@ -144,32 +123,15 @@ impl LidarModel {
 
     /// Checks every parameter's range.
     pub fn validate(&self) -> Result<()> {
-        let bad = |what: &str, value: f64, why: &str| {
-            Err(Error::BadParameter {
-                what: what.into(),
-                value,
-                why: why.into(),
-            })
-        };
+        let bad = |what: &str, value: f64, why: &str| Err(Error::BadParameter { what: what.into(), value, why: why.into() });
         if self.beams == 0 {
             return bad("LiDAR beams per scan", 0.0, "must be ≥ 1");
         }
-        if !(self.min_range_mm >= 0.0
-            && self.max_range_mm > self.min_range_mm
-            && self.max_range_mm.is_finite())
-        {
-            return bad(
-                "LiDAR max range (mm)",
-                self.max_range_mm,
-                "must be finite and above the min range ≥ 0",
-            );
+        if !(self.min_range_mm >= 0.0 && self.max_range_mm > self.min_range_mm && self.max_range_mm.is_finite()) {
+            return bad("LiDAR max range (mm)", self.max_range_mm, "must be finite and above the min range ≥ 0");
         }
         if self.scan_period_nanos <= 0 {
-            return bad(
-                "LiDAR scan period (ns)",
-                self.scan_period_nanos as f64,
-                "must be > 0",
-            );
+            return bad("LiDAR scan period (ns)", self.scan_period_nanos as f64, "must be > 0");
         }
         for (what, v) in [
             ("LiDAR range noise σ (mm)", self.range_noise_mm),
@@ -182,67 +144,38 @@ impl LidarModel {
             }
         }
         if !(self.reference_range_mm.is_finite() && self.reference_range_mm > 0.0) {
-            return bad(
-                "LiDAR intensity reference range (mm)",
-                self.reference_range_mm,
-                "must be finite and > 0",
-            );
+            return bad("LiDAR intensity reference range (mm)", self.reference_range_mm, "must be finite and > 0");
         }
         if !(0.0..=1.0).contains(&self.dropout_probability) {
-            return bad(
-                "LiDAR dropout probability",
-                self.dropout_probability,
-                "must be within [0, 1]",
-            );
+            return bad("LiDAR dropout probability", self.dropout_probability, "must be within [0, 1]");
         }
-        if !(self.max_incidence_rad > 0.0 && self.max_incidence_rad <= std::f64::consts::FRAC_PI_2)
-        {
-            return bad(
-                "LiDAR max incidence (rad)",
-                self.max_incidence_rad,
-                "must be within (0, π/2]",
-            );
+        if !(self.max_incidence_rad > 0.0 && self.max_incidence_rad <= std::f64::consts::FRAC_PI_2) {
+            return bad("LiDAR max incidence (rad)", self.max_incidence_rad, "must be within (0, π/2]");
         }
         Ok(())
     }
 
     /// (x, z, intensity) of beam `i`, or `None` when invalid.
-    fn beam(
-        &self,
-        surface: &Surface<'_>,
-        world_from_sensor: &Iso3,
-        i: usize,
-        rng: &mut impl rand::Rng,
-    ) -> Option<(f32, f32, u16)> {
+    fn beam(&self, surface: &Surface<'_>, world_from_sensor: &Iso3, i: usize, rng: &mut impl rand::Rng) -> Option<(f32, f32, u16)> {
         let noise = gauss(rng);
         let dropped = chance(rng, self.dropout_probability);
         let angle = self.beam_angle_rad(i);
         let dir_in_sensor = Vector3::new(angle.sin(), 0.0, angle.cos());
         let dir = world_from_sensor.rotation * dir_in_sensor;
         let origin = world_from_sensor.translation.vector.into();
-        let hit = surface
-            .raycaster()
-            .cast(origin, dir.into(), self.max_range_mm)?;
+        let hit = surface.raycaster().cast(origin, dir.into(), self.max_range_mm)?;
         let cos_incidence = -Vector3::from(hit.normal).dot(&dir);
-        if hit.distance_mm < self.min_range_mm
-            || cos_incidence < self.max_incidence_rad.cos()
-            || dropped
-        {
+        if hit.distance_mm < self.min_range_mm || cos_incidence < self.max_incidence_rad.cos() || dropped {
             return None;
         }
         let scale = self.reference_range_mm / hit.distance_mm;
         let reflectance = surface.reflectance(hit.triangle) as f64;
-        let intensity = (self.intensity_gain * reflectance * cos_incidence * scale * scale)
-            .min(self.intensity_max as f64);
+        let intensity = (self.intensity_gain * reflectance * cos_incidence * scale * scale).min(self.intensity_max as f64);
         if intensity < self.min_intensity as f64 {
             return None;
         }
         let range_mm = hit.distance_mm + self.range_noise_mm * noise;
-        Some((
-            (range_mm * dir_in_sensor.x) as f32,
-            (range_mm * dir_in_sensor.z) as f32,
-            intensity.round() as u16,
-        ))
+        Some(((range_mm * dir_in_sensor.x) as f32, (range_mm * dir_in_sensor.z) as f32, intensity.round() as u16))
     }
 }
 
@@ -266,13 +199,7 @@ impl SimulatedSensor for LidarModel {
         self.seed = seed;
     }
 
-    fn measure(
-        &self,
-        surface: &Surface<'_>,
-        world_from_sensor: &Iso3,
-        stamp_nanos: i64,
-        seq: u64,
-    ) -> Result<Profile> {
+    fn measure(&self, surface: &Surface<'_>, world_from_sensor: &Iso3, stamp_nanos: i64, seq: u64) -> Result<Profile> {
         self.validate()?;
         let n = self.beams;
         let (mut x_mm, mut z_mm, mut intensity) = (vec![0f32; n], vec![0f32; n], vec![0u16; n]);
@@ -283,22 +210,10 @@ impl SimulatedSensor for LidarModel {
             .for_each(|(chunk, ((xs, zs), is))| {
                 let mut rng = chunk_rng(self.seed, seq, chunk as u64);
                 for k in 0..xs.len() {
-                    let beam = self.beam(
-                        surface,
-                        world_from_sensor,
-                        chunk * CHUNK_SAMPLES + k,
-                        &mut rng,
-                    );
+                    let beam = self.beam(surface, world_from_sensor, chunk * CHUNK_SAMPLES + k, &mut rng);
                     (xs[k], zs[k], is[k]) = beam.unwrap_or((f32::NAN, f32::NAN, 0));
                 }
             });
-        Ok(Profile {
-            stamp_nanos,
-            seq,
-            x_mm,
-            z_mm,
-            intensity: Some(intensity),
-            width: None,
-        })
+        Ok(Profile { stamp_nanos, seq, x_mm, z_mm, intensity: Some(intensity), width: None })
     }
 }

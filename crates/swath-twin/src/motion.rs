@@ -32,11 +32,7 @@ fn positive_finite(what: &str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(Error::BadParameter {
-            what: what.to_string(),
-            value,
-            why: "must be finite and > 0".into(),
-        })
+        Err(Error::BadParameter { what: what.to_string(), value, why: "must be finite and > 0".into() })
     }
 }
 
@@ -63,11 +59,7 @@ impl LinearPath {
                 why: "start and end positions must differ and be finite".into(),
             });
         }
-        Ok(Self {
-            start,
-            end,
-            length_mm,
-        })
+        Ok(Self { start, end, length_mm })
     }
 }
 
@@ -128,8 +120,7 @@ impl ArcPath {
             });
         }
         // Circumcentre of the triangle (p0, via, end).
-        let center =
-            p0 + (v.cross(&w) * u.norm_squared() + w.cross(&u) * v.norm_squared()) / (2.0 * w2);
+        let center = p0 + (v.cross(&w) * u.norm_squared() + w.cross(&u) * v.norm_squared()) / (2.0 * w2);
         let radius_mm = (p0 - center).norm();
         let e1 = (p0 - center) / radius_mm;
         let e2 = (w / w2.sqrt()).cross(&e1);
@@ -138,16 +129,7 @@ impl ArcPath {
         if sweep_rad <= 0.0 {
             sweep_rad += std::f64::consts::TAU;
         }
-        Ok(Self {
-            start_rotation: start.rotation,
-            end_rotation: end.rotation,
-            orientation,
-            center,
-            radius_mm,
-            e1,
-            e2,
-            sweep_rad,
-        })
+        Ok(Self { start_rotation: start.rotation, end_rotation: end.rotation, orientation, center, radius_mm, e1, e2, sweep_rad })
     }
 
     /// Centre of the circle, base frame, mm.
@@ -169,8 +151,7 @@ impl Path for ArcPath {
     fn pose_at(&self, s_mm: f64) -> Iso3 {
         let f = (s_mm / self.length_mm()).clamp(0.0, 1.0);
         let angle = f * self.sweep_rad;
-        let position =
-            self.center + (self.e1 * angle.cos() + self.e2 * angle.sin()) * self.radius_mm;
+        let position = self.center + (self.e1 * angle.cos() + self.e2 * angle.sin()) * self.radius_mm;
         let rotation = match self.orientation {
             ArcOrientation::Interpolate => slerp(&self.start_rotation, &self.end_rotation, f),
             ArcOrientation::Fixed => self.start_rotation,
@@ -200,13 +181,7 @@ pub fn looking_down() -> UnitQuat {
 /// The poses are `base_from_sensor`; use them as `base_from_tcp` with the TCP defined at the
 /// sensor origin (`flange_from_tcp = flange_from_sensor`). Angles are in degrees here because
 /// scan plans speak them; everything else is mm.
-pub fn spherical_sweeps(
-    center: Point3,
-    standoff_mm: f64,
-    phi_deg: &[f64],
-    theta_deg: &[f64],
-    length_mm: f64,
-) -> Result<Vec<LinearPath>> {
+pub fn spherical_sweeps(center: Point3, standoff_mm: f64, phi_deg: &[f64], theta_deg: &[f64], length_mm: f64) -> Result<Vec<LinearPath>> {
     positive_finite("spherical sweep stand-off (mm)", standoff_mm)?;
     positive_finite("spherical sweep length (mm)", length_mm)?;
     let mut paths = Vec::with_capacity(phi_deg.len() * theta_deg.len());
@@ -218,20 +193,10 @@ pub fn spherical_sweeps(
     Ok(paths)
 }
 
-fn sweep_pass(
-    center: Point3,
-    standoff_mm: f64,
-    phi_deg: f64,
-    theta_deg: f64,
-    length_mm: f64,
-) -> Result<LinearPath> {
+fn sweep_pass(center: Point3, standoff_mm: f64, phi_deg: f64, theta_deg: f64, length_mm: f64) -> Result<LinearPath> {
     for (what, value) in [("sweep φ (deg)", phi_deg), ("sweep θ (deg)", theta_deg)] {
         if !(value.is_finite() && value.abs() < 90.0) {
-            return Err(Error::BadParameter {
-                what: what.into(),
-                value,
-                why: "must be finite and within ±90°".into(),
-            });
+            return Err(Error::BadParameter { what: what.into(), value, why: "must be finite and within ±90°".into() });
         }
     }
     let view = UnitQuat::from_axis_angle(&Vector3::y_axis(), phi_deg.to_radians())
@@ -265,10 +230,7 @@ pub struct MotionProfile {
 impl MotionProfile {
     /// Constant speed `speed_mm_s` (mm/s).
     pub fn constant(speed_mm_s: f64) -> Self {
-        Self {
-            speed_mm_s,
-            accel_mm_s2: 0.0,
-        }
+        Self { speed_mm_s, accel_mm_s2: 0.0 }
     }
 
     /// Checks that speed is finite and > 0 and acceleration finite-or-infinite and ≥ 0.
@@ -359,17 +321,10 @@ mod tests {
 
     #[test]
     fn trapezoid_reaches_length_and_is_symmetric() {
-        let m = MotionProfile {
-            speed_mm_s: 100.0,
-            accel_mm_s2: 1000.0,
-        };
+        let m = MotionProfile { speed_mm_s: 100.0, accel_mm_s2: 1000.0 };
         // ramp 0.1 s covering 5 mm each, cruise 90 mm in 0.9 s → 1.1 s total.
         assert_relative_eq!(m.duration_s(100.0), 1.1, epsilon = 1e-12); // s
-        assert_relative_eq!(
-            m.s_at(100.0, 0.05),
-            0.5 * 1000.0 * 0.05 * 0.05,
-            epsilon = 1e-12
-        ); // mm
+        assert_relative_eq!(m.s_at(100.0, 0.05), 0.5 * 1000.0 * 0.05 * 0.05, epsilon = 1e-12); // mm
         assert_relative_eq!(m.s_at(100.0, 0.6), 5.0 + 50.0, epsilon = 1e-9); // mm
         assert_relative_eq!(m.s_at(100.0, 1.1 - 0.05), 100.0 - 1.25, epsilon = 1e-9); // mm
         assert_relative_eq!(m.s_at(100.0, 5.0), 100.0, epsilon = 1e-12); // mm
@@ -377,10 +332,7 @@ mod tests {
 
     #[test]
     fn short_trapezoid_becomes_triangle() {
-        let m = MotionProfile {
-            speed_mm_s: 100.0,
-            accel_mm_s2: 100.0,
-        };
+        let m = MotionProfile { speed_mm_s: 100.0, accel_mm_s2: 100.0 };
         // 4 mm at 100 mm/s²: peak 20 mm/s after 0.2 s, total 0.4 s.
         assert_relative_eq!(m.duration_s(4.0), 0.4, epsilon = 1e-12); // s
         assert_relative_eq!(m.s_at(4.0, 0.2), 2.0, epsilon = 1e-12); // mm

@@ -26,24 +26,14 @@ pub fn box_mesh(size_mm: [f64; 3], cell_mm: f64) -> Result<TriMesh> {
         positive(&format!("box size[{k}] (mm)"), *s)?;
     }
     positive("box cell size (mm)", cell_mm)?;
-    let cells = [
-        grid_cells(size_mm[0], cell_mm)?,
-        grid_cells(size_mm[1], cell_mm)?,
-        grid_cells(size_mm[2], cell_mm)?,
-    ];
+    let cells = [grid_cells(size_mm[0], cell_mm)?, grid_cells(size_mm[1], cell_mm)?, grid_cells(size_mm[2], cell_mm)?];
     let [cx, cy, cz] = cells.map(|c| c as usize);
     check_triangle_budget(4 * (cx * cy + cy * cz + cz * cx))?;
-    let coord = |axis: usize, i: u32| {
-        -0.5 * size_mm[axis] + size_mm[axis] * f64::from(i) / f64::from(cells[axis])
-    };
+    let coord = |axis: usize, i: u32| -0.5 * size_mm[axis] + size_mm[axis] * f64::from(i) / f64::from(cells[axis]);
     let mut mesh = TriMesh::default();
     for axis in 0..3 {
         for sign in [1.0, -1.0] {
-            let (u, v) = if sign > 0.0 {
-                ((axis + 1) % 3, (axis + 2) % 3)
-            } else {
-                ((axis + 2) % 3, (axis + 1) % 3)
-            };
+            let (u, v) = if sign > 0.0 { ((axis + 1) % 3, (axis + 2) % 3) } else { ((axis + 2) % 3, (axis + 1) % 3) };
             let base = mesh.vertices.len() as u32;
             for j in 0..=cells[v] {
                 for i in 0..=cells[u] {
@@ -70,47 +60,24 @@ pub fn cylinder(radius_mm: f64, height_mm: f64, segments: u32) -> Result<TriMesh
 
 /// Hollow round tube (outer and inner radius, mm) along +z from z = 0 to `height_mm`, with flat
 /// annular ends, `segments` around.
-pub fn tube(
-    outer_radius_mm: f64,
-    inner_radius_mm: f64,
-    height_mm: f64,
-    segments: u32,
-) -> Result<TriMesh> {
+pub fn tube(outer_radius_mm: f64, inner_radius_mm: f64, height_mm: f64, segments: u32) -> Result<TriMesh> {
     check_wall(outer_radius_mm, inner_radius_mm)?;
     positive("tube height (mm)", height_mm)?;
-    let (outer, inner) = (
-        circle(outer_radius_mm, segments)?,
-        circle(inner_radius_mm, segments)?,
-    );
-    Ok(ring_tube(
-        &lift(&outer, 0.0),
-        &lift(&outer, height_mm),
-        &lift(&inner, 0.0),
-        &lift(&inner, height_mm),
-    ))
+    let (outer, inner) = (circle(outer_radius_mm, segments)?, circle(inner_radius_mm, segments)?);
+    Ok(ring_tube(&lift(&outer, 0.0), &lift(&outer, height_mm), &lift(&inner, 0.0), &lift(&inner, height_mm)))
 }
 
 /// Round tube whose axis passes through the origin and leans by `lean_rad` from +z towards +y;
 /// its lower end is cut by the plane z = 0 (an elliptical annulus lying on that plane, as a
 /// tube welded onto a flat face), its upper end is square to the axis at `axis_length_mm` from
 /// the origin. The solid volume is exactly π(R² − r²)·`axis_length_mm` for the exact surface.
-pub fn leaning_tube(
-    outer_radius_mm: f64,
-    inner_radius_mm: f64,
-    axis_length_mm: f64,
-    lean_rad: f64,
-    segments: u32,
-) -> Result<TriMesh> {
+pub fn leaning_tube(outer_radius_mm: f64, inner_radius_mm: f64, axis_length_mm: f64, lean_rad: f64, segments: u32) -> Result<TriMesh> {
     check_wall(outer_radius_mm, inner_radius_mm)?;
     if !(0.0..1.4).contains(&lean_rad) {
         return Err(bad("tube lean (rad)", lean_rad, "must lie in [0, 1.4)"));
     }
     if !greater(axis_length_mm, outer_radius_mm * lean_rad.tan()) {
-        return Err(bad(
-            "tube axis length (mm)",
-            axis_length_mm,
-            "the top end must clear the cut plane",
-        ));
+        return Err(bad("tube axis length (mm)", axis_length_mm, "the top end must clear the cut plane"));
     }
     let axis = [0.0, lean_rad.sin(), lean_rad.cos()];
     let side = [0.0, lean_rad.cos(), -lean_rad.sin()];
@@ -120,11 +87,7 @@ pub fn leaning_tube(
             .map(|&[c, s]| {
                 let radial = [c, s * side[1], s * side[2]];
                 // Bottom: slide along the axis until z = 0; top: axis_length along the axis.
-                let along = if top {
-                    axis_length_mm
-                } else {
-                    -radial[2] / axis[2]
-                };
+                let along = if top { axis_length_mm } else { -radial[2] / axis[2] };
                 [0, 1, 2].map(|k| radial[k] + along * axis[k])
             })
             .collect())
@@ -152,30 +115,12 @@ pub fn rounded_rect_tube(
     positive("hollow section height (mm)", height_mm)?;
     positive("hollow section wall (mm)", thickness_mm)?;
     if !(outer_corner_mm > thickness_mm && 2.0 * outer_corner_mm < width_mm.min(depth_mm)) {
-        return Err(bad(
-            "outer corner radius (mm)",
-            outer_corner_mm,
-            "must lie in (wall, half the smaller side)",
-        ));
+        return Err(bad("outer corner radius (mm)", outer_corner_mm, "must lie in (wall, half the smaller side)"));
     }
-    let outer = rounded_rect(
-        0.5 * width_mm,
-        0.5 * depth_mm,
-        outer_corner_mm,
-        corner_segments,
-    )?;
-    let inner = rounded_rect(
-        0.5 * width_mm - thickness_mm,
-        0.5 * depth_mm - thickness_mm,
-        outer_corner_mm - thickness_mm,
-        corner_segments,
-    )?;
-    Ok(ring_tube(
-        &lift(&outer, 0.0),
-        &lift(&outer, height_mm),
-        &lift(&inner, 0.0),
-        &lift(&inner, height_mm),
-    ))
+    let outer = rounded_rect(0.5 * width_mm, 0.5 * depth_mm, outer_corner_mm, corner_segments)?;
+    let inner =
+        rounded_rect(0.5 * width_mm - thickness_mm, 0.5 * depth_mm - thickness_mm, outer_corner_mm - thickness_mm, corner_segments)?;
+    Ok(ring_tube(&lift(&outer, 0.0), &lift(&outer, height_mm), &lift(&inner, 0.0), &lift(&inner, height_mm)))
 }
 
 /// A simple polygon (x, y in mm, either winding, no self-intersections) extruded along +z from
@@ -183,11 +128,7 @@ pub fn rounded_rect_tube(
 pub fn extruded_polygon(polygon_mm: &[[f64; 2]], height_mm: f64) -> Result<TriMesh> {
     positive("extrusion height (mm)", height_mm)?;
     if polygon_mm.len() < 3 {
-        return Err(bad(
-            "polygon vertex count",
-            polygon_mm.len() as f64,
-            "needs at least 3",
-        ));
+        return Err(bad("polygon vertex count", polygon_mm.len() as f64, "needs at least 3"));
     }
     let mut ring = polygon_mm.to_vec();
     let area = polygon_area(&ring);
@@ -200,12 +141,7 @@ pub fn extruded_polygon(polygon_mm: &[[f64; 2]], height_mm: f64) -> Result<TriMe
     let caps = ear_clip(&ring)?;
     let n = ring.len() as u32;
     let mut mesh = TriMesh::default();
-    mesh.vertices.extend(
-        lift(&ring, 0.0)
-            .iter()
-            .chain(lift(&ring, height_mm).iter())
-            .map(|p| p.map(|c| c as f32)),
-    );
+    mesh.vertices.extend(lift(&ring, 0.0).iter().chain(lift(&ring, height_mm).iter()).map(|p| p.map(|c| c as f32)));
     for i in 0..n {
         let j = (i + 1) % n;
         push_quad(&mut mesh, [i, j, n + j, n + i]);
@@ -233,21 +169,10 @@ pub fn sphere(radius_mm: f64, max_chordal_error_mm: f64) -> Result<TriMesh> {
     }
     let error = max_chordal_error(&points, &triangles, radius_mm);
     if error > max_chordal_error_mm {
-        return Err(bad(
-            "sphere chordal error (mm)",
-            max_chordal_error_mm,
-            "needs more than MAX_SPHERE_SUBDIVISIONS (8: 1.3 M triangles)",
-        ));
+        return Err(bad("sphere chordal error (mm)", max_chordal_error_mm, "needs more than MAX_SPHERE_SUBDIVISIONS (8: 1.3 M triangles)"));
     }
-    let vertices = points
-        .iter()
-        .map(|p| p.map(|c| (c * radius_mm) as f32))
-        .collect();
-    Ok(TriMesh {
-        vertices,
-        triangles,
-        vertex_normals: None,
-    })
+    let vertices = points.iter().map(|p| p.map(|c| (c * radius_mm) as f32)).collect();
+    Ok(TriMesh { vertices, triangles, vertex_normals: None })
 }
 
 /// One-sided rectangle `size_x_mm` × `size_y_mm` centred at the origin in the plane z = 0,
@@ -256,10 +181,7 @@ pub fn plane_patch(size_x_mm: f64, size_y_mm: f64, cell_mm: f64) -> Result<TriMe
     positive("patch size x (mm)", size_x_mm)?;
     positive("patch size y (mm)", size_y_mm)?;
     positive("patch cell (mm)", cell_mm)?;
-    let (nx, ny) = (
-        grid_cells(size_x_mm, cell_mm)?,
-        grid_cells(size_y_mm, cell_mm)?,
-    );
+    let (nx, ny) = (grid_cells(size_x_mm, cell_mm)?, grid_cells(size_y_mm, cell_mm)?);
     check_triangle_budget(2 * nx as usize * ny as usize)?;
     let mut mesh = TriMesh::default();
     for j in 0..=ny {
@@ -278,23 +200,14 @@ pub fn plane_patch(size_x_mm: f64, size_y_mm: f64, cell_mm: f64) -> Result<TriMe
 /// boundary quads between solid and empty cells, all on the shared grid, so there are no
 /// T-junctions (e.g. a plate with a milled pocket). Cells touching only along an edge make a
 /// non-manifold edge; avoid such layouts.
-pub fn rectilinear_solid(
-    breaks_mm: [&[f64]; 3],
-    filled: impl Fn([usize; 3]) -> bool,
-) -> Result<TriMesh> {
+pub fn rectilinear_solid(breaks_mm: [&[f64]; 3], filled: impl Fn([usize; 3]) -> bool) -> Result<TriMesh> {
     for (axis, b) in breaks_mm.iter().enumerate() {
         if b.len() < 2 || b.windows(2).any(|w| !greater(w[1], w[0])) {
-            return Err(bad(
-                &format!("grid breaks along axis {axis} (count)"),
-                b.len() as f64,
-                "need ≥ 2 strictly increasing values",
-            ));
+            return Err(bad(&format!("grid breaks along axis {axis} (count)"), b.len() as f64, "need ≥ 2 strictly increasing values"));
         }
     }
     let cells = breaks_mm.map(|b| b.len() - 1);
-    let solid = |c: [isize; 3]| {
-        (0..3).all(|k| c[k] >= 0 && (c[k] as usize) < cells[k]) && filled(c.map(|x| x as usize))
-    };
+    let solid = |c: [isize; 3]| (0..3).all(|k| c[k] >= 0 && (c[k] as usize) < cells[k]) && filled(c.map(|x| x as usize));
     let mut mesh = TriMesh::default();
     for i in 0..cells[0] {
         for j in 0..cells[1] {
@@ -319,18 +232,8 @@ pub fn rectilinear_solid(
 }
 
 /// The face of cell `cell` on side `positive` of `axis`, counter-clockwise seen from outside.
-fn push_cell_face(
-    mesh: &mut TriMesh,
-    breaks_mm: [&[f64]; 3],
-    cell: [usize; 3],
-    axis: usize,
-    positive: bool,
-) {
-    let (u, v) = if positive {
-        ((axis + 1) % 3, (axis + 2) % 3)
-    } else {
-        ((axis + 2) % 3, (axis + 1) % 3)
-    };
+fn push_cell_face(mesh: &mut TriMesh, breaks_mm: [&[f64]; 3], cell: [usize; 3], axis: usize, positive: bool) {
+    let (u, v) = if positive { ((axis + 1) % 3, (axis + 2) % 3) } else { ((axis + 2) % 3, (axis + 1) % 3) };
     let base = mesh.vertices.len() as u32;
     for (du, dv) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
         let mut p = [0.0f64; 3];
@@ -345,11 +248,7 @@ fn push_cell_face(
 /// Counter-clockwise circle of `segments` points (mm); at least 3 segments.
 pub fn circle(radius_mm: f64, segments: u32) -> Result<Vec<[f64; 2]>> {
     if !(3..=1_000_000).contains(&segments) {
-        return Err(bad(
-            "circle segments",
-            f64::from(segments),
-            "must lie in 3..=1 000 000",
-        ));
+        return Err(bad("circle segments", f64::from(segments), "must lie in 3..=1 000 000"));
     }
     Ok((0..segments)
         .map(|i| {
@@ -362,18 +261,9 @@ pub fn circle(radius_mm: f64, segments: u32) -> Result<Vec<[f64; 2]>> {
 /// Counter-clockwise rounded rectangle with half sizes `half_x_mm`, `half_y_mm` and corner
 /// radius `corner_mm` (0 gives sharp corners, emitted as `corner_segments + 1` coincident points
 /// so outer and inner rings of a hollow section pair up), centred at the origin.
-pub fn rounded_rect(
-    half_x_mm: f64,
-    half_y_mm: f64,
-    corner_mm: f64,
-    corner_segments: u32,
-) -> Result<Vec<[f64; 2]>> {
+pub fn rounded_rect(half_x_mm: f64, half_y_mm: f64, corner_mm: f64, corner_segments: u32) -> Result<Vec<[f64; 2]>> {
     if !(1..=100_000).contains(&corner_segments) {
-        return Err(bad(
-            "corner segments",
-            f64::from(corner_segments),
-            "must lie in 1..=100 000",
-        ));
+        return Err(bad("corner segments", f64::from(corner_segments), "must lie in 1..=100 000"));
     }
     let centres = [
         [half_x_mm - corner_mm, half_y_mm - corner_mm],
@@ -407,17 +297,11 @@ pub fn polygon_area(polygon: &[[f64; 2]]) -> f64 {
 }
 
 /// Side walls + flat caps between two rings of equal length (counter-clockwise seen from +z).
-fn ring_tube(
-    outer_bottom: &[[f64; 3]],
-    outer_top: &[[f64; 3]],
-    inner_bottom: &[[f64; 3]],
-    inner_top: &[[f64; 3]],
-) -> TriMesh {
+fn ring_tube(outer_bottom: &[[f64; 3]], outer_top: &[[f64; 3]], inner_bottom: &[[f64; 3]], inner_top: &[[f64; 3]]) -> TriMesh {
     let n = outer_bottom.len() as u32;
     let mut mesh = TriMesh::default();
     for ring in [outer_bottom, outer_top, inner_bottom, inner_top] {
-        mesh.vertices
-            .extend(ring.iter().map(|p| p.map(|c| c as f32)));
+        mesh.vertices.extend(ring.iter().map(|p| p.map(|c| c as f32)));
     }
     let (ob, ot, ib, it) = (0, n, 2 * n, 3 * n);
     for i in 0..n {
@@ -434,8 +318,7 @@ fn ring_tube(
 fn capped_prism(bottom: &[[f64; 3]], top: &[[f64; 3]]) -> TriMesh {
     let n = bottom.len() as u32;
     let mut mesh = TriMesh::default();
-    mesh.vertices
-        .extend(bottom.iter().chain(top.iter()).map(|p| p.map(|c| c as f32)));
+    mesh.vertices.extend(bottom.iter().chain(top.iter()).map(|p| p.map(|c| c as f32)));
     mesh.vertices.push(centroid(bottom).map(|c| c as f32));
     mesh.vertices.push(centroid(top).map(|c| c as f32));
     let (cb, ct) = (2 * n, 2 * n + 1);
@@ -488,16 +371,8 @@ fn weld(mesh: &TriMesh) -> TriMesh {
             })
         })
         .collect();
-    let triangles = mesh
-        .triangles
-        .iter()
-        .map(|t| t.map(|i| remap[i as usize]))
-        .collect();
-    TriMesh {
-        vertices,
-        triangles,
-        vertex_normals: None,
-    }
+    let triangles = mesh.triangles.iter().map(|t| t.map(|i| remap[i as usize])).collect();
+    TriMesh { vertices, triangles, vertex_normals: None }
 }
 
 /// Ear-clipping triangulation of a counter-clockwise simple polygon (indices into it).
@@ -508,46 +383,27 @@ fn ear_clip(polygon: &[[f64; 2]]) -> Result<Vec<[u32; 3]>> {
         let m = remaining.len();
         let ear = (0..m).find(|&i| is_ear(polygon, &remaining, i));
         let Some(i) = ear else {
-            return Err(bad(
-                "polygon",
-                polygon.len() as f64,
-                "is not simple: no ear found while triangulating",
-            ));
+            return Err(bad("polygon", polygon.len() as f64, "is not simple: no ear found while triangulating"));
         };
-        let (a, b, c) = (
-            remaining[(i + m - 1) % m],
-            remaining[i],
-            remaining[(i + 1) % m],
-        );
+        let (a, b, c) = (remaining[(i + m - 1) % m], remaining[i], remaining[(i + 1) % m]);
         triangles.push([a as u32, b as u32, c as u32]);
         remaining.remove(i);
     }
-    triangles.push([
-        remaining[0] as u32,
-        remaining[1] as u32,
-        remaining[2] as u32,
-    ]);
+    triangles.push([remaining[0] as u32, remaining[1] as u32, remaining[2] as u32]);
     Ok(triangles)
 }
 
 fn is_ear(polygon: &[[f64; 2]], remaining: &[usize], i: usize) -> bool {
     let m = remaining.len();
-    let (ia, ib, ic) = (
-        remaining[(i + m - 1) % m],
-        remaining[i],
-        remaining[(i + 1) % m],
-    );
+    let (ia, ib, ic) = (remaining[(i + m - 1) % m], remaining[i], remaining[(i + 1) % m]);
     let (a, b, c) = (polygon[ia], polygon[ib], polygon[ic]);
     if cross2(a, b, c) <= 0.0 {
         return false;
     }
-    remaining
-        .iter()
-        .filter(|&&k| k != ia && k != ib && k != ic)
-        .all(|&k| {
-            let p = polygon[k];
-            !(cross2(a, b, p) >= 0.0 && cross2(b, c, p) >= 0.0 && cross2(c, a, p) >= 0.0)
-        })
+    remaining.iter().filter(|&&k| k != ia && k != ib && k != ic).all(|&k| {
+        let p = polygon[k];
+        !(cross2(a, b, p) >= 0.0 && cross2(b, c, p) >= 0.0 && cross2(c, a, p) >= 0.0)
+    })
 }
 
 /// z of (b − a) × (c − a) in 2D.
@@ -599,10 +455,7 @@ fn icosahedron() -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
 }
 
 /// Splits every triangle into four, projecting the shared edge midpoints onto the unit sphere.
-fn subdivide_on_unit_sphere(
-    points: &[[f64; 3]],
-    triangles: &[[u32; 3]],
-) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+fn subdivide_on_unit_sphere(points: &[[f64; 3]], triangles: &[[u32; 3]]) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
     let mut points = points.to_vec();
     let mut midpoint_of: HashMap<(u32, u32), u32> = HashMap::new();
     let mut midpoint = |a: u32, b: u32, points: &mut Vec<[f64; 3]>| {
@@ -614,11 +467,7 @@ fn subdivide_on_unit_sphere(
     };
     let mut out = Vec::with_capacity(triangles.len() * 4);
     for &[a, b, c] in triangles {
-        let (ab, bc, ca) = (
-            midpoint(a, b, &mut points),
-            midpoint(b, c, &mut points),
-            midpoint(c, a, &mut points),
-        );
+        let (ab, bc, ca) = (midpoint(a, b, &mut points), midpoint(b, c, &mut points), midpoint(c, a, &mut points));
         out.extend([[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]);
     }
     (points, out)
@@ -641,11 +490,7 @@ fn sub3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 fn cross3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 fn unit(p: [f64; 3]) -> [f64; 3] {
@@ -663,11 +508,7 @@ pub const MAX_TRIANGLES: usize = 50_000_000;
 fn grid_cells(size_mm: f64, cell_mm: f64) -> Result<u32> {
     let cells = (size_mm / cell_mm).ceil().max(1.0);
     if cells > f64::from(u32::MAX / 2) {
-        return Err(bad(
-            "cell size (mm)",
-            cell_mm,
-            &format!("gives {cells} cells along {size_mm} mm"),
-        ));
+        return Err(bad("cell size (mm)", cell_mm, &format!("gives {cells} cells along {size_mm} mm")));
     }
     Ok(cells as u32)
 }
@@ -686,11 +527,7 @@ fn check_triangle_budget(triangles: usize) -> Result<()> {
 fn check_wall(outer_radius_mm: f64, inner_radius_mm: f64) -> Result<()> {
     positive("tube inner radius (mm)", inner_radius_mm)?;
     if !greater(outer_radius_mm, inner_radius_mm) {
-        return Err(bad(
-            "tube outer radius (mm)",
-            outer_radius_mm,
-            "must exceed the inner radius",
-        ));
+        return Err(bad("tube outer radius (mm)", outer_radius_mm, "must exceed the inner radius"));
     }
     Ok(())
 }
@@ -709,11 +546,7 @@ fn positive(what: &str, value: f64) -> Result<()> {
 }
 
 fn bad(what: &str, value: f64, why: &str) -> Error {
-    Error::BadParameter {
-        what: what.into(),
-        value,
-        why: why.into(),
-    }
+    Error::BadParameter { what: what.into(), value, why: why.into() }
 }
 
 #[cfg(test)]
@@ -722,24 +555,11 @@ mod tests {
 
     #[test]
     fn ear_clipping_an_l_shape_keeps_its_area() {
-        let l = [
-            [0.0, 0.0],
-            [3.0, 0.0],
-            [3.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ];
+        let l = [[0.0, 0.0], [3.0, 0.0], [3.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
         let tris = ear_clip(&l).expect("simple polygon");
         assert_eq!(tris.len(), 4);
-        let area: f64 = tris
-            .iter()
-            .map(|t| 0.5 * cross2(l[t[0] as usize], l[t[1] as usize], l[t[2] as usize]))
-            .sum();
-        assert!(
-            (area - 4.0).abs() < 1e-12,
-            "L of 3×1 + 1×1 has area 4 mm², got {area}"
-        );
+        let area: f64 = tris.iter().map(|t| 0.5 * cross2(l[t[0] as usize], l[t[1] as usize], l[t[2] as usize])).sum();
+        assert!((area - 4.0).abs() < 1e-12, "L of 3×1 + 1×1 has area 4 mm², got {area}");
     }
 
     #[test]

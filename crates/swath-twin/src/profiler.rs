@@ -134,13 +134,7 @@ impl ProfilerModel {
 
     /// Checks every parameter's range.
     pub fn validate(&self) -> Result<()> {
-        let bad = |what: &str, value: f64, why: &str| {
-            Err(Error::BadParameter {
-                what: what.into(),
-                value,
-                why: why.into(),
-            })
-        };
+        let bad = |what: &str, value: f64, why: &str| Err(Error::BadParameter { what: what.into(), value, why: why.into() });
         if self.samples == 0 {
             return bad("profiler samples per profile", 0.0, "must be ≥ 1");
         }
@@ -155,11 +149,7 @@ impl ProfilerModel {
             }
         }
         if self.range_half_mm >= self.reference_mm {
-            return bad(
-                "profiler half range (mm)",
-                self.range_half_mm,
-                "must be below the reference distance",
-            );
+            return bad("profiler half range (mm)", self.range_half_mm, "must be below the reference distance");
         }
         for (what, v) in [
             ("profiler range noise σ (mm)", self.range_noise_mm),
@@ -172,19 +162,10 @@ impl ProfilerModel {
             }
         }
         if !(0.0..=1.0).contains(&self.dropout_probability) {
-            return bad(
-                "profiler dropout probability",
-                self.dropout_probability,
-                "must be within [0, 1]",
-            );
+            return bad("profiler dropout probability", self.dropout_probability, "must be within [0, 1]");
         }
-        if !(self.max_incidence_rad > 0.0 && self.max_incidence_rad <= std::f64::consts::FRAC_PI_2)
-        {
-            return bad(
-                "profiler max incidence (rad)",
-                self.max_incidence_rad,
-                "must be within (0, π/2]",
-            );
+        if !(self.max_incidence_rad > 0.0 && self.max_incidence_rad <= std::f64::consts::FRAC_PI_2) {
+            return bad("profiler max incidence (rad)", self.max_incidence_rad, "must be within (0, π/2]");
         }
         if !self.camera_in_sensor.iter().all(|c| c.is_finite()) {
             return bad("profiler camera position (mm)", f64::NAN, "must be finite");
@@ -202,12 +183,7 @@ struct Sample {
     width: u16,
 }
 
-const INVALID: Sample = Sample {
-    x_mm: f32::NAN,
-    z_mm: f32::NAN,
-    intensity: 0,
-    width: 0,
-};
+const INVALID: Sample = Sample { x_mm: f32::NAN, z_mm: f32::NAN, intensity: 0, width: 0 };
 
 /// What stays the same for every sample of one profile: the pose, the camera, the limits.
 struct Exposure<'s> {
@@ -240,11 +216,7 @@ impl Exposure<'_> {
     fn camera_sees(&self, hit: &Hit) -> bool {
         let to_camera = self.camera - Point3::from(hit.point);
         Vector3::from(hit.normal).dot(&to_camera) > 0.0
-            && !self.raycaster.segment_blocked(
-                hit.point,
-                self.camera.into(),
-                self.model.occlusion_eps_mm,
-            )
+            && !self.raycaster.segment_blocked(hit.point, self.camera.into(), self.model.occlusion_eps_mm)
     }
 
     /// Sample `i` from its laser hit, with its noise draw and dropout decision.
@@ -255,8 +227,7 @@ impl Exposure<'_> {
         };
         let scale = m.reference_mm / hit.distance_mm;
         let reflectance = self.surface.reflectance(hit.triangle) as f64;
-        let intensity = (m.intensity_gain * reflectance * cos_incidence * scale * scale)
-            .min(m.intensity_max as f64);
+        let intensity = (m.intensity_gain * reflectance * cos_incidence * scale * scale).min(m.intensity_max as f64);
         if dropped || intensity < m.min_intensity as f64 || !self.camera_sees(&hit) {
             return INVALID;
         }
@@ -283,8 +254,7 @@ impl Exposure<'_> {
             let noise = gauss(rng);
             let dropped = chance(rng, self.model.dropout_probability);
             let s = self.sample(first + k, hit, noise, dropped);
-            (out.x_mm[k], out.z_mm[k], out.intensity[k], out.width[k]) =
-                (s.x_mm, s.z_mm, s.intensity, s.width);
+            (out.x_mm[k], out.z_mm[k], out.intensity[k], out.width[k]) = (s.x_mm, s.z_mm, s.intensity, s.width);
         }
     }
 }
@@ -317,13 +287,7 @@ impl SimulatedSensor for ProfilerModel {
         self.seed = seed;
     }
 
-    fn measure(
-        &self,
-        surface: &Surface<'_>,
-        world_from_sensor: &Iso3,
-        stamp_nanos: i64,
-        seq: u64,
-    ) -> Result<Profile> {
+    fn measure(&self, surface: &Surface<'_>, world_from_sensor: &Iso3, stamp_nanos: i64, seq: u64) -> Result<Profile> {
         self.validate()?;
         let exposure = Exposure {
             model: self,
@@ -344,21 +308,9 @@ impl SimulatedSensor for ProfilerModel {
             .enumerate()
             .for_each(|(chunk, (((x_mm, z_mm), intensity), width))| {
                 let mut rng = chunk_rng(self.seed, seq, chunk as u64);
-                let out = ChunkOut {
-                    x_mm,
-                    z_mm,
-                    intensity,
-                    width,
-                };
+                let out = ChunkOut { x_mm, z_mm, intensity, width };
                 exposure.fill_chunk(chunk * CHUNK_SAMPLES, &mut rng, out);
             });
-        Ok(Profile {
-            stamp_nanos,
-            seq,
-            x_mm,
-            z_mm,
-            intensity: Some(intensity),
-            width: Some(width),
-        })
+        Ok(Profile { stamp_nanos, seq, x_mm, z_mm, intensity: Some(intensity), width: Some(width) })
     }
 }

@@ -76,11 +76,7 @@ fn check(what: &str, value: f64, ok: bool, why: &str) -> Result<()> {
     if ok {
         Ok(())
     } else {
-        Err(Error::BadParameter {
-            what: what.into(),
-            value,
-            why: why.into(),
-        })
+        Err(Error::BadParameter { what: what.into(), value, why: why.into() })
     }
 }
 
@@ -99,40 +95,15 @@ impl RobotStreamModel {
     /// Checks every parameter's range.
     pub fn validate(&self) -> Result<()> {
         let r = self.rate_hz;
-        check(
-            "robot pose rate (Hz)",
-            r,
-            r.is_finite() && r > 0.0 && r <= 1e6,
-            "must be in (0, 1e6]",
-        )?;
+        check("robot pose rate (Hz)", r, r.is_finite() && r > 0.0 && r <= 1e6, "must be in (0, 1e6]")?;
         let j = self.jitter_nanos;
-        check(
-            "robot stamp jitter σ (ns)",
-            j,
-            j.is_finite() && j >= 0.0,
-            "must be finite and ≥ 0",
-        )?;
+        check("robot stamp jitter σ (ns)", j, j.is_finite() && j >= 0.0, "must be finite and ≥ 0")?;
         let p = self.drop_probability;
-        check(
-            "robot pose drop probability",
-            p,
-            (0.0..=1.0).contains(&p),
-            "must be within [0, 1]",
-        )?;
+        check("robot pose drop probability", p, (0.0..=1.0).contains(&p), "must be within [0, 1]")?;
         let n = self.pose_noise_mm;
-        check(
-            "robot pose noise σ (mm)",
-            n,
-            n.is_finite() && n >= 0.0,
-            "must be finite and ≥ 0",
-        )?;
+        check("robot pose noise σ (mm)", n, n.is_finite() && n >= 0.0, "must be finite and ≥ 0")?;
         let d = self.pose_noise_deg;
-        check(
-            "robot pose noise σ (deg)",
-            d,
-            d.is_finite() && d >= 0.0,
-            "must be finite and ≥ 0",
-        )
+        check("robot pose noise σ (deg)", d, d.is_finite() && d >= 0.0, "must be finite and ≥ 0")
     }
 
     /// Samples `base_from_tcp_at(τ)` at true times `τ_k = true_start_nanos + round(k · 1e9 /
@@ -161,18 +132,13 @@ impl RobotStreamModel {
         for k in 0..count {
             let tau = true_start_nanos + (k as f64 * period).round() as i64;
             let jitter = (self.jitter_nanos * rng.sample::<f64, _>(StandardNormal)).round() as i64;
-            let stamp_nanos =
-                (tau + self.offset_nanos() + jitter).max(last_stamp.saturating_add(1));
+            let stamp_nanos = (tau + self.offset_nanos() + jitter).max(last_stamp.saturating_add(1));
             last_stamp = stamp_nanos;
             let base_from_tcp = self.perturb(&base_from_tcp_at(tau), &mut rng);
             if rng.random::<f64>() < self.drop_probability {
                 continue;
             }
-            samples.push(PoseSample {
-                stamp_nanos,
-                base_from_tcp,
-                kuka_xyzabc: kuka_xyzabc(&base_from_tcp),
-            });
+            samples.push(PoseSample { stamp_nanos, base_from_tcp, kuka_xyzabc: kuka_xyzabc(&base_from_tcp) });
         }
         Ok(samples)
     }
@@ -181,8 +147,7 @@ impl RobotStreamModel {
         if self.pose_noise_mm == 0.0 && self.pose_noise_deg == 0.0 {
             return *pose;
         }
-        let mut gauss3 =
-            |sigma: f64| Vector3::from_fn(|_, _| sigma * rng.sample::<f64, _>(StandardNormal));
+        let mut gauss3 = |sigma: f64| Vector3::from_fn(|_, _| sigma * rng.sample::<f64, _>(StandardNormal));
         let dt = gauss3(self.pose_noise_mm);
         let dr = gauss3(self.pose_noise_deg.to_radians());
         let rotation = UnitQuat::from_scaled_axis(dr) * pose.rotation;
@@ -197,11 +162,7 @@ mod tests {
 
     #[test]
     fn kuka_angles_rebuild_the_rotation() {
-        let (a, b, c) = (
-            30f64.to_radians(),
-            (-20f64).to_radians(),
-            75f64.to_radians(),
-        );
+        let (a, b, c) = (30f64.to_radians(), (-20f64).to_radians(), 75f64.to_radians());
         let r = UnitQuat::from_axis_angle(&Vector3::z_axis(), a)
             * UnitQuat::from_axis_angle(&Vector3::y_axis(), b)
             * UnitQuat::from_axis_angle(&Vector3::x_axis(), c);
@@ -214,10 +175,7 @@ mod tests {
 
     #[test]
     fn bad_rate_is_an_error() {
-        let m = RobotStreamModel {
-            rate_hz: 0.0,
-            ..Default::default()
-        };
+        let m = RobotStreamModel { rate_hz: 0.0, ..Default::default() };
         assert!(m.stream(|_| Iso3::identity(), 0, 1, 0).is_err());
     }
 }

@@ -37,12 +37,7 @@ pub struct RotaryStage {
 
 impl Default for RotaryStage {
     fn default() -> Self {
-        Self {
-            base_from_stage_zero: Iso3::identity(),
-            speed_rad_s: 0.5,
-            start_angle_rad: 0.0,
-            encoder_counts_per_rev: 0,
-        }
+        Self { base_from_stage_zero: Iso3::identity(), speed_rad_s: 0.5, start_angle_rad: 0.0, encoder_counts_per_rev: 0 }
     }
 }
 
@@ -67,8 +62,8 @@ impl RotaryStage {
 /// the sensor origin sits `height_mm` above the stage origin on the axis. A 270° LiDAR mounted
 /// like this sees floor, walls and ceiling; half a turn covers the whole sphere but the gap.
 pub fn vertical_scan_mount(height_mm: f64) -> Iso3 {
-    let rotation = UnitQuat::from_axis_angle(&Vector3::y_axis(), FRAC_PI_2)
-        * UnitQuat::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI);
+    let rotation =
+        UnitQuat::from_axis_angle(&Vector3::y_axis(), FRAC_PI_2) * UnitQuat::from_axis_angle(&Vector3::z_axis(), std::f64::consts::PI);
     Iso3::from_parts(Vector3::new(0.0, 0.0, height_mm).into(), rotation)
 }
 
@@ -105,22 +100,11 @@ pub struct RotaryRecording {
 }
 
 /// Simulates a rotary sweep of `sensor` over `surface` (see the module docs).
-pub fn simulate_rotary<S: SimulatedSensor>(
-    surface: &Surface<'_>,
-    sensor: &S,
-    config: &RotarySweepConfig,
-) -> Result<RotaryRecording> {
+pub fn simulate_rotary<S: SimulatedSensor>(surface: &Surface<'_>, sensor: &S, config: &RotarySweepConfig) -> Result<RotaryRecording> {
     let stage = config.stage;
-    for (what, v) in [
-        ("rotary stage speed |rad/s|", stage.speed_rad_s.abs()),
-        ("rotary sweep angle (rad)", config.sweep_rad),
-    ] {
+    for (what, v) in [("rotary stage speed |rad/s|", stage.speed_rad_s.abs()), ("rotary sweep angle (rad)", config.sweep_rad)] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(Error::BadParameter {
-                what: what.into(),
-                value: v,
-                why: "must be finite and > 0".into(),
-            });
+            return Err(Error::BadParameter { what: what.into(), value: v, why: "must be finite and > 0".into() });
         }
     }
     let rate_hz = sensor.info().max_rate_hz;
@@ -128,32 +112,12 @@ pub fn simulate_rotary<S: SimulatedSensor>(
     let true_exposure_nanos = exposure_times(config.start_time_nanos, duration_s, rate_hz)?;
     let true_stage_angle_rad: Vec<f64> = true_exposure_nanos
         .iter()
-        .map(|&t| {
-            stage.start_angle_rad + stage.speed_rad_s * (t - config.start_time_nanos) as f64 * 1e-9
-        })
+        .map(|&t| stage.start_angle_rad + stage.speed_rad_s * (t - config.start_time_nanos) as f64 * 1e-9)
         .collect();
-    let true_base_from_sensor: Vec<Iso3> = true_stage_angle_rad
-        .iter()
-        .map(|&a| stage.base_from_stage(a) * config.stage_from_sensor)
-        .collect();
-    let stage_angle_rad = true_stage_angle_rad
-        .iter()
-        .map(|&a| stage.reported_angle_rad(a))
-        .collect();
-    let stamps = config
-        .profile_stamping
-        .stamps(&true_exposure_nanos, mix64(config.seed ^ 2))?;
-    let profiles = measure_all(
-        &reseeded(sensor, config.seed),
-        surface,
-        &true_base_from_sensor,
-        &stamps,
-    )?;
-    Ok(RotaryRecording {
-        profiles,
-        stage_angle_rad,
-        true_stage_angle_rad,
-        true_base_from_sensor,
-        true_exposure_nanos,
-    })
+    let true_base_from_sensor: Vec<Iso3> =
+        true_stage_angle_rad.iter().map(|&a| stage.base_from_stage(a) * config.stage_from_sensor).collect();
+    let stage_angle_rad = true_stage_angle_rad.iter().map(|&a| stage.reported_angle_rad(a)).collect();
+    let stamps = config.profile_stamping.stamps(&true_exposure_nanos, mix64(config.seed ^ 2))?;
+    let profiles = measure_all(&reseeded(sensor, config.seed), surface, &true_base_from_sensor, &stamps)?;
+    Ok(RotaryRecording { profiles, stage_angle_rad, true_stage_angle_rad, true_base_from_sensor, true_exposure_nanos })
 }

@@ -78,10 +78,7 @@ impl<'a> Surface<'a> {
                 why: "must be within [0, 1]".into(),
             });
         }
-        Ok(Self {
-            raycaster,
-            reflectance,
-        })
+        Ok(Self { raycaster, reflectance })
     }
 
     /// A surface whose every triangle reflects `reflectance` (0…1).
@@ -97,19 +94,11 @@ impl<'a> Surface<'a> {
             .iter()
             .enumerate()
             .map(|(t, &m)| {
-                scene
-                    .materials
-                    .get(m as usize)
-                    .map(|mat| mat.reflectance)
-                    .ok_or_else(|| Error::BadParameter {
-                        what: format!("material index of triangle {t}"),
-                        value: m as f64,
-                        why: format!(
-                            "scene '{}' has {} materials",
-                            scene.name,
-                            scene.materials.len()
-                        ),
-                    })
+                scene.materials.get(m as usize).map(|mat| mat.reflectance).ok_or_else(|| Error::BadParameter {
+                    what: format!("material index of triangle {t}"),
+                    value: m as f64,
+                    why: format!("scene '{}' has {} materials", scene.name, scene.materials.len()),
+                })
             })
             .collect::<Result<Vec<f32>>>()?;
         Self::new(raycaster, reflectance)
@@ -122,10 +111,7 @@ impl<'a> Surface<'a> {
 
     /// Reflectance (0…1) of triangle `triangle`; 0 for an index past the end.
     pub fn reflectance(&self, triangle: u32) -> f32 {
-        self.reflectance
-            .get(triangle as usize)
-            .copied()
-            .unwrap_or(0.0)
+        self.reflectance.get(triangle as usize).copied().unwrap_or(0.0)
     }
 }
 
@@ -139,13 +125,7 @@ pub trait SimulatedSensor: Sync + Clone {
     /// Replaces the seed of all the device's noise.
     fn set_seed(&mut self, seed: u64);
     /// One profile measured from `world_from_sensor` (mm) at `stamp_nanos` with number `seq`.
-    fn measure(
-        &self,
-        surface: &Surface<'_>,
-        world_from_sensor: &Iso3,
-        stamp_nanos: i64,
-        seq: u64,
-    ) -> Result<Profile>;
+    fn measure(&self, surface: &Surface<'_>, world_from_sensor: &Iso3, stamp_nanos: i64, seq: u64) -> Result<Profile>;
 }
 
 /// A simulated sensor looking at a surface, numbering its profiles 0, 1, 2, …
@@ -159,11 +139,7 @@ pub struct Simulated<'a, S: SimulatedSensor> {
 impl<'a, S: SimulatedSensor> Simulated<'a, S> {
     /// A scanner that measures `surface` with `sensor`, starting at sequence number 0.
     pub fn new(sensor: S, surface: &'a Surface<'a>) -> Self {
-        Self {
-            sensor,
-            surface,
-            next_seq: 0,
-        }
+        Self { sensor, surface, next_seq: 0 }
     }
 }
 
@@ -173,9 +149,7 @@ impl<S: SimulatedSensor> Scanner for Simulated<'_, S> {
     }
 
     fn next_profile(&mut self, world_from_sensor: &Iso3, stamp_nanos: i64) -> Result<Profile> {
-        let profile =
-            self.sensor
-                .measure(self.surface, world_from_sensor, stamp_nanos, self.next_seq)?;
+        let profile = self.sensor.measure(self.surface, world_from_sensor, stamp_nanos, self.next_seq)?;
         self.next_seq += 1;
         Ok(profile)
     }

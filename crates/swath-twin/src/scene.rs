@@ -62,23 +62,12 @@ impl Scene {
     pub fn from_mesh(name: impl Into<String>, mesh: TriMesh, base_from_part: Iso3) -> Self {
         let name = name.into();
         let mesh = mesh.transformed(&base_from_part);
-        let scan_center = mesh
-            .bounds()
-            .map(|(lo, hi)| [0, 1, 2].map(|k| 0.5 * (f64::from(lo[k]) + f64::from(hi[k]))))
-            .unwrap_or([0.0; 3]);
-        let part = Part {
-            name: name.clone(),
-            base_from_part,
-            triangles: 0..mesh.triangles.len(),
-            dimensions: Vec::new(),
-        };
+        let scan_center = mesh.bounds().map(|(lo, hi)| [0, 1, 2].map(|k| 0.5 * (f64::from(lo[k]) + f64::from(hi[k])))).unwrap_or([0.0; 3]);
+        let part = Part { name: name.clone(), base_from_part, triangles: 0..mesh.triangles.len(), dimensions: Vec::new() };
         Scene {
             name,
             triangle_material: vec![0; mesh.triangles.len()],
-            materials: vec![Material {
-                name: "default".into(),
-                reflectance: DEFAULT_REFLECTANCE,
-            }],
+            materials: vec![Material { name: "default".into(), reflectance: DEFAULT_REFLECTANCE }],
             parts: vec![part],
             mesh,
             scan_center,
@@ -88,10 +77,7 @@ impl Scene {
     /// A BVH ray caster over the scene mesh (base frame, mm); errors on an empty or invalid mesh.
     pub fn raycaster(&self) -> Result<Raycaster> {
         Raycaster::new(&self.mesh).map_err(|e| match e {
-            Error::EmptyMesh { vertices, .. } => Error::EmptyMesh {
-                name: self.name.clone(),
-                vertices,
-            },
+            Error::EmptyMesh { vertices, .. } => Error::EmptyMesh { name: self.name.clone(), vertices },
             other => other,
         })
     }
@@ -104,14 +90,7 @@ impl Scene {
     /// Reflectance (0…1) of every triangle, in mesh order (what a simulated sensor needs);
     /// a triangle whose material index is out of range gets [`DEFAULT_REFLECTANCE`].
     pub fn triangle_reflectance(&self) -> Vec<f32> {
-        self.triangle_material
-            .iter()
-            .map(|&m| {
-                self.materials
-                    .get(m as usize)
-                    .map_or(DEFAULT_REFLECTANCE, |mat| mat.reflectance)
-            })
-            .collect()
+        self.triangle_material.iter().map(|&m| self.materials.get(m as usize).map_or(DEFAULT_REFLECTANCE, |mat| mat.reflectance)).collect()
     }
 
     /// The part called `name`, if any.
@@ -121,22 +100,14 @@ impl Scene {
 
     /// The true dimension `key` (e.g. "radius_mm") of part `part`, if both exist.
     pub fn dimension(&self, part: &str, key: &str) -> Option<f64> {
-        self.part(part)?
-            .dimensions
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| *v)
+        self.part(part)?.dimensions.iter().find(|(k, _)| k == key).map(|(_, v)| *v)
     }
 
     /// The triangles of part `name` alone as a mesh (base frame, mm; unused vertices kept).
     pub fn part_mesh(&self, name: &str) -> Option<TriMesh> {
         let part = self.part(name)?;
         let triangles = self.mesh.triangles.get(part.triangles.clone())?.to_vec();
-        Some(TriMesh {
-            vertices: self.mesh.vertices.clone(),
-            triangles,
-            vertex_normals: None,
-        })
+        Some(TriMesh { vertices: self.mesh.vertices.clone(), triangles, vertex_normals: None })
     }
 }
 
@@ -169,10 +140,7 @@ impl SceneBuilder {
                 why: "must lie in [0, 1]".into(),
             });
         }
-        self.scene.materials.push(Material {
-            name: name.into(),
-            reflectance,
-        });
+        self.scene.materials.push(Material { name: name.into(), reflectance });
         Ok((self.scene.materials.len() - 1) as u16)
     }
 
@@ -195,19 +163,14 @@ impl SceneBuilder {
         }
         mesh_in_part.validate()?;
         let start = self.scene.mesh.triangles.len();
-        self.scene
-            .mesh
-            .append(&mesh_in_part.transformed(&base_from_part));
+        self.scene.mesh.append(&mesh_in_part.transformed(&base_from_part));
         let end = self.scene.mesh.triangles.len();
         self.scene.triangle_material.resize(end, material);
         self.scene.parts.push(Part {
             name: name.into(),
             base_from_part,
             triangles: start..end,
-            dimensions: dimensions
-                .iter()
-                .map(|(k, v)| ((*k).to_string(), *v))
-                .collect(),
+            dimensions: dimensions.iter().map(|(k, v)| ((*k).to_string(), *v)).collect(),
         });
         Ok(self)
     }

@@ -57,10 +57,7 @@ impl Stamping {
     pub fn stamps(&self, true_exposure_nanos: &[i64], seed: u64) -> Result<Vec<i64>> {
         match *self {
             Stamping::SensorClock => Ok(true_exposure_nanos.to_vec()),
-            Stamping::Arrival {
-                latency_nanos,
-                jitter_nanos,
-            } => {
+            Stamping::Arrival { latency_nanos, jitter_nanos } => {
                 if !(jitter_nanos.is_finite() && jitter_nanos >= 0.0) {
                     return Err(Error::BadParameter {
                         what: "profile arrival jitter σ (ns)".into(),
@@ -73,9 +70,7 @@ impl Stamping {
                 Ok(true_exposure_nanos
                     .iter()
                     .map(|&t| {
-                        let stamp =
-                            (t + latency_nanos + (jitter_nanos * gauss(&mut rng)).round() as i64)
-                                .max(last.saturating_add(1));
+                        let stamp = (t + latency_nanos + (jitter_nanos * gauss(&mut rng)).round() as i64).max(last.saturating_add(1));
                         last = stamp;
                         stamp
                     })
@@ -152,14 +147,10 @@ pub(crate) fn exposure_times(start_nanos: i64, duration_s: f64, rate_hz: f64) ->
         return Err(Error::BadParameter {
             what: "profiles in one capture".into(),
             value: count,
-            why: format!(
-                "must be finite and ≤ {MAX_PROFILES} (duration {duration_s} s at {rate_hz} Hz)"
-            ),
+            why: format!("must be finite and ≤ {MAX_PROFILES} (duration {duration_s} s at {rate_hz} Hz)"),
         });
     }
-    Ok((0..count as usize)
-        .map(|k| start_nanos + (k as f64 * 1e9 / rate_hz).round() as i64)
-        .collect())
+    Ok((0..count as usize).map(|k| start_nanos + (k as f64 * 1e9 / rate_hz).round() as i64).collect())
 }
 
 /// The sensor with its noise seed mixed with a sweep's seed.
@@ -170,18 +161,8 @@ pub(crate) fn reseeded<S: SimulatedSensor>(sensor: &S, sweep_seed: u64) -> S {
 }
 
 /// Measures profile k from `poses[k]` stamped `stamps[k]`, in parallel over profiles.
-pub(crate) fn measure_all<S: SimulatedSensor>(
-    sensor: &S,
-    surface: &Surface<'_>,
-    poses: &[Iso3],
-    stamps: &[i64],
-) -> Result<Vec<Profile>> {
-    poses
-        .par_iter()
-        .zip(stamps.par_iter())
-        .enumerate()
-        .map(|(k, (pose, &stamp))| sensor.measure(surface, pose, stamp, k as u64))
-        .collect()
+pub(crate) fn measure_all<S: SimulatedSensor>(sensor: &S, surface: &Surface<'_>, poses: &[Iso3], stamps: &[i64]) -> Result<Vec<Profile>> {
+    poses.par_iter().zip(stamps.par_iter()).enumerate().map(|(k, (pose, &stamp))| sensor.measure(surface, pose, stamp, k as u64)).collect()
 }
 
 /// Checks that `rate_hz` is finite, > 0 and within the sensor's maximum.
@@ -201,11 +182,7 @@ pub(crate) fn check_rate<S: SimulatedSensor>(sensor: &S, rate_hz: f64) -> Result
 fn validate(config: &SweepConfig) -> Result<()> {
     let s = config.profile_spacing_mm;
     if !(s.is_finite() && s > 0.0) {
-        return Err(Error::BadParameter {
-            what: "profile spacing (mm)".into(),
-            value: s,
-            why: "must be finite and > 0".into(),
-        });
+        return Err(Error::BadParameter { what: "profile spacing (mm)".into(), value: s, why: "must be finite and > 0".into() });
     }
     config.robot.validate()
 }
@@ -219,38 +196,18 @@ pub fn simulate_sweep_on<S: SimulatedSensor>(
     config: &SweepConfig,
 ) -> Result<SweepRecording> {
     validate(config)?;
-    let motion = MotionProfile {
-        speed_mm_s: config.speed_mm_s,
-        accel_mm_s2: config.accel_mm_s2,
-    };
+    let motion = MotionProfile { speed_mm_s: config.speed_mm_s, accel_mm_s2: config.accel_mm_s2 };
     motion.validate()?;
     let rate_hz = config.speed_mm_s / config.profile_spacing_mm;
     check_rate(sensor, rate_hz)?;
-    let trajectory = Trajectory {
-        path,
-        motion,
-        start_time_nanos: config.start_time_nanos,
-    };
+    let trajectory = Trajectory { path, motion, start_time_nanos: config.start_time_nanos };
     let duration_s = motion.duration_s(path.length_mm());
     let true_exposure_nanos = exposure_times(config.start_time_nanos, duration_s, rate_hz)?;
     let tcp_from_sensor = config.flange_from_tcp.inverse() * config.flange_from_sensor;
-    let true_base_from_sensor: Vec<Iso3> = true_exposure_nanos
-        .iter()
-        .map(|&t| trajectory.pose_at_nanos(t) * tcp_from_sensor)
-        .collect();
-    let stamps = config
-        .profile_stamping
-        .stamps(&true_exposure_nanos, mix64(config.seed ^ 2))?;
-    let profiles = measure_all(
-        &reseeded(sensor, config.seed),
-        surface,
-        &true_base_from_sensor,
-        &stamps,
-    )?;
-    let first = true_exposure_nanos
-        .first()
-        .copied()
-        .unwrap_or(config.start_time_nanos);
+    let true_base_from_sensor: Vec<Iso3> = true_exposure_nanos.iter().map(|&t| trajectory.pose_at_nanos(t) * tcp_from_sensor).collect();
+    let stamps = config.profile_stamping.stamps(&true_exposure_nanos, mix64(config.seed ^ 2))?;
+    let profiles = measure_all(&reseeded(sensor, config.seed), surface, &true_base_from_sensor, &stamps)?;
+    let first = true_exposure_nanos.first().copied().unwrap_or(config.start_time_nanos);
     let last = true_exposure_nanos.last().copied().unwrap_or(first);
     let poses = config.robot.stream(
         |tau| trajectory.pose_at_nanos(tau),
@@ -258,12 +215,7 @@ pub fn simulate_sweep_on<S: SimulatedSensor>(
         last + config.pose_margin_nanos,
         mix64(config.seed ^ 1),
     )?;
-    Ok(SweepRecording {
-        profiles,
-        poses,
-        true_base_from_sensor,
-        true_exposure_nanos,
-    })
+    Ok(SweepRecording { profiles, poses, true_base_from_sensor, true_exposure_nanos })
 }
 
 /// Simulates one profiler sweep along `path` in `scene` (its materials give the reflectance),

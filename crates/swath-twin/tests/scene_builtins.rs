@@ -21,9 +21,7 @@ fn signed_volume(mesh: &TriMesh, range: std::ops::Range<usize>) -> f64 {
                 let p = v(i);
                 [p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]]
             });
-            (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0]))
-                / 6.0
+            (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0
         })
         .sum()
 }
@@ -37,10 +35,7 @@ fn unmatched_edges(mesh: &TriMesh, range: std::ops::Range<usize>) -> usize {
             *count.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
         }
     }
-    count
-        .iter()
-        .filter(|(&(a, b), &n)| n != 1 || count.get(&(b, a)).copied() != Some(1))
-        .count()
+    count.iter().filter(|(&(a, b), &n)| n != 1 || count.get(&(b, a)).copied() != Some(1)).count()
 }
 
 fn scene(name: &str) -> Scene {
@@ -48,23 +43,13 @@ fn scene(name: &str) -> Scene {
 }
 
 fn part_volume(scene: &Scene, part: &str) -> f64 {
-    let p = scene
-        .part(part)
-        .unwrap_or_else(|| panic!("{} has no part {part}", scene.name));
-    assert_eq!(
-        unmatched_edges(&scene.mesh, p.triangles.clone()),
-        0,
-        "{}/{part} is not closed",
-        scene.name
-    );
+    let p = scene.part(part).unwrap_or_else(|| panic!("{} has no part {part}", scene.name));
+    assert_eq!(unmatched_edges(&scene.mesh, p.triangles.clone()), 0, "{}/{part} is not closed", scene.name);
     signed_volume(&scene.mesh, p.triangles.clone())
 }
 
 fn assert_rel(got: f64, expected: f64, rel: f64, what: &str) {
-    assert!(
-        (got - expected).abs() <= rel * expected.abs(),
-        "{what}: {got} vs {expected} (rel tol {rel})"
-    );
+    assert!((got - expected).abs() <= rel * expected.abs(), "{what}: {got} vs {expected} (rel tol {rel})");
 }
 
 /// Area of a regular n-gon inscribed in a unit circle.
@@ -86,22 +71,12 @@ fn every_builtin_builds_closed_and_outward_with_materials() {
         assert!(s.mesh.validate().is_ok());
         assert_eq!(s.triangle_material.len(), s.mesh.triangles.len(), "{name}");
         assert_eq!(s.triangle_reflectance().len(), s.mesh.triangles.len());
-        assert!(s
-            .triangle_reflectance()
-            .iter()
-            .all(|r| (0.0..=1.0).contains(r)));
+        assert!(s.triangle_reflectance().iter().all(|r| (0.0..=1.0).contains(r)));
         let mut next = 0;
         for part in &s.parts {
-            assert_eq!(
-                part.triangles.start, next,
-                "{name}: parts must tile the mesh"
-            );
+            assert_eq!(part.triangles.start, next, "{name}: parts must tile the mesh");
             next = part.triangles.end;
-            assert!(
-                part_volume(&s, &part.name) > 0.0,
-                "{name}/{} is inward oriented",
-                part.name
-            );
+            assert!(part_volume(&s, &part.name) > 0.0, "{name}/{} is inward oriented", part.name);
         }
         assert_eq!(next, s.mesh.triangles.len());
         println!("{name}: {} triangles, {} parts", s.mesh.triangles.len(), s.parts.len());
@@ -130,36 +105,16 @@ fn steel_node_volumes_match_the_catalogue_sections() {
     assert_rel(exact_area, 5380.0, 0.002, "HEA 200 catalogue area");
     // Chords cut inside the fillet arcs, so the section gains four chord-segment areas.
     let polygon_area = exact_area + 4.0 * chord_loss(18.0, 8);
-    assert_rel(
-        part_volume(&s, "hea200"),
-        polygon_area * 400.0,
-        1e-5,
-        "HEA volume",
-    );
-    assert_rel(
-        part_volume(&s, "hea200"),
-        53.8e2 * 400.0,
-        0.002,
-        "HEA volume vs 53.8 cm²",
-    );
+    assert_rel(part_volume(&s, "hea200"), polygon_area * 400.0, 1e-5, "HEA volume");
+    assert_rel(part_volume(&s, "hea200"), 53.8e2 * 400.0, 0.002, "HEA volume vs 53.8 cm²");
     // SHS 40×40×3, r_o = 6, r_i = 3: 2t(B + H − 2t) − (4 − π)(r_o² − r_i²) = 420.8 mm² (4.21 cm²).
     let shs_exact = 2.0 * 3.0 * (80.0 - 6.0) - (4.0 - PI) * (36.0 - 9.0);
     assert_rel(shs_exact, 421.0, 0.001, "SHS catalogue area");
     let shs_polygon = shs_exact - 4.0 * chord_loss(6.0, 4) + 4.0 * chord_loss(3.0, 4);
-    assert_rel(
-        part_volume(&s, "shs40x40x3"),
-        shs_polygon * 150.0,
-        1e-5,
-        "SHS volume",
-    );
+    assert_rel(part_volume(&s, "shs40x40x3"), shs_polygon * 150.0, 1e-5, "SHS volume");
     // RO 42.5×2.5 cut by a plane through its axis point: volume = section area × axis length.
     let ro_area = unit_ngon_area(96) * (21.25f64.powi(2) - 18.75f64.powi(2));
-    assert_rel(
-        part_volume(&s, "ro42.5x2.5"),
-        ro_area * 150.0,
-        1e-5,
-        "RO volume",
-    );
+    assert_rel(part_volume(&s, "ro42.5x2.5"), ro_area * 150.0, 1e-5, "RO volume");
     assert_eq!(s.dimension("hea200", "root_radius_mm"), Some(18.0));
     assert_eq!(s.center(), [800.0, 0.0, 190.0]);
 }
@@ -175,11 +130,7 @@ fn steel_node_parts_sit_where_documented() {
     assert_close3(lo, [780.0, -120.0, 190.0]);
     assert_close3(hi, [820.0, -80.0, 340.0]);
     let (lo, _) = bounds("ro42.5x2.5").expect("ro");
-    assert!(
-        (lo[2] - 190.0).abs() < 1e-4,
-        "tube foot on the flange, got z = {}",
-        lo[2]
-    );
+    assert!((lo[2] - 190.0).abs() < 1e-4, "tube foot on the flange, got z = {}", lo[2]);
 }
 
 /// Bounds of the vertices the triangles use (mm).
@@ -200,37 +151,20 @@ fn bounds_of(mesh: &TriMesh) -> ([f64; 3], [f64; 3]) {
 
 fn assert_close3(got: [f64; 3], expected: [f64; 3]) {
     for k in 0..3 {
-        assert!(
-            (got[k] - expected[k]).abs() < 1e-4,
-            "{got:?} vs {expected:?}"
-        ); // mm
+        assert!((got[k] - expected[k]).abs() < 1e-4, "{got:?} vs {expected:?}");
+        // mm
     }
 }
 
 #[test]
 fn ceramic_plates_have_their_true_dimensions() {
     let s = scene("ceramic-plates");
-    assert_rel(
-        part_volume(&s, "circular"),
-        unit_ngon_area(256) * 50.0 * 50.0 * 94.4,
-        1e-5,
-        "circular",
-    );
+    assert_rel(part_volume(&s, "circular"), unit_ngon_area(256) * 50.0 * 50.0 * 94.4, 1e-5, "circular");
     // The ellipse polygon is the affine image (×45, ×30) of the regular 256-gon.
-    assert_rel(
-        part_volume(&s, "oval"),
-        unit_ngon_area(256) * 45.0 * 30.0 * 19.0,
-        1e-5,
-        "oval",
-    );
+    assert_rel(part_volume(&s, "oval"), unit_ngon_area(256) * 45.0 * 30.0 * 19.0, 1e-5, "oval");
     let half_y = (85.0f64 * 85.0 - 52.5 * 52.5).sqrt();
     assert!((half_y - 66.849).abs() < 1e-3);
-    assert_rel(
-        part_volume(&s, "rectangular"),
-        105.0 * 2.0 * half_y * 17.0,
-        1e-5,
-        "rectangular",
-    );
+    assert_rel(part_volume(&s, "rectangular"), 105.0 * 2.0 * half_y * 17.0, 1e-5, "rectangular");
     assert_rel(part_volume(&s, "belt"), 1200.0 * 400.0 * 10.0, 1e-6, "belt");
     assert_eq!(s.dimension("circular", "radius_mm"), Some(50.0));
     assert_eq!(s.dimension("rectangular", "half_diagonal_mm"), Some(85.0));
@@ -238,32 +172,12 @@ fn ceramic_plates_have_their_true_dimensions() {
 
 #[test]
 fn small_scenes_have_analytic_volumes() {
-    assert_rel(
-        part_volume(&scene("flat-plate"), "plate"),
-        300.0 * 300.0 * 5.0,
-        1e-6,
-        "flat plate",
-    );
+    assert_rel(part_volume(&scene("flat-plate"), "plate"), 300.0 * 300.0 * 5.0, 1e-6, "flat plate");
     let cuboid = scene("cuboid");
-    assert_rel(
-        part_volume(&cuboid, "cuboid"),
-        200.0 * 150.0 * 100.0,
-        1e-6,
-        "cuboid",
-    );
-    assert_rel(
-        part_volume(&cuboid, "ground"),
-        2000.0 * 2000.0 * 20.0,
-        1e-6,
-        "ground",
-    );
+    assert_rel(part_volume(&cuboid, "cuboid"), 200.0 * 150.0 * 100.0, 1e-6, "cuboid");
+    assert_rel(part_volume(&cuboid, "ground"), 2000.0 * 2000.0 * 20.0, 1e-6, "ground");
     // NDE plate minus the 200 × 20 × 2 slot.
-    assert_rel(
-        part_volume(&scene("nde-plate"), "plate"),
-        600.0 * 600.0 * 10.0 - 200.0 * 20.0 * 2.0,
-        1e-6,
-        "nde plate",
-    );
+    assert_rel(part_volume(&scene("nde-plate"), "plate"), 600.0 * 600.0 * 10.0 - 200.0 * 20.0 * 2.0, 1e-6, "nde plate");
 }
 
 #[test]
@@ -272,55 +186,20 @@ fn sphere_scene_volume_lies_between_the_inner_and_outer_ball() {
     let v = part_volume(&s, "sphere");
     let ball = |r: f64| 4.0 / 3.0 * PI * r.powi(3);
     // Inscribed polyhedron with chordal error ≤ 0.005 mm: between the balls of R − 0.005 and R.
-    assert!(
-        v > ball(40.0 - 0.005) && v < ball(40.0),
-        "sphere volume {v} mm³"
-    );
+    assert!(v > ball(40.0 - 0.005) && v < ball(40.0), "sphere volume {v} mm³");
     assert_rel(v, ball(40.0), 4e-4, "sphere volume");
-    assert_rel(
-        part_volume(&s, "post"),
-        unit_ngon_area(48) * 100.0 * 65.0,
-        1e-5,
-        "post",
-    );
+    assert_rel(part_volume(&s, "post"), unit_ngon_area(48) * 100.0 * 65.0, 1e-5, "post");
 }
 
 #[test]
 fn double_hull_is_a_closed_cell_of_the_documented_size() {
     let s = scene("double-hull");
-    assert_rel(
-        part_volume(&s, "floor"),
-        3200.0 * 2424.0 * 15.0,
-        1e-6,
-        "floor plate",
-    );
-    assert_rel(
-        part_volume(&s, "wall-port"),
-        3200.0 * 12.0 * 1600.0,
-        1e-6,
-        "wall",
-    );
-    assert_rel(
-        part_volume(&s, "pipe-165"),
-        unit_ngon_area(96) * 82.5 * 82.5 * 2970.0,
-        1e-5,
-        "pipe 165",
-    );
-    assert_rel(
-        part_volume(&s, "pipe-115"),
-        unit_ngon_area(72) * 57.5 * 57.5 * 1000.0,
-        1e-5,
-        "pipe 115",
-    );
-    let stiffeners = s
-        .parts
-        .iter()
-        .filter(|p| p.name.starts_with("floor-stiffener"))
-        .count();
-    assert_eq!(
-        stiffeners, 4,
-        "600 mm spacing across 2400 mm gives 4 floor stiffeners"
-    );
+    assert_rel(part_volume(&s, "floor"), 3200.0 * 2424.0 * 15.0, 1e-6, "floor plate");
+    assert_rel(part_volume(&s, "wall-port"), 3200.0 * 12.0 * 1600.0, 1e-6, "wall");
+    assert_rel(part_volume(&s, "pipe-165"), unit_ngon_area(96) * 82.5 * 82.5 * 2970.0, 1e-5, "pipe 165");
+    assert_rel(part_volume(&s, "pipe-115"), unit_ngon_area(72) * 57.5 * 57.5 * 1000.0, 1e-5, "pipe 115");
+    let stiffeners = s.parts.iter().filter(|p| p.name.starts_with("floor-stiffener")).count();
+    assert_eq!(stiffeners, 4, "600 mm spacing across 2400 mm gives 4 floor stiffeners");
     let (lo, hi) = s.mesh.bounds().expect("non-empty");
     assert_close3(lo.map(f64::from), [-1600.0, -1212.0, -15.0]);
     assert_close3(hi.map(f64::from), [1600.0, 1212.0, 1615.0]);

@@ -17,11 +17,7 @@ fn points_above_the_flat_plate_are_at_their_height() {
     let mut points = Vec::new();
     let mut expected = Vec::new();
     for _ in 0..3000 {
-        let (x, y, h) = (
-            rng.random_range(660.0..940.0),
-            rng.random_range(-140.0..140.0),
-            rng.random_range(0.0..8.0),
-        );
+        let (x, y, h) = (rng.random_range(660.0..940.0), rng.random_range(-140.0..140.0), rng.random_range(0.0..8.0));
         let p = [x as f32, y as f32, (5.0 + h) as f32];
         expected.push(f64::from(p[2]) - 5.0); // height above the top face z = 5
         points.push(p);
@@ -33,10 +29,7 @@ fn points_above_the_flat_plate_are_at_their_height() {
     let d = distances_to_scene(&scene, &points).expect("valid scene");
     assert_eq!(d.len(), points.len());
     for (got, want) in d.iter().zip(&expected) {
-        assert!(
-            (f64::from(*got) - want).abs() < F32_MM,
-            "{got} vs {want} mm"
-        );
+        assert!((f64::from(*got) - want).abs() < F32_MM, "{got} vs {want} mm");
     }
     assert!(d[d.len() - 1].is_nan(), "NaN point gives NaN");
 }
@@ -51,31 +44,18 @@ fn points_around_the_sphere_are_at_their_radial_offset() {
     let mut offsets = Vec::new();
     for _ in 0..3000 {
         // Upper half (away from the post), offsets inside and outside, |offset| ≤ 5 mm.
-        let (theta, phi): (f64, f64) = (
-            rng.random_range(0.0..1.3),
-            rng.random_range(0.0..std::f64::consts::TAU),
-        );
-        let u = [
-            theta.sin() * phi.cos(),
-            theta.sin() * phi.sin(),
-            theta.cos(),
-        ];
+        let (theta, phi): (f64, f64) = (rng.random_range(0.0..1.3), rng.random_range(0.0..std::f64::consts::TAU));
+        let u = [theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos()];
         let offset: f64 = rng.random_range(-5.0..5.0);
         let p = [0, 1, 2].map(|k| (centre[k] + (40.0 + offset) * u[k]) as f32);
-        let r = (0..3)
-            .map(|k| (f64::from(p[k]) - centre[k]).powi(2))
-            .sum::<f64>()
-            .sqrt();
+        let r = (0..3).map(|k| (f64::from(p[k]) - centre[k]).powi(2)).sum::<f64>().sqrt();
         offsets.push((r - 40.0).abs());
         points.push(p);
     }
     let d = distances_to_surface(&caster, &points);
     for (got, want) in d.iter().zip(&offsets) {
         // The inscribed icosphere lies within 0.005 mm inside the true sphere.
-        assert!(
-            (f64::from(*got) - want).abs() <= 0.005 + F32_MM,
-            "{got} vs {want} mm"
-        );
+        assert!((f64::from(*got) - want).abs() <= 0.005 + F32_MM, "{got} vs {want} mm");
     }
 }
 
@@ -84,14 +64,8 @@ fn distances_to_a_bare_mesh_and_errors_on_an_empty_one() {
     let plate = builtin_scene("nde-plate").expect("built-in");
     // Inside the milled slot (z ∈ [0, 2], |y| < 10, |x − 800| < 100), 1 mm below its ceiling.
     let d = distances_to_mesh(&plate.mesh, &[[850.0, 0.0, 1.0], [850.0, 8.0, 1.5]]).expect("valid");
-    assert!(
-        (d[0] - 1.0).abs() < 1e-4,
-        "1 mm to the slot ceiling (the slot rim is √101 mm away), got {d:?}"
-    );
-    assert!(
-        (d[1] - 0.5).abs() < 1e-4,
-        "0.5 mm to the slot ceiling, got {d:?}"
-    );
+    assert!((d[0] - 1.0).abs() < 1e-4, "1 mm to the slot ceiling (the slot rim is √101 mm away), got {d:?}");
+    assert!((d[1] - 0.5).abs() < 1e-4, "0.5 mm to the slot ceiling, got {d:?}");
     assert!(distances_to_mesh(&swath_mesh::TriMesh::default(), &[[0.0; 3]]).is_err());
 }
 
@@ -105,11 +79,7 @@ fn statistics_of_known_distances() {
     assert!((s.mean_mm - 1.005).abs() < 1e-6);
     let rms = (200.0f64 * 201.0 * 401.0 / 6.0 / 200.0).sqrt() * 0.01;
     assert!((s.rms_mm - rms).abs() < 1e-6);
-    assert!(
-        (s.p99_mm - 1.98).abs() < 1e-6,
-        "nearest rank ⌈0.99·200⌉ = 198 → 1.98 mm, got {}",
-        s.p99_mm
-    );
+    assert!((s.p99_mm - 1.98).abs() < 1e-6, "nearest rank ⌈0.99·200⌉ = 198 → 1.98 mm, got {}", s.p99_mm);
     assert!((s.max_mm - 2.0).abs() < 1e-6);
 }
 
@@ -120,15 +90,8 @@ fn throughput_one_million_points_on_the_steel_node() {
     let scene = builtin_scene("steel-node").expect("built-in");
     let caster = scene.raycaster().expect("valid");
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let points: Vec<[f32; 3]> = (0..1_000_000)
-        .map(|_| {
-            [
-                rng.random_range(700.0..900.0),
-                rng.random_range(-200.0..200.0),
-                rng.random_range(0.0..200.0),
-            ]
-        })
-        .collect();
+    let points: Vec<[f32; 3]> =
+        (0..1_000_000).map(|_| [rng.random_range(700.0..900.0), rng.random_range(-200.0..200.0), rng.random_range(0.0..200.0)]).collect();
     let start = std::time::Instant::now();
     let d = distances_to_surface(&caster, &points);
     let elapsed = start.elapsed();

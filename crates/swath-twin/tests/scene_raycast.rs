@@ -17,9 +17,7 @@ fn caster(name: &str) -> (Scene, Raycaster) {
 }
 
 fn distance(caster: &Raycaster, origin: [f64; 3], dir: [f64; 3]) -> f64 {
-    caster
-        .cast(origin, dir, 1e5)
-        .map_or(f64::NAN, |h| h.distance_mm)
+    caster.cast(origin, dir, 1e5).map_or(f64::NAN, |h| h.distance_mm)
 }
 
 /// f32 vertex storage near x = 800 mm rounds by ≤ 3.1e-5 mm.
@@ -30,22 +28,12 @@ fn flat_plate_top_is_hit_at_its_height_everywhere() {
     let (_, c) = caster("flat-plate");
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     for _ in 0..2000 {
-        let (x, y) = (
-            rng.random_range(651.0..949.0),
-            rng.random_range(-149.0..149.0),
-        );
+        let (x, y) = (rng.random_range(651.0..949.0), rng.random_range(-149.0..149.0));
         let hit = c.cast([x, y, 100.0], DOWN, 500.0).expect("plate below");
-        assert!(
-            (hit.distance_mm - 95.0).abs() < F32_MM,
-            "{} mm",
-            hit.distance_mm
-        );
+        assert!((hit.distance_mm - 95.0).abs() < F32_MM, "{} mm", hit.distance_mm);
         assert!((hit.normal[2] - 1.0).abs() < 1e-9);
     }
-    assert!(
-        c.cast([951.0, 0.0, 100.0], DOWN, 500.0).is_none(),
-        "beside the 300 mm plate"
-    );
+    assert!(c.cast([951.0, 0.0, 100.0], DOWN, 500.0).is_none(), "beside the 300 mm plate");
 }
 
 #[test]
@@ -55,15 +43,8 @@ fn sphere_is_hit_within_its_chordal_error() {
     let mut rng = ChaCha8Rng::seed_from_u64(11);
     for _ in 0..2000 {
         // Origins on a 300 mm sphere around the centre, upper half (the post is below).
-        let (theta, phi): (f64, f64) = (
-            rng.random_range(0.2..1.2),
-            rng.random_range(0.0..std::f64::consts::TAU),
-        );
-        let u = [
-            theta.sin() * phi.cos(),
-            theta.sin() * phi.sin(),
-            theta.cos(),
-        ];
+        let (theta, phi): (f64, f64) = (rng.random_range(0.2..1.2), rng.random_range(0.0..std::f64::consts::TAU));
+        let u = [theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos()];
         let origin = [0, 1, 2].map(|k| centre[k] + 300.0 * u[k]);
         // Aim off-centre; with w = centre − origin, s = w·dir and impact parameter
         // p² = |w|² − s², the ray meets the sphere at t = s − √(R² − p²).
@@ -79,10 +60,7 @@ fn sphere_is_hit_within_its_chordal_error() {
         // The inscribed mesh lies inside the sphere by ≤ 0.005 mm along the normal; along an
         // oblique ray that stretches by 1/cos(incidence) = R/√(R² − p²) ≤ 1.52 here.
         let slack = 0.005 * 40.0 / (40.0f64 * 40.0 - p2).sqrt() + F32_MM;
-        assert!(
-            got >= expected - F32_MM && got <= expected + slack,
-            "t = {got}, analytic {expected} (b = {b} mm)"
-        );
+        assert!(got >= expected - F32_MM && got <= expected + slack, "t = {got}, analytic {expected} (b = {b} mm)");
     }
 }
 
@@ -96,110 +74,54 @@ fn circular_ceramic_plate_is_hit_on_its_radius() {
         let origin = [650.0 + 400.0 * a.cos(), 400.0 * a.sin(), 47.2];
         let got = distance(&c, origin, [-a.cos(), -a.sin(), 0.0]);
         // A 256-gon inscribed in R = 50: the wall lies between R·cos(π/256) and R.
-        let (near, far) = (
-            400.0 - 50.0,
-            400.0 - 50.0 * (std::f64::consts::PI / 256.0).cos(),
-        );
-        assert!(
-            got >= near - F32_MM && got <= far + F32_MM,
-            "t = {got}, expected in [{near}, {far}]"
-        );
+        let (near, far) = (400.0 - 50.0, 400.0 - 50.0 * (std::f64::consts::PI / 256.0).cos());
+        assert!(got >= near - F32_MM && got <= far + F32_MM, "t = {got}, expected in [{near}, {far}]");
     }
     // Straight down onto each plate top and onto the belt.
     assert!((distance(&c, [650.0, 0.0, 200.0], DOWN) - (200.0 - 94.4)).abs() < F32_MM);
     assert!((distance(&c, [800.0, 0.0, 200.0], DOWN) - (200.0 - 19.0)).abs() < F32_MM);
     assert!((distance(&c, [950.0, 60.0, 200.0], DOWN) - (200.0 - 17.0)).abs() < F32_MM);
-    assert!(
-        (distance(&c, [950.0, 70.0, 200.0], DOWN) - 200.0).abs() < F32_MM,
-        "beyond the 66.85 mm half side: belt"
-    );
+    assert!((distance(&c, [950.0, 70.0, 200.0], DOWN) - 200.0).abs() < F32_MM, "beyond the 66.85 mm half side: belt");
 }
 
 #[test]
 fn nde_plate_slot_is_seen_only_from_below() {
     let (_, c) = caster("nde-plate");
-    assert!(
-        (distance(&c, [800.0, 0.0, 100.0], DOWN) - 90.0).abs() < F32_MM,
-        "top face z = 10"
-    );
+    assert!((distance(&c, [800.0, 0.0, 100.0], DOWN) - 90.0).abs() < F32_MM, "top face z = 10");
     let up = [0.0, 0.0, 1.0];
-    assert!(
-        (distance(&c, [850.0, 5.0, -50.0], up) - 52.0).abs() < F32_MM,
-        "slot ceiling z = 2"
-    );
-    assert!(
-        (distance(&c, [850.0, 15.0, -50.0], up) - 50.0).abs() < F32_MM,
-        "back face beside the slot"
-    );
-    assert!(
-        (distance(&c, [950.0, 0.0, -50.0], up) - 50.0).abs() < F32_MM,
-        "beyond the slot's end x = 900"
-    );
+    assert!((distance(&c, [850.0, 5.0, -50.0], up) - 52.0).abs() < F32_MM, "slot ceiling z = 2");
+    assert!((distance(&c, [850.0, 15.0, -50.0], up) - 50.0).abs() < F32_MM, "back face beside the slot");
+    assert!((distance(&c, [950.0, 0.0, -50.0], up) - 50.0).abs() < F32_MM, "beyond the slot's end x = 900");
 }
 
 #[test]
 fn steel_node_flanges_web_and_hollow_post_are_where_the_section_says() {
     let (_, c) = caster("steel-node");
-    assert!(
-        (distance(&c, [800.0, 0.0, 500.0], DOWN) - 310.0).abs() < F32_MM,
-        "top flange z = 190"
-    );
-    assert!(
-        (distance(&c, [800.0, -100.0, 500.0], DOWN) - 310.0).abs() < F32_MM,
-        "down the open SHS onto the flange"
-    );
-    assert!(
-        (distance(&c, [818.5, -100.0, 500.0], DOWN) - 160.0).abs() < F32_MM,
-        "SHS wall top z = 340"
-    );
-    assert!(
-        (distance(&c, [600.0, 0.0, 100.0], [1.0, 0.0, 0.0]) - (200.0 - 3.25)).abs() < F32_MM,
-        "web face x = 796.75"
-    );
-    assert!(
-        (distance(&c, [600.0, 0.0, 5.0], [1.0, 0.0, 0.0]) - 100.0).abs() < F32_MM,
-        "bottom flange tip x = 700"
-    );
-    assert!(
-        (distance(&c, [890.0, 0.0, 100.0], [-1.0, 0.0, 0.0]) - (90.0 - 3.25)).abs() < F32_MM,
-        "web from the other side"
-    );
+    assert!((distance(&c, [800.0, 0.0, 500.0], DOWN) - 310.0).abs() < F32_MM, "top flange z = 190");
+    assert!((distance(&c, [800.0, -100.0, 500.0], DOWN) - 310.0).abs() < F32_MM, "down the open SHS onto the flange");
+    assert!((distance(&c, [818.5, -100.0, 500.0], DOWN) - 160.0).abs() < F32_MM, "SHS wall top z = 340");
+    assert!((distance(&c, [600.0, 0.0, 100.0], [1.0, 0.0, 0.0]) - (200.0 - 3.25)).abs() < F32_MM, "web face x = 796.75");
+    assert!((distance(&c, [600.0, 0.0, 5.0], [1.0, 0.0, 0.0]) - 100.0).abs() < F32_MM, "bottom flange tip x = 700");
+    assert!((distance(&c, [890.0, 0.0, 100.0], [-1.0, 0.0, 0.0]) - (90.0 - 3.25)).abs() < F32_MM, "web from the other side");
     // Under the top flange, just inside its tip: flange underside at z = 180.
-    assert!(
-        (distance(&c, [890.0, 0.0, 100.0], [0.0, 0.0, 1.0]) - 80.0).abs() < F32_MM,
-        "flange underside"
-    );
+    assert!((distance(&c, [890.0, 0.0, 100.0], [0.0, 0.0, 1.0]) - 80.0).abs() < F32_MM, "flange underside");
 }
 
 #[test]
 fn user_mesh_scene_is_placed_by_its_pose() {
     // A unit right triangle in its part frame, lifted to z = 30 and shifted to x = 500.
-    let mesh = TriMesh {
-        vertices: vec![[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [0.0, 10.0, 0.0]],
-        triangles: vec![[0, 1, 2]],
-        vertex_normals: None,
-    };
+    let mesh =
+        TriMesh { vertices: vec![[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [0.0, 10.0, 0.0]], triangles: vec![[0, 1, 2]], vertex_normals: None };
     let scene = Scene::from_mesh("user", mesh, Iso3::translation(500.0, 0.0, 30.0));
     let c = scene.raycaster().expect("one triangle");
     assert!((distance(&c, [502.0, 2.0, 100.0], DOWN) - 70.0).abs() < 1e-9);
-    assert!(
-        c.cast([2.0, 2.0, 100.0], DOWN, 1e3).is_none(),
-        "no longer at the part origin"
-    );
+    assert!(c.cast([2.0, 2.0, 100.0], DOWN, 1e3).is_none(), "no longer at the part origin");
     assert_eq!(scene.center(), [505.0, 5.0, 30.0]);
-    assert!(
-        Scene::from_mesh("empty", TriMesh::default(), Iso3::identity())
-            .raycaster()
-            .is_err()
-    );
+    assert!(Scene::from_mesh("empty", TriMesh::default(), Iso3::identity()).raycaster().is_err());
 }
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 fn norm(a: [f64; 3]) -> f64 {
@@ -219,11 +141,7 @@ fn throughput_bvh_build_of_a_1_3_million_triangle_sphere() {
     let mesh = swath_twin::primitives::sphere(40.0, 0.0002).expect("valid");
     let start = std::time::Instant::now();
     let c = Raycaster::new(&mesh).expect("valid");
-    println!(
-        "BVH build of {} triangles: {:.3} s",
-        c.triangle_count(),
-        start.elapsed().as_secs_f64()
-    );
+    println!("BVH build of {} triangles: {:.3} s", c.triangle_count(), start.elapsed().as_secs_f64());
     let hit = c.cast([0.0, 0.0, 100.0], DOWN, 1e3).expect("sphere below");
     assert!((hit.distance_mm - 60.0).abs() < 1e-3);
 }
@@ -233,11 +151,7 @@ fn throughput_bvh_build_of_a_1_3_million_triangle_sphere() {
 #[ignore]
 fn throughput_one_million_rays() {
     use rayon::prelude::*;
-    for (name, centre) in [
-        ("flat-plate", [800.0, 0.0]),
-        ("sphere", [800.0, 0.0]),
-        ("steel-node", [800.0, 0.0]),
-    ] {
+    for (name, centre) in [("flat-plate", [800.0, 0.0]), ("sphere", [800.0, 0.0]), ("steel-node", [800.0, 0.0])] {
         let (scene, c) = caster(name);
         let n = 1_000_000u32;
         let start = std::time::Instant::now();
@@ -256,9 +170,6 @@ fn throughput_one_million_rays() {
             scene.mesh.triangles.len(),
             f64::from(n) / elapsed / 1e6
         );
-        assert_eq!(
-            hits, n as usize,
-            "every scene covers the 80 × 80 mm window round its centre"
-        );
+        assert_eq!(hits, n as usize, "every scene covers the 80 × 80 mm window round its centre");
     }
 }

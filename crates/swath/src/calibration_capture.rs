@@ -117,7 +117,8 @@ pub fn record_calibration_session(cell: &CellConfig, capture: &CalibrationCaptur
     let scene = builtin_scene("cuboid")?;
     let raycaster = scene.raycaster()?;
     let surface = Surface::new(&raycaster, scene.triangle_reflectance())?;
-    let sensor = ProfilerModel { samples: capture.samples, range_noise_mm: capture.sensor_noise_mm, ..ProfilerModel::lj_x8400() }.with_seed(capture.seed);
+    let sensor = ProfilerModel { samples: capture.samples, range_noise_mm: capture.sensor_noise_mm, ..ProfilerModel::lj_x8400() }
+        .with_seed(capture.seed);
     let robot = RobotStreamModel {
         rate_hz: cell.pose_rate_hz,
         latency_nanos: capture.latency_nanos,
@@ -125,8 +126,13 @@ pub fn record_calibration_session(cell: &CellConfig, capture: &CalibrationCaptur
         pose_noise_deg: capture.robot_noise.1,
         ..RobotStreamModel::default()
     };
-    let recorded_cell = CellConfig { flange_from_sensor: perturbed_mount(&cell.flange_from_sensor, &capture.mount_error), time_offset_ms: 0.0, ..cell.clone() };
-    let mut session = Session { cell_toml: recorded_cell.to_toml_string().map_err(|e| Error::BadJob(e.to_string()))?, ..Session::default() };
+    let recorded_cell = CellConfig {
+        flange_from_sensor: perturbed_mount(&cell.flange_from_sensor, &capture.mount_error),
+        time_offset_ms: 0.0,
+        ..cell.clone()
+    };
+    let mut session =
+        Session { cell_toml: recorded_cell.to_toml_string().map_err(|e| Error::BadJob(e.to_string()))?, ..Session::default() };
     let mut truth = Truth { scene: scene.name.clone(), ..Truth::default() };
     for (i, pass) in calibration_plan().iter().enumerate() {
         let config = SweepConfig {
@@ -156,7 +162,10 @@ pub fn record_calibration_session(cell: &CellConfig, capture: &CalibrationCaptur
         name: "calibration capture (cuboid, six passes)".into(),
         created: String::new(),
         robot_convention: Some(Convention::Kuka),
-        notes: format!("simulated by swath: true latency {} ms; the recorded cell has a drawing mount and no time offset", capture.latency_nanos as f64 * 1e-6),
+        notes: format!(
+            "simulated by swath: true latency {} ms; the recorded cell has a drawing mount and no time offset",
+            capture.latency_nanos as f64 * 1e-6
+        ),
     };
     Ok(session)
 }

@@ -86,7 +86,8 @@ impl ScanJob {
     pub fn steel_node(scene: Scene, center_in_base: Option<Point3>, cell: &CellConfig, seed: u64) -> Result<Self> {
         let center_in_base = center_in_base.unwrap_or_else(|| Point3::from(scene.center()));
         let paths = steel_node_sweeps(center_in_base)?;
-        let robot = RobotStreamModel { rate_hz: 50.0, latency_nanos: DEMO_LATENCY_NANOS, jitter_nanos: 100_000.0, ..RobotStreamModel::default() };
+        let robot =
+            RobotStreamModel { rate_hz: 50.0, latency_nanos: DEMO_LATENCY_NANOS, jitter_nanos: 100_000.0, ..RobotStreamModel::default() };
         let sweep = SweepConfig {
             speed_mm_s: 100.0,
             profile_spacing_mm: 0.1,
@@ -134,9 +135,14 @@ impl PreparedScene {
 
 /// Simulates sweep `index` of `job`: the profiles, the robot's pose stream and the truth.
 pub fn simulate(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepRecording> {
-    let path = job.paths.get(index).ok_or_else(|| Error::BadJob(format!("sweep {index} does not exist (the job has {})", job.paths.len())))?;
+    let path =
+        job.paths.get(index).ok_or_else(|| Error::BadJob(format!("sweep {index} does not exist (the job has {})", job.paths.len())))?;
     let surface = Surface::new(&prepared.raycaster, prepared.reflectance.clone())?;
-    let sweep_config = SweepConfig { seed: job.sweep.seed.wrapping_add(index as u64 * 7919), start_time_nanos: SWEEP_START_SPACING_NANOS / 10 + index as i64 * SWEEP_START_SPACING_NANOS, ..job.sweep.clone() };
+    let sweep_config = SweepConfig {
+        seed: job.sweep.seed.wrapping_add(index as u64 * 7919),
+        start_time_nanos: SWEEP_START_SPACING_NANOS / 10 + index as i64 * SWEEP_START_SPACING_NANOS,
+        ..job.sweep.clone()
+    };
     Ok(simulate_sweep_on(&surface, &job.profiler, path, &sweep_config)?)
 }
 

@@ -64,7 +64,8 @@ pub fn render(cloud: &PointCloud, values: Option<&[f32]>, view: &View) -> Image 
     let value_of = |i: usize| values.map_or(cloud.positions[i][2], |v| v[i]);
     let (lo, hi) = percentile_range(valid.iter().map(|&i| value_of(i)).filter(|v| v.is_finite()).collect());
     let screen: Vec<(f32, f32, f32)> = valid.par_iter().map(|&i| project(&cloud.positions[i])).collect();
-    let (umin, umax, vmin, vmax) = screen.iter().fold((f32::MAX, f32::MIN, f32::MAX, f32::MIN), |(a, b, c, d), &(u, v, _)| (a.min(u), b.max(u), c.min(v), d.max(v)));
+    let (umin, umax, vmin, vmax) =
+        screen.iter().fold((f32::MAX, f32::MIN, f32::MAX, f32::MIN), |(a, b, c, d), &(u, v, _)| (a.min(u), b.max(u), c.min(v), d.max(v)));
     let width = view.width_px.max(16);
     let scale = (width - 1) as f32 / (umax - umin).max(1e-6);
     let height = (((vmax - vmin) * scale) as usize + 1).clamp(16, 4 * width);

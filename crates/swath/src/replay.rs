@@ -35,7 +35,10 @@ pub fn record_session(job: &ScanJob, prepared: &PreparedScene, indices: &[usize]
         name: format!("{} sweeps {:?}", job.scene.name, indices),
         created: String::new(),
         robot_convention: Some(Convention::Kuka),
-        notes: format!("simulated by swath: {} at {} mm/s, pose stream {} Hz", job.profiler.name, job.sweep.speed_mm_s, job.sweep.robot.rate_hz),
+        notes: format!(
+            "simulated by swath: {} at {} mm/s, pose stream {} Hz",
+            job.profiler.name, job.sweep.speed_mm_s, job.sweep.robot.rate_hz
+        ),
     };
     Ok(session)
 }

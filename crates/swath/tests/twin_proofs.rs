@@ -51,7 +51,8 @@ fn an_uncorrected_20_ms_latency_moves_every_row_by_speed_times_latency() {
     let cols = good.grid.expect("organised").cols;
     // Rows within the first 20 ms look up poses from before the move, where the robot stood
     // still at the start pose; every later row must be shifted by exactly v·δ.
-    let first_moving_row = recording.true_exposure_nanos.iter().position(|&t| t >= recording.true_exposure_nanos[0] + 20_000_000).expect("long sweep");
+    let first_moving_row =
+        recording.true_exposure_nanos.iter().position(|&t| t >= recording.true_exposure_nanos[0] + 20_000_000).expect("long sweep");
     for row in first_moving_row..good.grid.expect("organised").rows {
         let (a, b) = (sp_good[row * cols], sp_bad[row * cols]);
         let shift = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt() as f64;

@@ -76,7 +76,8 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         bail!("give a session file, or --profiles with --poses, or --lines with --poses");
     };
     let out_cloud = if args.organised { cloud.clone() } else { cloud.compacted() };
-    swath_io::write_cloud_file(&args.out, &out_cloud, &WriteOptions::default()).with_context(|| format!("writing {}", args.out.display()))?;
+    swath_io::write_cloud_file(&args.out, &out_cloud, &WriteOptions::default())
+        .with_context(|| format!("writing {}", args.out.display()))?;
     report_build(args, &report, &out_cloud, accuracy, json);
     Ok(())
 }
@@ -87,7 +88,7 @@ fn text_session(args: &Args, profiles: Vec<Profile>, poses: Vec<(i64, swath_geom
     Ok(Session { cell_toml: cell.to_toml_string()?, profiles, poses, ..Session::default() })
 }
 
-fn build_csv(args: &Args, path: &PathBuf, overrides: &BuildOverrides) -> Result<(PointCloud, AcquireReport)> {
+fn build_csv(args: &Args, path: &std::path::Path, overrides: &BuildOverrides) -> Result<(PointCloud, AcquireReport)> {
     let convention: Convention = args.pose_format.parse().context("--pose-format")?;
     let poses_path = args.poses.as_ref().context("--profiles needs --poses (CSV: t_ns + pose)")?;
     let profiles = pad_to_common_width(swath_io::recording::read_profile_csv_file(path)?);
@@ -110,9 +111,17 @@ fn build_lines(args: &Args, overrides: &BuildOverrides) -> Result<(PointCloud, A
     let session = text_session(args, profiles, Vec::new())?;
     let config = acquire_config(&session, overrides)?;
     let tcp_from_flange = config.flange_from_tcp.inverse();
-    let row_poses: Vec<_> = poses.iter().map(|base_from_tcp| Some(config.world_from_base * base_from_tcp * tcp_from_flange * config.flange_from_sensor)).collect();
+    let row_poses: Vec<_> = poses
+        .iter()
+        .map(|base_from_tcp| Some(config.world_from_base * base_from_tcp * tcp_from_flange * config.flange_from_sensor))
+        .collect();
     let mapped = map_profiles(&session.profiles, &row_poses, &MapOptions { with_sensor_position: true, scan_id: None })?;
-    let report = AcquireReport { profiles: session.profiles.len(), posed: session.profiles.len(), points_valid: mapped.cloud.valid_count(), ..AcquireReport::default() };
+    let report = AcquireReport {
+        profiles: session.profiles.len(),
+        posed: session.profiles.len(),
+        points_valid: mapped.cloud.valid_count(),
+        ..AcquireReport::default()
+    };
     Ok((mapped.cloud, report))
 }
 
@@ -145,7 +154,9 @@ fn truth_accuracy(session: &Session, cloud: &PointCloud) -> Result<Option<serde_
     let scene = builtin_scene(&truth.scene)?;
     let valid = cloud.compacted();
     let a = stats(&distances_to_scene(&scene, &valid.positions)?);
-    Ok(Some(serde_json::json!({ "scene": truth.scene, "points": a.count, "mean_mm": a.mean_mm, "rms_mm": a.rms_mm, "p99_mm": a.p99_mm, "max_mm": a.max_mm })))
+    Ok(Some(
+        serde_json::json!({ "scene": truth.scene, "points": a.count, "mean_mm": a.mean_mm, "rms_mm": a.rms_mm, "p99_mm": a.p99_mm, "max_mm": a.max_mm }),
+    ))
 }
 
 fn report_build(args: &Args, report: &AcquireReport, cloud: &PointCloud, accuracy: Option<serde_json::Value>, json: bool) {

@@ -8,8 +8,8 @@ use anyhow::{bail, Context, Result};
 use swath::calibration_capture::sweeps_of_session;
 use swath_acquire::session::read_session;
 use swath_calib::{
-    calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_time_and_mount, residual_svg, CenterSide, ConsistencyOptions, PlaneOptions,
-    PlaneProblem, PoseResidual, SphereOptions, SphereProblem, SweepData, TimeMountOptions, Uncertainty, ParameterSigma,
+    calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_time_and_mount, residual_svg, CenterSide, ConsistencyOptions,
+    ParameterSigma, PlaneOptions, PlaneProblem, PoseResidual, SphereOptions, SphereProblem, SweepData, TimeMountOptions, Uncertainty,
 };
 use swath_cell::{Calibration, CalibrationSigma, CellConfig, ResidualStats};
 use swath_cloud::Profile;
@@ -123,7 +123,12 @@ fn load_inputs(inputs: &TargetInputs) -> Result<(Vec<PathBuf>, Vec<Profile>, Vec
     let profiles = read_scan_lines(&files)?;
     let poses = read_pose_rows(&inputs.poses, convention)?;
     if poses.len() != profiles.len() {
-        bail!("{} profile files but {} pose rows in {}: each profile needs the pose it was taken at", profiles.len(), poses.len(), inputs.poses.display());
+        bail!(
+            "{} profile files but {} pose rows in {}: each profile needs the pose it was taken at",
+            profiles.len(),
+            poses.len(),
+            inputs.poses.display()
+        );
     }
     Ok((files, profiles, poses))
 }
@@ -179,7 +184,14 @@ fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
         let mut t = Table::new(&["", "value"]);
         t.row(&["RMS point-to-plane mm".to_string(), format!("{:.4}", result.rms_mm)]);
         t.row(&["points".to_string(), result.points.to_string()]);
-        t.row(&["observable".to_string(), if result.observability.unobservable.is_empty() { "all 6 mount parameters".to_string() } else { format!("{} direction(s) NOT observable", result.observability.unobservable.len()) }]);
+        t.row(&[
+            "observable".to_string(),
+            if result.observability.unobservable.is_empty() {
+                "all 6 mount parameters".to_string()
+            } else {
+                format!("{} direction(s) NOT observable", result.observability.unobservable.len())
+            },
+        ]);
         t.print();
         print_human(&result.flange_from_sensor, &result.uncertainty.parameters, &result.per_pose, &result.notes);
     }
@@ -194,7 +206,11 @@ fn load_sweeps(paths: &[PathBuf]) -> Result<(Vec<SweepData>, CellConfig, usize)>
     let mut orphans = 0;
     for path in paths {
         let session = read_session(path).with_context(|| format!("reading session {}", path.display()))?;
-        let this_cell = if session.cell_toml.trim().is_empty() { CellConfig::default() } else { CellConfig::from_toml_str(&session.cell_toml, &path.display().to_string())? };
+        let this_cell = if session.cell_toml.trim().is_empty() {
+            CellConfig::default()
+        } else {
+            CellConfig::from_toml_str(&session.cell_toml, &path.display().to_string())?
+        };
         let (mut these, lost) = sweeps_of_session(&session, &this_cell.flange_from_tcp);
         sweeps.append(&mut these);
         orphans += lost;
@@ -225,10 +241,12 @@ fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> 
     value["rms_mm"] = serde_json::json!(after.rms_mm);
     if let Some(path) = &args.out {
         let mut cal_sigma = sigma_of(&sigma);
-        cal_sigma.time_offset_ms = sigma.iter().find(|p| p.name == "dt").map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)));
+        cal_sigma.time_offset_ms =
+            sigma.iter().find(|p| p.name == "dt").map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)));
         let source = args.sessions.iter().map(|p| p.display().to_string()).collect();
         let residuals = ResidualStats { rms_mm: after.rms_mm, max_mm: 0.0, count: after.pairs };
-        let calibration = Calibration { flange_from_sensor: mount, time_offset_ms, sigma: cal_sigma, source, residuals, created: now_rfc3339() };
+        let calibration =
+            Calibration { flange_from_sensor: mount, time_offset_ms, sigma: cal_sigma, source, residuals, created: now_rfc3339() };
         calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
         value["calibration_file"] = serde_json::json!(path.display().to_string());
     }
@@ -246,7 +264,15 @@ fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> 
 }
 
 /// Writes the calibration file and the SVG when asked, and notes their paths in `value`.
-fn finish(inputs: &TargetInputs, files: &[PathBuf], mount: &Iso3, uncertainty: &Uncertainty, residuals: ResidualStats, per_pose: &[PoseResidual], value: &mut serde_json::Value) -> Result<()> {
+fn finish(
+    inputs: &TargetInputs,
+    files: &[PathBuf],
+    mount: &Iso3,
+    uncertainty: &Uncertainty,
+    residuals: ResidualStats,
+    per_pose: &[PoseResidual],
+    value: &mut serde_json::Value,
+) -> Result<()> {
     if let Some(path) = &inputs.svg {
         std::fs::write(path, residual_svg(per_pose)).with_context(|| format!("writing {}", path.display()))?;
         value["svg"] = serde_json::json!(path.display().to_string());
@@ -254,7 +280,14 @@ fn finish(inputs: &TargetInputs, files: &[PathBuf], mount: &Iso3, uncertainty: &
     if let Some(path) = &inputs.out {
         let mut source: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
         source.push(inputs.poses.display().to_string());
-        let calibration = Calibration { flange_from_sensor: *mount, time_offset_ms: 0.0, sigma: sigma_of(&uncertainty.parameters), source, residuals, created: now_rfc3339() };
+        let calibration = Calibration {
+            flange_from_sensor: *mount,
+            time_offset_ms: 0.0,
+            sigma: sigma_of(&uncertainty.parameters),
+            source,
+            residuals,
+            created: now_rfc3339(),
+        };
         calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
         value["calibration_file"] = serde_json::json!(path.display().to_string());
     }
@@ -264,10 +297,13 @@ fn finish(inputs: &TargetInputs, files: &[PathBuf], mount: &Iso3, uncertainty: &
 /// The σ written to the calibration file: per parameter the larger of the Jacobian and the
 /// resampling σ (the Jacobian alone is far too optimistic on real robots).
 fn sigma_of(parameters: &[ParameterSigma]) -> CalibrationSigma {
-    let pick = |name: &str| {
-        parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)))
-    };
-    CalibrationSigma { translation_mm: [pick("tx"), pick("ty"), pick("tz")], rotation_deg: [pick("rx"), pick("ry"), pick("rz")], time_offset_ms: 0.0 }
+    let pick =
+        |name: &str| parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)));
+    CalibrationSigma {
+        translation_mm: [pick("tx"), pick("ty"), pick("tz")],
+        rotation_deg: [pick("rx"), pick("ry"), pick("rz")],
+        time_offset_ms: 0.0,
+    }
 }
 
 fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResidual], notes: &[String]) {
@@ -280,7 +316,12 @@ fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResi
     emit("\n");
     let mut t = Table::new(&["parameter", "unit", "σ Jacobian", "σ jackknife"]);
     for p in parameters {
-        t.row(&[p.name.clone(), p.unit.to_string(), format!("{:.4}", p.jacobian_sigma), p.jackknife_sigma.map_or("—".to_string(), |s| format!("{s:.4}"))]);
+        t.row(&[
+            p.name.clone(),
+            p.unit.to_string(),
+            format!("{:.4}", p.jacobian_sigma),
+            p.jackknife_sigma.map_or("—".to_string(), |s| format!("{s:.4}")),
+        ]);
     }
     t.print();
     emit("\n");
@@ -289,7 +330,15 @@ fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResi
         t = Table::new(&[]);
     }
     for p in per_pose {
-        t.row(&[p.index.to_string(), p.points.to_string(), format!("{:.4}", p.rms_mm), format!("{:+.4}", p.mean_mm), format!("{:.4}", p.max_mm), format!("{:.4}", p.circle_rms_mm), if p.outlier { "yes".to_string() } else { String::new() }]);
+        t.row(&[
+            p.index.to_string(),
+            p.points.to_string(),
+            format!("{:.4}", p.rms_mm),
+            format!("{:+.4}", p.mean_mm),
+            format!("{:.4}", p.max_mm),
+            format!("{:.4}", p.circle_rms_mm),
+            if p.outlier { "yes".to_string() } else { String::new() },
+        ]);
     }
     t.print();
     for note in notes {

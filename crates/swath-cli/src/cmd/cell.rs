@@ -61,7 +61,8 @@ fn frames(cell: &CellConfig) -> Vec<(String, Iso3)> {
 }
 
 fn cell_json(cell: &CellConfig) -> serde_json::Value {
-    let transforms: serde_json::Map<String, serde_json::Value> = frames(cell).into_iter().map(|(name, iso)| (name, serde_json::json!(matrix_rows(&iso)))).collect();
+    let transforms: serde_json::Map<String, serde_json::Value> =
+        frames(cell).into_iter().map(|(name, iso)| (name, serde_json::json!(matrix_rows(&iso)))).collect();
     serde_json::json!({
         "name": cell.name,
         "sensor_model": cell.sensor_model,

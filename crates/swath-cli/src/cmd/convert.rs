@@ -33,12 +33,14 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     };
     let wrote_mesh = match (&loaded.mesh, out_format) {
         (Some(mesh), Format::Ply | Format::Stl | Format::Obj) => {
-            swath_io::write_mesh_file_with_progress(&args.output, mesh, &options, &mut progress).with_context(|| format!("writing {}", args.output.display()))?;
+            swath_io::write_mesh_file_with_progress(&args.output, mesh, &options, &mut progress)
+                .with_context(|| format!("writing {}", args.output.display()))?;
             true
         }
         (_, Format::Stl) => anyhow::bail!("{} holds no triangles: STL needs a mesh", args.input.display()),
         _ => {
-            swath_io::write_cloud_file_with_progress(&args.output, &loaded.cloud, &options, &mut progress).with_context(|| format!("writing {}", args.output.display()))?;
+            swath_io::write_cloud_file_with_progress(&args.output, &loaded.cloud, &options, &mut progress)
+                .with_context(|| format!("writing {}", args.output.display()))?;
             false
         }
     };

@@ -134,7 +134,15 @@ fn accuracy_json(a: &DistanceStats) -> serde_json::Value {
     serde_json::json!({ "points": a.count, "mean_mm": a.mean_mm, "rms_mm": a.rms_mm, "p99_mm": a.p99_mm, "max_mm": a.max_mm })
 }
 
-fn summarise(args: &Args, job: &ScanJob, results: &[SweepResult], merged: &PointCloud, scene_s: f64, merge_s: f64, total_s: f64) -> serde_json::Value {
+fn summarise(
+    args: &Args,
+    job: &ScanJob,
+    results: &[SweepResult],
+    merged: &PointCloud,
+    scene_s: f64,
+    merge_s: f64,
+    total_s: f64,
+) -> serde_json::Value {
     let all: Vec<f32> = results.iter().flat_map(|r| r.distances_mm.iter().copied()).collect();
     let overall = stats(&all);
     let sweeps: Vec<serde_json::Value> = results
@@ -200,7 +208,17 @@ fn print_summary(results: &[SweepResult], summary: &serde_json::Value) {
     }
     let a = &summary["accuracy"];
     let f = |v: &serde_json::Value| format!("{:.4}", v.as_f64().unwrap_or(f64::NAN));
-    t.row(&["all".to_string(), String::new(), summary["valid_points"].to_string(), String::new(), f(&a["mean_mm"]), f(&a["rms_mm"]), f(&a["p99_mm"]), String::new(), String::new()]);
+    t.row(&[
+        "all".to_string(),
+        String::new(),
+        summary["valid_points"].to_string(),
+        String::new(),
+        f(&a["mean_mm"]),
+        f(&a["rms_mm"]),
+        f(&a["p99_mm"]),
+        String::new(),
+        String::new(),
+    ]);
     t.print();
     let s = &summary["seconds"];
     crate::output::emit(&format!(

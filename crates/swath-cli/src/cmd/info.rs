@@ -67,5 +67,7 @@ fn print_table(summary: &serde_json::Value) {
 }
 
 fn format_xyz(v: &serde_json::Value) -> String {
-    v.as_array().map(|a| a.iter().map(|x| format!("{:.3}", x.as_f64().unwrap_or(f64::NAN))).collect::<Vec<_>>().join(" ")).unwrap_or_default()
+    v.as_array()
+        .map(|a| a.iter().map(|x| format!("{:.3}", x.as_f64().unwrap_or(f64::NAN))).collect::<Vec<_>>().join(" "))
+        .unwrap_or_default()
 }

@@ -50,11 +50,18 @@ pub struct Args {
 /// Runs `swath render`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
     let cloud = crate::cmd::convert::read_with_progress(&args.cloud, json)?.cloud;
-    let view = View { width_px: args.width.clamp(16, 8192), yaw_rad: args.yaw_deg.to_radians(), pitch_rad: args.pitch_deg.to_radians(), ramp: if args.grey { Ramp::Grey } else { Ramp::Rainbow } };
+    let view = View {
+        width_px: args.width.clamp(16, 8192),
+        yaw_rad: args.yaw_deg.to_radians(),
+        pitch_rad: args.pitch_deg.to_radians(),
+        ramp: if args.grey { Ramp::Grey } else { Ramp::Rainbow },
+    };
     let image = draw(&cloud, args.by, &view)?;
     write_png(&args.out, &image)?;
     if json {
-        print_json(&serde_json::json!({ "out": args.out.display().to_string(), "width": image.width, "height": image.height, "points": cloud.valid_count() }));
+        print_json(
+            &serde_json::json!({ "out": args.out.display().to_string(), "width": image.width, "height": image.height, "points": cloud.valid_count() }),
+        );
     }
     Ok(())
 }
@@ -63,7 +70,9 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
 pub fn draw(cloud: &PointCloud, by: ColourBy, view: &View) -> Result<Image> {
     let values: Option<Vec<f32>> = match by {
         ColourBy::Height => None,
-        ColourBy::Intensity => Some(cloud.intensity.as_ref().context("the cloud has no intensity")?.iter().map(|&v| f32::from(v)).collect()),
+        ColourBy::Intensity => {
+            Some(cloud.intensity.as_ref().context("the cloud has no intensity")?.iter().map(|&v| f32::from(v)).collect())
+        }
         ColourBy::Width => Some(cloud.width.as_ref().context("the cloud has no reflection width")?.iter().map(|&v| f32::from(v)).collect()),
         ColourBy::Scan => Some(cloud.scan_id.as_ref().context("the cloud has no scan id")?.iter().map(|&v| f32::from(v)).collect()),
     };

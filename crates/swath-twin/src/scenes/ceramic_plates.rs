@@ -61,36 +61,17 @@ pub fn build() -> Result<Scene> {
         &extruded_polygon(&ellipse, o_height)?,
         at(800.0, 0.0, 0.0),
         ceramic,
-        &[
-            ("semi_axis_x_mm", ax),
-            ("semi_axis_y_mm", ay),
-            ("height_mm", o_height),
-        ],
+        &[("semi_axis_x_mm", ax), ("semi_axis_y_mm", ay), ("height_mm", o_height)],
     )?;
     let [short, long, r_height] = RECTANGULAR_MM;
     let half_y = rectangular_half_long_side_mm();
     scene.part(
         "rectangular",
-        &box_mesh([2.0 * short, 2.0 * half_y, r_height], 20.0)?.transformed(&at(
-            0.0,
-            0.0,
-            0.5 * r_height,
-        )),
+        &box_mesh([2.0 * short, 2.0 * half_y, r_height], 20.0)?.transformed(&at(0.0, 0.0, 0.5 * r_height)),
         at(950.0, 0.0, 0.0),
         ceramic,
-        &[
-            ("half_side_x_mm", short),
-            ("half_side_y_mm", half_y),
-            ("half_diagonal_mm", long),
-            ("height_mm", r_height),
-        ],
+        &[("half_side_x_mm", short), ("half_side_y_mm", half_y), ("half_diagonal_mm", long), ("height_mm", r_height)],
     )?;
-    scene.part(
-        "belt",
-        &box_mesh([1200.0, 400.0, 10.0], f64::INFINITY)?,
-        at(800.0, 0.0, -5.0),
-        belt,
-        &[("thickness_mm", 10.0)],
-    )?;
+    scene.part("belt", &box_mesh([1200.0, 400.0, 10.0], f64::INFINITY)?, at(800.0, 0.0, -5.0), belt, &[("thickness_mm", 10.0)])?;
     Ok(scene.finish([800.0, 0.0, 0.0]))
 }

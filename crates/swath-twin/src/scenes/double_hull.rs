@@ -94,11 +94,7 @@ impl DoubleHullConfig {
         ];
         for (what, value) in fields {
             if !(value > 0.0 && value.is_finite()) {
-                return Err(Error::BadParameter {
-                    what: what.into(),
-                    value,
-                    why: "must be positive and finite".into(),
-                });
+                return Err(Error::BadParameter { what: what.into(), value, why: "must be positive and finite".into() });
             }
         }
         if self.stiffener_height_mm >= 0.5 * self.height_mm {
@@ -128,80 +124,32 @@ pub fn build(config: &DoubleHullConfig) -> Result<Scene> {
     let c = config;
     let (l, w, h) = (c.length_mm, c.width_mm, c.height_mm);
     let plates = [
-        (
-            "floor",
-            box_on([l, w + 2.0 * c.wall_mm, c.plate_mm], 0.0, 0.0, -c.plate_mm)?,
-        ),
-        (
-            "ceiling",
-            box_on([l, w + 2.0 * c.wall_mm, c.plate_mm], 0.0, 0.0, h)?,
-        ),
-        (
-            "wall-port",
-            box_on([l, c.wall_mm, h], 0.0, 0.5 * (w + c.wall_mm), 0.0)?,
-        ),
-        (
-            "wall-starboard",
-            box_on([l, c.wall_mm, h], 0.0, -0.5 * (w + c.wall_mm), 0.0)?,
-        ),
+        ("floor", box_on([l, w + 2.0 * c.wall_mm, c.plate_mm], 0.0, 0.0, -c.plate_mm)?),
+        ("ceiling", box_on([l, w + 2.0 * c.wall_mm, c.plate_mm], 0.0, 0.0, h)?),
+        ("wall-port", box_on([l, c.wall_mm, h], 0.0, 0.5 * (w + c.wall_mm), 0.0)?),
+        ("wall-starboard", box_on([l, c.wall_mm, h], 0.0, -0.5 * (w + c.wall_mm), 0.0)?),
     ];
     for (name, (mesh, pose)) in plates {
-        scene.part(
-            name,
-            &mesh,
-            pose,
-            hull,
-            &[(
-                "thickness_mm",
-                if name.starts_with("wall") {
-                    c.wall_mm
-                } else {
-                    c.plate_mm
-                },
-            )],
-        )?;
+        scene.part(name, &mesh, pose, hull, &[("thickness_mm", if name.starts_with("wall") { c.wall_mm } else { c.plate_mm })])?;
     }
     let bar = [l, c.stiffener_thickness_mm, c.stiffener_height_mm];
-    let bar_dims = [
-        ("height_mm", c.stiffener_height_mm),
-        ("thickness_mm", c.stiffener_thickness_mm),
-        ("spacing_mm", c.stiffener_spacing_mm),
-    ];
+    let bar_dims =
+        [("height_mm", c.stiffener_height_mm), ("thickness_mm", c.stiffener_thickness_mm), ("spacing_mm", c.stiffener_spacing_mm)];
     for (i, y) in c.stiffener_positions_mm().into_iter().enumerate() {
         let (mesh, pose) = box_on(bar, 0.0, y, 0.0)?;
-        scene.part(
-            &format!("floor-stiffener-{i}"),
-            &mesh,
-            pose,
-            hull,
-            &bar_dims,
-        )?;
+        scene.part(&format!("floor-stiffener-{i}"), &mesh, pose, hull, &bar_dims)?;
         let (mesh, pose) = box_on(bar, 0.0, y, h - c.stiffener_height_mm)?;
-        scene.part(
-            &format!("ceiling-stiffener-{i}"),
-            &mesh,
-            pose,
-            hull,
-            &bar_dims,
-        )?;
+        scene.part(&format!("ceiling-stiffener-{i}"), &mesh, pose, hull, &bar_dims)?;
     }
     add_gear(&mut scene, c, pipe, gear, hose)?;
     Ok(scene.finish([0.0, 0.0, 0.5 * h]))
 }
 
 /// Pipes, robots, hose feeder and table (fixed positions, see the module docs).
-fn add_gear(
-    scene: &mut SceneBuilder,
-    c: &DoubleHullConfig,
-    pipe: u16,
-    gear: u16,
-    hose: u16,
-) -> Result<()> {
+fn add_gear(scene: &mut SceneBuilder, c: &DoubleHullConfig, pipe: u16, gear: u16, hose: u16) -> Result<()> {
     // Cylinders are built along +z and turned: Ry(+90°) maps z → x, Rx(−90°) maps z → y.
-    let along_x =
-        |x0: f64, y: f64, z: f64| Iso3::new(Vector3::new(x0, y, z), Vector3::y() * FRAC_PI_2);
-    let along_y =
-        |x: f64, y0: f64, z: f64| Iso3::new(Vector3::new(x, y0, z), Vector3::x() * -FRAC_PI_2);
+    let along_x = |x0: f64, y: f64, z: f64| Iso3::new(Vector3::new(x0, y, z), Vector3::y() * FRAC_PI_2);
+    let along_y = |x: f64, y0: f64, z: f64| Iso3::new(Vector3::new(x, y0, z), Vector3::x() * -FRAC_PI_2);
     scene.part(
         "pipe-165",
         &cylinder(82.5, 2970.0, 96)?,
@@ -219,30 +167,10 @@ fn add_gear(
     )?;
     for (name, x, y) in [("robot-a", -1000.0, 600.0), ("robot-b", 400.0, 0.0)] {
         let (mesh, pose) = box_on([400.0, 300.0, 300.0], x, y, 0.0)?;
-        scene.part(
-            name,
-            &mesh,
-            pose,
-            gear,
-            &[
-                ("length_mm", 400.0),
-                ("width_mm", 300.0),
-                ("height_mm", 300.0),
-            ],
-        )?;
+        scene.part(name, &mesh, pose, gear, &[("length_mm", 400.0), ("width_mm", 300.0), ("height_mm", 300.0)])?;
     }
     let (feeder, feeder_pose) = box_on([500.0, 400.0, 350.0], 1000.0, -600.0, 0.0)?;
-    scene.part(
-        "hose-feeder",
-        &feeder,
-        feeder_pose,
-        gear,
-        &[
-            ("length_mm", 500.0),
-            ("width_mm", 400.0),
-            ("height_mm", 350.0),
-        ],
-    )?;
+    scene.part("hose-feeder", &feeder, feeder_pose, gear, &[("length_mm", 500.0), ("width_mm", 400.0), ("height_mm", 350.0)])?;
     scene.part(
         "hose-drum",
         &cylinder(30.0, 400.0, 48)?,
@@ -251,34 +179,10 @@ fn add_gear(
         &[("diameter_mm", 60.0), ("height_mm", 400.0)],
     )?;
     let (top, top_pose) = box_on([800.0, 500.0, 30.0], -300.0, -600.0, 750.0)?;
-    scene.part(
-        "table-top",
-        &top,
-        top_pose,
-        gear,
-        &[
-            ("length_mm", 800.0),
-            ("width_mm", 500.0),
-            ("height_mm", 780.0),
-        ],
-    )?;
-    for (i, (dx, dy)) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
-        .into_iter()
-        .enumerate()
-    {
-        let (leg, leg_pose) = box_on(
-            [40.0, 40.0, 750.0],
-            -300.0 + dx * 350.0,
-            -600.0 + dy * 220.0,
-            0.0,
-        )?;
-        scene.part(
-            &format!("table-leg-{i}"),
-            &leg,
-            leg_pose,
-            gear,
-            &[("size_mm", 40.0), ("height_mm", 750.0)],
-        )?;
+    scene.part("table-top", &top, top_pose, gear, &[("length_mm", 800.0), ("width_mm", 500.0), ("height_mm", 780.0)])?;
+    for (i, (dx, dy)) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].into_iter().enumerate() {
+        let (leg, leg_pose) = box_on([40.0, 40.0, 750.0], -300.0 + dx * 350.0, -600.0 + dy * 220.0, 0.0)?;
+        scene.part(&format!("table-leg-{i}"), &leg, leg_pose, gear, &[("size_mm", 40.0), ("height_mm", 750.0)])?;
     }
     Ok(())
 }

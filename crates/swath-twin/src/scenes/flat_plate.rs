@@ -24,11 +24,7 @@ pub fn build() -> Result<Scene> {
         &plate,
         at(800.0, 0.0, 0.5 * THICKNESS_MM),
         steel,
-        &[
-            ("length_mm", SIZE_MM),
-            ("width_mm", SIZE_MM),
-            ("thickness_mm", THICKNESS_MM),
-        ],
+        &[("length_mm", SIZE_MM), ("width_mm", SIZE_MM), ("thickness_mm", THICKNESS_MM)],
     )?;
     Ok(scene.finish([800.0, 0.0, THICKNESS_MM]))
 }

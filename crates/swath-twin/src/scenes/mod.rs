@@ -24,15 +24,7 @@ pub mod sphere;
 pub mod steel_node;
 
 /// Names of the built-in scenes, in the order of the table above.
-pub const NAMES: &[&str] = &[
-    "steel-node",
-    "ceramic-plates",
-    "double-hull",
-    "nde-plate",
-    "sphere",
-    "flat-plate",
-    "cuboid",
-];
+pub const NAMES: &[&str] = &["steel-node", "ceramic-plates", "double-hull", "nde-plate", "sphere", "flat-plate", "cuboid"];
 
 /// Builds the built-in scene `name`; unknown names list the known ones.
 pub fn build(name: &str) -> Result<Scene> {
@@ -44,10 +36,7 @@ pub fn build(name: &str) -> Result<Scene> {
         "sphere" => sphere::build(),
         "flat-plate" => flat_plate::build(),
         "cuboid" => cuboid::build(),
-        _ => Err(Error::UnknownScene {
-            name: name.into(),
-            known: NAMES.join(", "),
-        }),
+        _ => Err(Error::UnknownScene { name: name.into(), known: NAMES.join(", ") }),
     }
 }
 

@@ -32,12 +32,7 @@ pub fn build() -> Result<Scene> {
         &sphere(RADIUS_MM, CHORDAL_ERROR_MM)?,
         at(cx, cy, cz),
         ceramic,
-        &[
-            ("radius_mm", RADIUS_MM),
-            ("center_x_mm", cx),
-            ("center_y_mm", cy),
-            ("center_z_mm", cz),
-        ],
+        &[("radius_mm", RADIUS_MM), ("center_x_mm", cx), ("center_y_mm", cy), ("center_z_mm", cz)],
     )?;
     let post_height = cz - 35.0;
     scene.part(

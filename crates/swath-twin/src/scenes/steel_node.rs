@@ -54,9 +54,7 @@ pub fn i_section_outline([h, b, tw, tf, r]: [f64; 5], fillet_segments: u32) -> V
     let arc = |centre: [f64; 2], from_deg: f64, to_deg: f64| -> Vec<[f64; 2]> {
         (0..=fillet_segments)
             .map(|s| {
-                let a = (from_deg
-                    + (to_deg - from_deg) * f64::from(s) / f64::from(fillet_segments))
-                .to_radians();
+                let a = (from_deg + (to_deg - from_deg) * f64::from(s) / f64::from(fillet_segments)).to_radians();
                 [centre[0] + r * a.cos(), centre[1] + r * a.sin()]
             })
             .collect()
@@ -76,14 +74,8 @@ pub fn build() -> Result<Scene> {
     let mut scene = SceneBuilder::new("steel-node");
     let steel = scene.material("structural-steel", 0.35)?;
     let [h, b, tw, tf, r] = HEA200_MM;
-    let beam = extruded_polygon(
-        &i_section_outline(HEA200_MM, FILLET_SEGMENTS),
-        BEAM_LENGTH_MM,
-    )?;
-    let base_from_beam = Iso3::new(
-        Vector3::new(800.0, 0.5 * BEAM_LENGTH_MM, 0.0),
-        Vector3::x() * FRAC_PI_2,
-    );
+    let beam = extruded_polygon(&i_section_outline(HEA200_MM, FILLET_SEGMENTS), BEAM_LENGTH_MM)?;
+    let base_from_beam = Iso3::new(Vector3::new(800.0, 0.5 * BEAM_LENGTH_MM, 0.0), Vector3::x() * FRAC_PI_2);
     scene.part(
         "hea200",
         &beam,
@@ -105,31 +97,15 @@ pub fn build() -> Result<Scene> {
         &rounded_rect_tube(size, size, wall, corner, height, 4)?,
         at(800.0, -100.0, h),
         steel,
-        &[
-            ("width_mm", size),
-            ("wall_mm", wall),
-            ("outer_corner_radius_mm", corner),
-            ("height_mm", height),
-        ],
+        &[("width_mm", size), ("wall_mm", wall), ("outer_corner_radius_mm", corner), ("height_mm", height)],
     )?;
     let [diameter, ro_wall, length] = RO_MM;
     scene.part(
         "ro42.5x2.5",
-        &leaning_tube(
-            0.5 * diameter,
-            0.5 * diameter - ro_wall,
-            length,
-            RO_LEAN_RAD,
-            96,
-        )?,
+        &leaning_tube(0.5 * diameter, 0.5 * diameter - ro_wall, length, RO_LEAN_RAD, 96)?,
         at(800.0, 60.0, h),
         steel,
-        &[
-            ("outer_diameter_mm", diameter),
-            ("wall_mm", ro_wall),
-            ("axis_length_mm", length),
-            ("lean_rad", RO_LEAN_RAD),
-        ],
+        &[("outer_diameter_mm", diameter), ("wall_mm", ro_wall), ("axis_length_mm", length), ("lean_rad", RO_LEAN_RAD)],
     )?;
     Ok(scene.finish([800.0, 0.0, h]))
 }
