@@ -143,8 +143,12 @@ mod tests {
     fn maps_sensor_plane_through_pose_like_nalgebra() {
         let world_from_sensor = Iso3::from_parts(Translation3::new(100.0, -20.0, 400.0), UnitQuaternion::from_euler_angles(0.3, -0.7, 1.2));
         let p = Profile::new(0, 0, vec![1.5, f32::NAN, -30.0], vec![380.0, 1.0, 420.5]).unwrap();
-        let out =
-            map_profiles(std::slice::from_ref(&p), &[Some(world_from_sensor)], &MapOptions { with_sensor_position: true, scan_id: Some(3) }).unwrap();
+        let out = map_profiles(
+            std::slice::from_ref(&p),
+            &[Some(world_from_sensor)],
+            &MapOptions { with_sensor_position: true, scan_id: Some(3) },
+        )
+        .unwrap();
         for i in [0, 2] {
             let expect = world_from_sensor * nalgebra::Point3::new(p.x_mm[i] as f64, 0.0, p.z_mm[i] as f64);
             let got = out.cloud.positions[i];
