@@ -76,3 +76,27 @@ fn noisy_sweeps_report_the_noise_they_were_given() {
     let d = stats(&distances_to_surface(prepared.raycaster(), &cloud.positions));
     assert!(d.rms_mm > 0.01 && d.rms_mm < 0.0205, "RMS {} mm", d.rms_mm);
 }
+
+#[test]
+fn a_recorded_session_is_a_scanner_like_the_simulated_ones() {
+    use swath::replay::{record_session, RecordedScanner};
+    use swath_twin::scanner::{Scanner, ScannerKind};
+    let job = small_job(0.02, 0.0);
+    let prepared = PreparedScene::new(&job.scene).expect("bvh");
+    let session = record_session(&job, &prepared, &[0], &CellConfig::default()).expect("session");
+    let mut scanner = RecordedScanner::new(&session, ScannerKind::Triangulation);
+    assert_eq!(scanner.info().samples_per_profile, 400);
+    let rate = scanner.info().max_rate_hz;
+    assert!((rate - job.sweep.speed_mm_s / job.sweep.profile_spacing_mm).abs() < 1.0, "profile rate {rate} Hz");
+    for expected in &session.profiles {
+        let got = scanner.next_profile(&swath_geom::Iso3::identity(), 0).expect("profile");
+        // Bit for bit (NaN ≠ NaN under ==, so compare the bits).
+        let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!((got.stamp_nanos, got.seq), (expected.stamp_nanos, expected.seq));
+        assert_eq!(bits(&got.x_mm), bits(&expected.x_mm));
+        assert_eq!(bits(&got.z_mm), bits(&expected.z_mm));
+        assert_eq!(got.intensity, expected.intensity);
+    }
+    let err = scanner.next_profile(&swath_geom::Iso3::identity(), 0).expect_err("exhausted");
+    assert!(err.to_string().contains("no more profiles"), "{err}");
+}
