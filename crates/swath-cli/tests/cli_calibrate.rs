@@ -1,21 +1,10 @@
 //! `swath calibrate sphere|plane` end to end: the real sphere capture, a plate generated here
 //! from independent maths, and the bad-input paths.
 
+mod common;
+use common::{json, s, swath};
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn swath(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
-}
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf8 path")
-}
 
 /// The real capture beside the project, or `None` (a clear skip; a failure under CI).
 fn real_sphere_dir() -> Option<PathBuf> {

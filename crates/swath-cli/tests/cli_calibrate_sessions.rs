@@ -1,16 +1,8 @@
 //! `swath simulate --plan calibration` → `swath calibrate time|scene` → `swath build --calib`:
 //! the clock offset and the mount found from sessions, checked against the twin's truth.
 
-use std::process::Command;
-
-fn swath(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
-}
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
-}
+mod common;
+use common::{json, swath};
 
 #[test]
 fn a_20_ms_latency_is_found_and_the_calibrated_cloud_fits_the_truth() {

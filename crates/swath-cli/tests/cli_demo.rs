@@ -1,13 +1,10 @@
 //! `swath demo` end to end, scaled down (coarser profile spacing, fewer samples) so it runs in
 //! the test profile; the full-size run is a benchmark (BENCHMARKS.md).
 
-use std::path::Path;
-use std::process::Command;
+mod common;
+use common::swath;
 
-fn swath(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
-}
+use std::path::Path;
 
 fn info(path: &Path) -> serde_json::Value {
     let (ok, stdout, stderr) = swath(&["info", path.to_str().expect("utf8"), "--json"]);

@@ -1,15 +1,7 @@
 //! End-to-end tests of the foundation commands through the built `swath` binary.
 
-use std::process::Command;
-
-fn swath(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
-}
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
-}
+mod common;
+use common::{json, swath};
 
 #[test]
 fn kuka_to_matrix_matches_hand_computed_rotation() {

@@ -1,19 +1,7 @@
 //! `swath simulate`, `swath build` and `swath cell show` end to end.
 
-use std::process::Command;
-
-fn swath(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
-}
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
-}
-
-fn p(path: &std::path::Path) -> &str {
-    path.to_str().expect("utf8 path")
-}
+mod common;
+use common::{json, s, swath};
 
 #[test]
 fn a_simulated_session_replays_to_the_same_cloud_bit_for_bit() {
@@ -24,7 +12,7 @@ fn a_simulated_session_replays_to_the_same_cloud_bit_for_bit() {
     let (ok, _, stderr) = swath(&[
         "simulate",
         "--out",
-        p(&session),
+        s(&session),
         "--sweeps",
         "0,3",
         "--spacing-mm",
@@ -32,11 +20,11 @@ fn a_simulated_session_replays_to_the_same_cloud_bit_for_bit() {
         "--samples",
         "300",
         "--cloud-out",
-        p(&direct),
+        s(&direct),
         "--json",
     ]);
     assert!(ok, "{stderr}");
-    let (ok, stdout, stderr) = swath(&["build", p(&session), "--out", p(&replay), "--json"]);
+    let (ok, stdout, stderr) = swath(&["build", s(&session), "--out", s(&replay), "--json"]);
     assert!(ok, "{stderr}");
     let report = json(&stdout);
     assert!(report["valid_points"].as_u64().expect("points") > 1000);
@@ -52,7 +40,7 @@ fn an_uncorrected_latency_ruins_the_cloud_and_the_offset_repairs_it() {
     let (ok, _, stderr) = swath(&[
         "simulate",
         "--out",
-        p(&session),
+        s(&session),
         "--sweeps",
         "1",
         "--spacing-mm",
@@ -69,10 +57,10 @@ fn an_uncorrected_latency_ruins_the_cloud_and_the_offset_repairs_it() {
     ]);
     assert!(ok, "{stderr}");
     let out = dir.path().join("c.ply");
-    let (ok, stdout, stderr) = swath(&["build", p(&session), "--out", p(&out), "--json"]);
+    let (ok, stdout, stderr) = swath(&["build", s(&session), "--out", s(&out), "--json"]);
     assert!(ok, "{stderr}");
     let uncorrected = json(&stdout)["accuracy"]["rms_mm"].as_f64().expect("rms");
-    let (ok, stdout, stderr) = swath(&["build", p(&session), "--out", p(&out), "--time-offset-ms", "20", "--json"]);
+    let (ok, stdout, stderr) = swath(&["build", s(&session), "--out", s(&out), "--time-offset-ms", "20", "--json"]);
     assert!(ok, "{stderr}");
     let corrected = json(&stdout)["accuracy"]["rms_mm"].as_f64().expect("rms");
     assert!(corrected < 0.05, "with the offset the points sit on the surface: {corrected} mm");
@@ -93,15 +81,15 @@ fn a_plain_text_recording_builds_where_the_maths_says() {
     let (ok, stdout, stderr) = swath(&[
         "build",
         "--profiles",
-        p(&profiles),
+        s(&profiles),
         "--poses",
-        p(&poses),
+        s(&poses),
         "--pose-format",
         "kuka",
         "--max-gap-ms",
         "1500",
         "--out",
-        p(&out),
+        s(&out),
         "--json",
     ]);
     assert!(ok, "{stderr}");
@@ -133,7 +121,7 @@ fn a_malformed_pose_csv_is_reported_with_its_line() {
     std::fs::write(&profiles, "t_ns,seq,x0,z0\n0,0,1,380\n").expect("write");
     std::fs::write(&poses, "t_ns,X,Y,Z,A,B,C\n0,0,0,500,0,0,180\n5,0,0,oops,0,0,180\n").expect("write");
     let out = dir.path().join("cloud.ply");
-    let (ok, _, stderr) = swath(&["build", "--profiles", p(&profiles), "--poses", p(&poses), "--out", p(&out)]);
+    let (ok, _, stderr) = swath(&["build", "--profiles", s(&profiles), "--poses", s(&poses), "--out", s(&out)]);
     assert!(!ok);
     assert!(stderr.contains("line 3") && stderr.contains("poses.csv"), "{stderr}");
 }
@@ -151,11 +139,11 @@ fn cell_show_prints_every_frame_as_nested_rows() {
     let dir = tempfile::tempdir().expect("tempdir");
     let file = dir.path().join("cell.toml");
     std::fs::write(&file, toml.replace("time_offset_ms = 0.0", "time_offset_ms = 7.5")).expect("write");
-    let (ok, stdout, stderr) = swath(&["cell", "show", "--cell", p(&file), "--json"]);
+    let (ok, stdout, stderr) = swath(&["cell", "show", "--cell", s(&file), "--json"]);
     assert!(ok, "{stderr}");
     assert_eq!(json(&stdout)["time_offset_ms"], 7.5);
     std::fs::write(&file, "no_such_key = 1\n").expect("write");
-    let (ok, _, stderr) = swath(&["cell", "show", "--cell", p(&file)]);
+    let (ok, _, stderr) = swath(&["cell", "show", "--cell", s(&file)]);
     assert!(!ok);
     assert!(stderr.contains("no_such_key"), "{stderr}");
 }

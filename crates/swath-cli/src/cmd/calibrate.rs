@@ -147,20 +147,49 @@ fn sphere(args: &SphereArgs, json: bool) -> Result<()> {
     let problem = SphereProblem { profiles, base_from_flange, radius_mm: args.radius, center_side };
     let options = SphereOptions { jackknife: !args.inputs.no_jackknife, ..SphereOptions::default() };
     let result = calibrate_sphere(&problem, &options)?;
-    let max_mm = result.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
-    let stats = ResidualStats { rms_mm: result.rms_mm, max_mm, count: result.points };
-    let mut value = serde_json::to_value(&result)?;
-    finish(&args.inputs, &files, &result.flange_from_sensor, &result.uncertainty, stats, &result.per_pose, &mut value)?;
+    let mut t = Table::new(&["", "value"]);
+    t.row(&["RMS point-to-sphere mm".to_string(), format!("{:.4}", result.rms_mm)]);
+    t.row(&["points".to_string(), result.points.to_string()]);
+    t.row(&[format!("radius mm{}", if result.radius_estimated { " (estimated)" } else { "" }), format!("{:.4}", result.radius_mm)]);
+    t.row(&["sphere centre mm".to_string(), format_xyz(&result.sphere_center_in_base)]);
+    let fit = TargetFit {
+        mount: &result.flange_from_sensor,
+        uncertainty: &result.uncertainty,
+        per_pose: &result.per_pose,
+        notes: &result.notes,
+        rms_mm: result.rms_mm,
+        points: result.points,
+    };
+    report_target(&args.inputs, &files, &fit, serde_json::to_value(&result)?, &t, json)
+}
+
+/// What the target calibrations (sphere, plane) share in their output.
+struct TargetFit<'a> {
+    mount: &'a Iso3,
+    uncertainty: &'a Uncertainty,
+    per_pose: &'a [PoseResidual],
+    notes: &'a [String],
+    rms_mm: f64,
+    points: usize,
+}
+
+/// Writes the calibration file and SVG when asked, then prints JSON or the tables.
+fn report_target(
+    inputs: &TargetInputs,
+    files: &[PathBuf],
+    fit: &TargetFit,
+    mut value: serde_json::Value,
+    summary: &Table,
+    json: bool,
+) -> Result<()> {
+    let max_mm = fit.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
+    let stats = ResidualStats { rms_mm: fit.rms_mm, max_mm, count: fit.points };
+    finish(inputs, files, fit.mount, fit.uncertainty, stats, fit.per_pose, &mut value)?;
     if json {
         print_json(&value);
     } else {
-        let mut t = Table::new(&["", "value"]);
-        t.row(&["RMS point-to-sphere mm".to_string(), format!("{:.4}", result.rms_mm)]);
-        t.row(&["points".to_string(), result.points.to_string()]);
-        t.row(&[format!("radius mm{}", if result.radius_estimated { " (estimated)" } else { "" }), format!("{:.4}", result.radius_mm)]);
-        t.row(&["sphere centre mm".to_string(), format_xyz(&result.sphere_center_in_base)]);
-        t.print();
-        print_human(&result.flange_from_sensor, &result.uncertainty.parameters, &result.per_pose, &result.notes);
+        summary.print();
+        print_human(fit.mount, &fit.uncertainty.parameters, fit.per_pose, fit.notes);
     }
     Ok(())
 }
@@ -174,28 +203,23 @@ fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
     let problem = PlaneProblem { profiles, base_from_flange, nominal_flange_from_sensor: nominal };
     let options = PlaneOptions { jackknife: !args.inputs.no_jackknife, ..PlaneOptions::default() };
     let result = calibrate_plane(&problem, &options)?;
-    let max_mm = result.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
-    let stats = ResidualStats { rms_mm: result.rms_mm, max_mm, count: result.points };
-    let mut value = serde_json::to_value(&result)?;
-    finish(&args.inputs, &files, &result.flange_from_sensor, &result.uncertainty, stats, &result.per_pose, &mut value)?;
-    if json {
-        print_json(&value);
-    } else {
-        let mut t = Table::new(&["", "value"]);
-        t.row(&["RMS point-to-plane mm".to_string(), format!("{:.4}", result.rms_mm)]);
-        t.row(&["points".to_string(), result.points.to_string()]);
-        t.row(&[
-            "observable".to_string(),
-            if result.observability.unobservable.is_empty() {
-                "all 6 mount parameters".to_string()
-            } else {
-                format!("{} direction(s) NOT observable", result.observability.unobservable.len())
-            },
-        ]);
-        t.print();
-        print_human(&result.flange_from_sensor, &result.uncertainty.parameters, &result.per_pose, &result.notes);
-    }
-    Ok(())
+    let mut t = Table::new(&["", "value"]);
+    t.row(&["RMS point-to-plane mm".to_string(), format!("{:.4}", result.rms_mm)]);
+    t.row(&["points".to_string(), result.points.to_string()]);
+    let observable = match result.observability.unobservable.len() {
+        0 => "all 6 mount parameters".to_string(),
+        n => format!("{n} direction(s) NOT observable"),
+    };
+    t.row(&["observable".to_string(), observable]);
+    let fit = TargetFit {
+        mount: &result.flange_from_sensor,
+        uncertainty: &result.uncertainty,
+        per_pose: &result.per_pose,
+        notes: &result.notes,
+        rms_mm: result.rms_mm,
+        points: result.points,
+    };
+    report_target(&args.inputs, &files, &fit, serde_json::to_value(&result)?, &t, json)
 }
 
 /// The sweeps of every session, the first session's cell, and the profiles that fell outside
