@@ -116,11 +116,19 @@ fn bad_inputs_fail_with_clear_messages() {
     let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("2 profile files but 1 pose rows"), "{stderr}");
-    // too few poses (and a NaN-only profile)
+    // too few poses
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n").expect("write");
     let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
     assert!(!ok);
-    assert!(stderr.to_lowercase().contains("pose") || stderr.contains("NaN"), "{stderr}");
+    assert!(stderr.contains("at least 3 poses, got 2"), "{stderr}");
+    // a NaN-only profile among good ones is named by its index
+    let arc: Vec<String> = (0..20).map(|k| format!("{}., 0., {}", k, 380 + k % 3)).collect();
+    std::fs::write(&a, format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
+    std::fs::write(tmp.path().join("line_3.yml"), format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
+    std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n2 0 500 180 0 0\n").expect("write");
+    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    assert!(!ok);
+    assert!(stderr.contains("profile 1") && stderr.contains("NaN"), "{stderr}");
     // unreadable pose file
     let (ok, _, stderr) = swath(&["calibrate", "plane", "--lines", &lines, "--poses", "/no/such/file.txt"]);
     assert!(!ok);
