@@ -5,84 +5,17 @@
 
 #![allow(clippy::unwrap_used)] // a test (and its simulation helpers) reports failure by panicking
 
-use swath_calib::mount::retract_mount;
-use swath_calib::{calibrate_tcp_from_marker, locate_marker_in_base, FlangeTrajectory, MarkerOptions, MarkerPass};
-use swath_geom::{Iso3, Point3, UnitQuat, Vector3};
-use swath_twin::motion::{looking_down, LinearPath};
-use swath_twin::primitives::{box_mesh, cylinder};
+mod common;
+
+use common::{marker_passes, nominal_mount, tcp_frame, true_mount, MarkerTouches, MARKER};
+use swath_calib::{calibrate_tcp_from_marker, locate_marker_in_base, MarkerOptions, MarkerPass};
+use swath_geom::{Iso3, Point3, Vector3};
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::robot::RobotStreamModel;
-use swath_twin::scanner::Surface;
-use swath_twin::scene::{Scene, SceneBuilder};
-use swath_twin::sweep::{simulate_sweep_on, SweepConfig};
 
-/// Marker top centre, base frame, mm.
-const MARKER: [f64; 3] = [800.0, 0.0, 5.05];
-
-fn marker_scene() -> Scene {
-    let mut b = SceneBuilder::new("tcp-marker");
-    let dark = b.material("black plate", 0.05).unwrap();
-    let bright = b.material("reflective marker", 0.95).unwrap();
-    b.part("plate", &box_mesh([200.0, 200.0, 5.0], 20.0).unwrap(), Iso3::translation(800.0, 0.0, 2.5), dark, &[]).unwrap();
-    b.part("marker", &cylinder(4.0, 0.05, 96).unwrap(), Iso3::translation(800.0, 0.0, 5.0), bright, &[("radius_mm", 4.0)]).unwrap();
-    b.finish(MARKER)
-}
-
-fn true_mount() -> Iso3 {
-    Iso3::new(Vector3::new(40.0, -25.0, 180.0), Vector3::new(0.03, -0.05, 1.2))
-}
-
-/// The TCP frame: the sensor frame moved to the line middle at 380 mm.
-fn tcp_frame() -> Iso3 {
-    true_mount() * Iso3::translation(0.0, 0.0, 380.0)
-}
-
-fn view(tilt_deg: f64, towards_deg: f64, yaw_deg: f64) -> UnitQuat {
-    let horizontal = Vector3::new(towards_deg.to_radians().cos(), towards_deg.to_radians().sin(), 0.0);
-    let axis = nalgebra::Unit::new_normalize(Vector3::z().cross(&horizontal));
-    UnitQuat::from_axis_angle(&axis, tilt_deg.to_radians())
-        * UnitQuat::from_axis_angle(&Vector3::z_axis(), yaw_deg.to_radians())
-        * looking_down()
-}
-
-/// Passes over the marker: (tilt, towards, yaw) in degrees, each jogged by a few tenths of a mm.
+/// Passes over the marker, jogged by the view index alone, views as planned, sweeps seeded from 40.
 fn passes(robot: RobotStreamModel, sensor: &ProfilerModel) -> Vec<MarkerPass> {
-    let scene = marker_scene();
-    let raycaster = scene.raycaster().unwrap();
-    let surface = Surface::new(&raycaster, scene.triangle_reflectance()).unwrap();
-    let views = [(0.0, 0.0, 0.0), (25.0, 0.0, 30.0), (25.0, 90.0, 80.0), (25.0, 180.0, 150.0), (25.0, 270.0, -60.0), (35.0, 45.0, -120.0)];
-    views
-        .iter()
-        .enumerate()
-        .map(|(i, &(tilt, towards, yaw))| {
-            let k = i as f64;
-            let jog = Vector3::new(0.6 * (1.7 * k).sin(), 0.8 * (2.3 * k).cos(), 380.0 + 1.2 * (0.9 * k).sin());
-            let rotation = view(tilt, towards, yaw);
-            let touch = Iso3::from_parts((Vector3::from(MARKER) - rotation * jog).into(), rotation);
-            let sensor_at = |y: f64| touch * Iso3::translation(0.0, y, 0.0);
-            let tcp = |s: Iso3| s * true_mount().inverse() * tcp_frame();
-            let path = LinearPath::new(tcp(sensor_at(-7.0)), tcp(sensor_at(7.0))).unwrap();
-            let config = SweepConfig {
-                speed_mm_s: 10.0,
-                profile_spacing_mm: 0.1,
-                flange_from_sensor: true_mount(),
-                flange_from_tcp: tcp_frame(),
-                robot,
-                start_time_nanos: 1_000_000_000 * (i as i64 + 1),
-                seed: 40 + i as u64,
-                ..SweepConfig::default()
-            };
-            let rec = simulate_sweep_on(&surface, sensor, &path, &config).unwrap();
-            let stream: Vec<(i64, Iso3)> = rec.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)).collect();
-            let trajectory = FlangeTrajectory::new(&stream, &tcp_frame()).unwrap();
-            let base_from_flange = rec.profiles.iter().map(|p| trajectory.base_from_flange_at(p.stamp_nanos, 0.0)).collect();
-            MarkerPass { profiles: rec.profiles, base_from_flange }
-        })
-        .collect()
-}
-
-fn nominal_mount() -> Iso3 {
-    retract_mount(&true_mount(), &[0.0, 0.0, 0.0, 0.6f64.to_radians(), -0.8f64.to_radians(), 0.5f64.to_radians()])
+    marker_passes(robot, sensor, &MarkerTouches { phase: 0.0, view_jitter_deg: (0.0, 0.0), seed_base: 40 })
 }
 
 fn sensor(noise_mm: f64) -> ProfilerModel {

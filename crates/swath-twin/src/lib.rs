@@ -28,6 +28,7 @@ pub mod error;
 pub mod lidar;
 pub mod motion;
 pub mod noise;
+pub mod plans;
 pub mod primitives;
 pub mod profiler;
 pub mod raycast;

@@ -1,12 +1,13 @@
 //! Calibration captures on the twin, and sessions cut back into sweeps for the calibrations.
 //!
 //! [`record_calibration_session`] drives the profiler over the built-in `cuboid` (a
-//! 200 × 150 × 100 mm box on the ground) in six straight passes: pairs in opposite directions
-//! at 100–150 mm/s (so a clock offset shows as a disagreement between them), four view
-//! corners, three yaws and two tilt magnitudes (15° and 45°, so every mount direction —
-//! including a shift along the sensor Z — is observable). The twin moves the sensor with the
-//! TRUE mount of the cell; the session records the cell with a deliberately wrong "drawing"
-//! mount and no time offset, which is what a calibration starts from.
+//! 200 × 150 × 100 mm box on the ground) in the six straight passes of
+//! [`swath_twin::plans::calibration_plan`]: pairs in opposite directions at 100–150 mm/s (so a
+//! clock offset shows as a disagreement between them), four view corners, three yaws and two
+//! tilt magnitudes (15° and 45°, so every mount direction — including a shift along the sensor
+//! Z — is observable). The twin moves the sensor with the TRUE mount of the cell; the session
+//! records the cell with a deliberately wrong "drawing" mount and no time offset, which is
+//! what a calibration starts from.
 //!
 //! [`sweeps_of_session`] cuts a session back into its sweeps at gaps in the pose stream.
 
@@ -14,8 +15,8 @@ use swath_acquire::session::{Session, SessionMeta, Truth};
 use swath_calib::SweepData;
 use swath_cell::CellConfig;
 use swath_geom::pose::Convention;
-use swath_geom::{Iso3, UnitQuat, Vector3};
-use swath_twin::motion::{looking_down, LinearPath};
+use swath_geom::{Iso3, Vector3};
+use swath_twin::plans::{calibration_plan, calibration_tcp_path};
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::robot::RobotStreamModel;
 use swath_twin::scanner::Surface;
@@ -23,22 +24,6 @@ use swath_twin::scene::builtin_scene;
 use swath_twin::sweep::{simulate_sweep_on, SweepConfig};
 
 use crate::error::{Error, Result};
-
-/// One planned pass over the box: view yaw about base Z, tilt of the view towards the
-/// horizontal direction `towards_deg` (from base X), direction and speed of travel.
-#[derive(Debug, Clone, Copy)]
-pub struct Pass {
-    /// Rotation of the laser line about the vertical, degrees.
-    pub yaw_deg: f64,
-    /// Tilt of the view from vertical, degrees.
-    pub tilt_deg: f64,
-    /// Horizontal direction the view leans towards, degrees from base X.
-    pub towards_deg: f64,
-    /// Travel along +sensor Y (`true`) or −sensor Y.
-    pub forward: bool,
-    /// Speed, mm/s.
-    pub speed_mm_s: f64,
-}
 
 /// Settings of a calibration capture.
 #[derive(Debug, Clone)]
@@ -76,33 +61,6 @@ impl Default for CalibrationCapture {
             seed: 7,
         }
     }
-}
-
-/// The six passes (see the module doc).
-pub fn calibration_plan() -> Vec<Pass> {
-    let p = |yaw_deg, tilt_deg, towards_deg, forward, speed_mm_s| Pass { yaw_deg, tilt_deg, towards_deg, forward, speed_mm_s };
-    vec![
-        p(0.0, 45.0, 45.0, true, 100.0),
-        p(0.0, 45.0, 45.0, false, 150.0),
-        p(90.0, 15.0, 135.0, true, 120.0),
-        p(90.0, 15.0, 135.0, false, 100.0),
-        p(45.0, 15.0, -45.0, true, 140.0),
-        p(-45.0, 45.0, -135.0, false, 110.0),
-    ]
-}
-
-/// The TCP path that moves the sensor straight along its own Y through the view of `pass`,
-/// the box top centre (800, 0, 100) mm on the sensor Z at 360 mm mid-pass.
-fn tcp_path(pass: &Pass, length_mm: f64, flange_from_sensor: &Iso3, flange_from_tcp: &Iso3) -> Result<LinearPath> {
-    let horizontal = Vector3::new(pass.towards_deg.to_radians().cos(), pass.towards_deg.to_radians().sin(), 0.0);
-    let tilt_axis = nalgebra::Unit::new_normalize(Vector3::z().cross(&horizontal));
-    let view = UnitQuat::from_axis_angle(&tilt_axis, pass.tilt_deg.to_radians())
-        * UnitQuat::from_axis_angle(&Vector3::z_axis(), pass.yaw_deg.to_radians())
-        * looking_down();
-    let middle = Vector3::new(800.0, 0.0, 100.0) - view * Vector3::z() * 360.0;
-    let half = view * Vector3::y() * (0.5 * length_mm * if pass.forward { 1.0 } else { -1.0 });
-    let base_from_tcp = |p: Vector3| Iso3::from_parts(p.into(), view) * flange_from_sensor.inverse() * flange_from_tcp;
-    Ok(LinearPath::new(base_from_tcp(middle - half), base_from_tcp(middle + half))?)
 }
 
 /// The drawing mount: the true one moved by `error` (mm, degrees) in the flange frame.
@@ -145,7 +103,7 @@ pub fn record_calibration_session(cell: &CellConfig, capture: &CalibrationCaptur
             seed: capture.seed * 100 + i as u64,
             ..SweepConfig::default()
         };
-        let path = tcp_path(pass, capture.length_mm, &cell.flange_from_sensor, &cell.flange_from_tcp)?;
+        let path = calibration_tcp_path(pass, capture.length_mm, &cell.flange_from_sensor, &cell.flange_from_tcp)?;
         let recording = simulate_sweep_on(&surface, &sensor, &path, &config)?;
         let offset = session.profiles.len() as u64;
         session.poses.extend(recording.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)));
