@@ -24,6 +24,7 @@ use swath_twin::scene::builtin_scene;
 use swath_twin::sweep::{simulate_sweep_on, SweepConfig};
 
 use crate::error::{Error, Result};
+use crate::replay::append_recording;
 
 /// Settings of a calibration capture.
 #[derive(Debug, Clone)]
@@ -104,16 +105,7 @@ pub fn record_calibration_session(cell: &CellConfig, capture: &CalibrationCaptur
             ..SweepConfig::default()
         };
         let path = calibration_tcp_path(pass, capture.length_mm, &cell.flange_from_sensor, &cell.flange_from_tcp)?;
-        let recording = simulate_sweep_on(&surface, &sensor, &path, &config)?;
-        let offset = session.profiles.len() as u64;
-        session.poses.extend(recording.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)));
-        session.pose_values.extend(recording.poses.iter().map(|p| p.kuka_xyzabc.to_vec()));
-        session.profiles.extend(recording.profiles.into_iter().map(|mut p| {
-            p.seq += offset;
-            p
-        }));
-        truth.base_from_sensor.extend(recording.true_base_from_sensor);
-        truth.exposure_nanos.extend(recording.true_exposure_nanos);
+        append_recording(&mut session, &mut truth, simulate_sweep_on(&surface, &sensor, &path, &config)?);
     }
     session.truth = Some(truth);
     session.meta = SessionMeta {

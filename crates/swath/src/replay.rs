@@ -11,6 +11,7 @@ use swath_geom::pose::Convention;
 
 use swath_cloud::Profile;
 use swath_twin::scanner::{Scanner, ScannerInfo, ScannerKind};
+use swath_twin::sweep::SweepRecording;
 
 use crate::error::{Error, Result};
 use crate::pipeline::{simulate, stamped_poses, PreparedScene, ScanJob};
@@ -22,16 +23,7 @@ pub fn record_session(job: &ScanJob, prepared: &PreparedScene, indices: &[usize]
     let mut session = Session { cell_toml: session_cell(job, cell).to_toml_string().map_err(cell_error)?, ..Session::default() };
     let mut truth = Truth { scene: job.scene.name.clone(), ..Truth::default() };
     for &index in indices {
-        let recording = simulate(job, prepared, index)?;
-        let offset = session.profiles.len() as u64;
-        session.poses.extend(stamped_poses(&recording));
-        session.pose_values.extend(recording.poses.iter().map(|p| p.kuka_xyzabc.to_vec()));
-        session.profiles.extend(recording.profiles.into_iter().map(|mut p| {
-            p.seq += offset;
-            p
-        }));
-        truth.base_from_sensor.extend(recording.true_base_from_sensor);
-        truth.exposure_nanos.extend(recording.true_exposure_nanos);
+        append_recording(&mut session, &mut truth, simulate(job, prepared, index)?);
     }
     session.truth = Some(truth);
     session.meta = SessionMeta {
@@ -44,6 +36,20 @@ pub fn record_session(job: &ScanJob, prepared: &PreparedScene, indices: &[usize]
         ),
     };
     Ok(session)
+}
+
+/// Appends one simulated sweep to a session: its pose stream (with the robot's KUKA values),
+/// its profiles renumbered to follow the session's, and its ground truth.
+pub fn append_recording(session: &mut Session, truth: &mut Truth, recording: SweepRecording) {
+    let offset = session.profiles.len() as u64;
+    session.poses.extend(stamped_poses(&recording));
+    session.pose_values.extend(recording.poses.iter().map(|p| p.kuka_xyzabc.to_vec()));
+    session.profiles.extend(recording.profiles.into_iter().map(|mut p| {
+        p.seq += offset;
+        p
+    }));
+    truth.base_from_sensor.extend(recording.true_base_from_sensor);
+    truth.exposure_nanos.extend(recording.true_exposure_nanos);
 }
 
 /// The cell a job's session records: the given cell with the sensor as TCP and the job's
