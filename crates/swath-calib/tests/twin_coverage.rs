@@ -14,11 +14,11 @@
 
 mod common;
 
-use common::{initial_guess, marker_passes, nominal_mount, simulate_plan, tcp_frame, true_mount, CuboidCapture, MarkerTouches};
+use common::{initial_guess, marker_passes, nominal_mount, simulate_plan, tcp_frame, true_mount, CuboidCapture};
 use swath_calib::mount::mount_difference;
 use swath_calib::{calibrate_tcp_from_marker, calibrate_time_and_mount, coverage, MarkerOptions, MarkerPass, TimeMountOptions};
 use swath_geom::Vector3;
-use swath_twin::plans::calibration_plan;
+use swath_twin::plans::{calibration_plan, MarkerTouches};
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::robot::RobotStreamModel;
 

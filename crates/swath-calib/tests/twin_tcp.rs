@@ -7,15 +7,18 @@
 
 mod common;
 
-use common::{marker_passes, nominal_mount, tcp_frame, true_mount, MarkerTouches, MARKER};
+use common::{marker_passes, nominal_mount, tcp_frame, true_mount};
 use swath_calib::{calibrate_tcp_from_marker, locate_marker_in_base, MarkerOptions, MarkerPass};
 use swath_geom::{Iso3, Point3, Vector3};
+use swath_twin::plans::MarkerTouches;
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::robot::RobotStreamModel;
+use swath_twin::scenes::tcp_marker::MARKER_TOP_MM as MARKER;
 
-/// Passes over the marker, jogged by the view index alone, views as planned, sweeps seeded from 40.
+/// Passes over the built-in `tcp-marker`, jogged by the view index alone, views as planned,
+/// sweeps seeded from 40 (the library's default touches).
 fn passes(robot: RobotStreamModel, sensor: &ProfilerModel) -> Vec<MarkerPass> {
-    marker_passes(robot, sensor, &MarkerTouches { phase: 0.0, view_jitter_deg: (0.0, 0.0), seed_base: 40 })
+    marker_passes(robot, sensor, &MarkerTouches::default())
 }
 
 fn sensor(noise_mm: f64) -> ProfilerModel {

@@ -10,7 +10,12 @@ use clap::{Parser, Subcommand};
 
 /// Calibrated, registered 3D point clouds from 2D laser line profilers and LiDARs on robots.
 #[derive(Debug, Parser)]
-#[command(name = "swath", version, propagate_version = true, about = "Calibrated, registered 3D point clouds from 2D laser line profilers and LiDARs moved by robots, conveyors and rotary stages.")]
+#[command(
+    name = "swath",
+    version,
+    propagate_version = true,
+    about = "Calibrated, registered 3D point clouds from 2D laser line profilers and LiDARs moved by robots, conveyors and rotary stages."
+)]
 struct Cli {
     /// Print machine-readable JSON on stdout instead of tables.
     #[arg(long, global = true)]

@@ -1,6 +1,6 @@
 //! Twin scenarios shared by the calibration tests (`twin_*.rs`): the true cell, the
-//! calibration plan over the built-in `cuboid` simulated into sweeps, and the touches of a
-//! reflective marker. Base frame, mm; the plans speak degrees. Ground truth of every test is
+//! calibration plan over the built-in `cuboid` simulated into sweeps, and the touches of the
+//! reflective marker of the built-in `tcp-marker` (plan: `swath_twin::plans`). Base frame, mm; the plans speak degrees. Ground truth of every test is
 //! [`true_mount`] (and [`tcp_frame`]), never an output of a calibration.
 
 // Each test binary compiles this module and uses only part of it.
@@ -8,14 +8,14 @@
 
 use swath_calib::mount::retract_mount;
 use swath_calib::{FlangeTrajectory, MarkerPass, SweepData};
-use swath_geom::{Iso3, UnitQuat, Vector3};
-use swath_twin::motion::{looking_down, LinearPath};
-use swath_twin::plans::{calibration_tcp_path, Pass};
-use swath_twin::primitives::{box_mesh, cylinder};
+use swath_geom::{Iso3, Vector3};
+use swath_twin::plans::MarkerTouches;
+use swath_twin::plans::{calibration_tcp_path, marker_touch_tcp_path, Pass, MARKER_TOUCH_VIEWS};
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::robot::RobotStreamModel;
 use swath_twin::scanner::Surface;
-use swath_twin::scene::{builtin_scene, Scene, SceneBuilder};
+use swath_twin::scene::{builtin_scene, Scene};
+use swath_twin::scenes::tcp_marker::MARKER_TOP_MM;
 use swath_twin::sweep::{simulate_sweep_on, SweepConfig};
 
 /// The twin's true `flange_from_sensor`: (40, −25, 180) mm, rotation vector (0.03, −0.05, 1.2) rad.
@@ -100,17 +100,13 @@ pub fn simulate_plan(passes: &[Pass], capture: &CuboidCapture) -> Vec<SweepData>
         .collect()
 }
 
-/// Marker top centre, base frame, mm.
-pub const MARKER: [f64; 3] = [800.0, 0.0, 5.05];
+/// Marker top centre, base frame, mm (the built-in scene `tcp-marker`).
+pub const MARKER: [f64; 3] = MARKER_TOP_MM;
 
-/// A 4 mm-radius disc of reflectance 0.95 on a dark 200 × 200 × 5 mm plate (0.05), its top at [`MARKER`].
+/// The built-in `tcp-marker` scene: a 4 mm-radius disc of reflectance 0.95 on a dark
+/// 200 × 200 × 5 mm plate (0.05), its top at [`MARKER`].
 pub fn marker_scene() -> Scene {
-    let mut b = SceneBuilder::new("tcp-marker");
-    let dark = b.material("black plate", 0.05).unwrap();
-    let bright = b.material("reflective marker", 0.95).unwrap();
-    b.part("plate", &box_mesh([200.0, 200.0, 5.0], 20.0).unwrap(), Iso3::translation(800.0, 0.0, 2.5), dark, &[]).unwrap();
-    b.part("marker", &cylinder(4.0, 0.05, 96).unwrap(), Iso3::translation(800.0, 0.0, 5.0), bright, &[("radius_mm", 4.0)]).unwrap();
-    b.finish(MARKER)
+    builtin_scene("tcp-marker").unwrap()
 }
 
 /// The TCP frame: the sensor frame moved to the line middle at 380 mm.
@@ -118,46 +114,15 @@ pub fn tcp_frame() -> Iso3 {
     true_mount() * Iso3::translation(0.0, 0.0, 380.0)
 }
 
-/// Sensor orientation looking down, yawed by `yaw_deg` and tilted by `tilt_deg` towards the
-/// horizontal direction `towards_deg` (from base X).
-pub fn view(tilt_deg: f64, towards_deg: f64, yaw_deg: f64) -> UnitQuat {
-    let horizontal = Vector3::new(towards_deg.to_radians().cos(), towards_deg.to_radians().sin(), 0.0);
-    let axis = nalgebra::Unit::new_normalize(Vector3::z().cross(&horizontal));
-    UnitQuat::from_axis_angle(&axis, tilt_deg.to_radians())
-        * UnitQuat::from_axis_angle(&Vector3::z_axis(), yaw_deg.to_radians())
-        * looking_down()
-}
-
-/// How the marker touches are jogged: view `i` uses phase `k = i + phase`; its towards and
-/// yaw angles are jittered by `view_jitter_deg.0 · sin(0.7 k)` and `view_jitter_deg.1 · cos(1.1 k)`
-/// degrees; its sweep is seeded with `seed_base + i`.
-pub struct MarkerTouches {
-    /// Added to the view index in every jog, radians of the jog's sines.
-    pub phase: f64,
-    /// Amplitudes of the towards and yaw jitter, degrees.
-    pub view_jitter_deg: (f64, f64),
-    /// Seed of the first pass's sweep.
-    pub seed_base: u64,
-}
-
-/// Passes over the marker: (tilt, towards, yaw) in degrees, each jogged by a few tenths of a mm.
+/// Passes over the marker as planned by [`swath_twin::plans::marker_touch_tcp_path`]: 10 mm/s,
+/// profiles 0.1 mm apart, pass `i` starting at `(i + 1)` s, true mount and [`tcp_frame`].
 pub fn marker_passes(robot: RobotStreamModel, sensor: &ProfilerModel, touches: &MarkerTouches) -> Vec<MarkerPass> {
     let scene = marker_scene();
     let raycaster = scene.raycaster().unwrap();
     let surface = Surface::new(&raycaster, scene.triangle_reflectance()).unwrap();
-    let views = [(0.0, 0.0, 0.0), (25.0, 0.0, 30.0), (25.0, 90.0, 80.0), (25.0, 180.0, 150.0), (25.0, 270.0, -60.0), (35.0, 45.0, -120.0)];
-    let (towards_jitter, yaw_jitter) = touches.view_jitter_deg;
-    views
-        .iter()
-        .enumerate()
-        .map(|(i, &(tilt, towards, yaw))| {
-            let k = i as f64 + touches.phase;
-            let jog = Vector3::new(0.6 * (1.7 * k).sin(), 0.8 * (2.3 * k).cos(), 380.0 + 1.2 * (0.9 * k).sin());
-            let rotation = view(tilt, towards + towards_jitter * (0.7 * k).sin(), yaw + yaw_jitter * (1.1 * k).cos());
-            let touch = Iso3::from_parts((Vector3::from(MARKER) - rotation * jog).into(), rotation);
-            let sensor_at = |y: f64| touch * Iso3::translation(0.0, y, 0.0);
-            let tcp = |s: Iso3| s * true_mount().inverse() * tcp_frame();
-            let path = LinearPath::new(tcp(sensor_at(-7.0)), tcp(sensor_at(7.0))).unwrap();
+    (0..MARKER_TOUCH_VIEWS.len())
+        .map(|i| {
+            let path = marker_touch_tcp_path(i, touches, &true_mount(), &tcp_frame()).unwrap();
             let config = SweepConfig {
                 speed_mm_s: 10.0,
                 profile_spacing_mm: 0.1,

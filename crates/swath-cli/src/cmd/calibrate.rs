@@ -5,11 +5,12 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use swath::calibration_capture::sweeps_of_session;
+use swath::calibration_capture::{marker_passes_of_session, sweeps_of_session};
 use swath_acquire::session::read_session;
 use swath_calib::{
-    calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_time_and_mount, residual_svg, CenterSide, ConsistencyOptions,
-    ParameterSigma, PlaneOptions, PlaneProblem, PoseResidual, SphereOptions, SphereProblem, SweepData, TimeMountOptions, Uncertainty,
+    calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_tcp_from_marker, calibrate_time_and_mount, residual_svg,
+    CenterSide, ConsistencyOptions, MarkerOptions, ParameterSigma, PlaneOptions, PlaneProblem, PoseResidual, SphereOptions, SphereProblem,
+    SweepData, TimeMountOptions, Uncertainty,
 };
 use swath_cell::{Calibration, CalibrationSigma, CellConfig, ResidualStats};
 use swath_cloud::Profile;
@@ -31,6 +32,23 @@ pub enum CalibrateCommand {
     Time(SessionArgs),
     /// Mount from the consistency of two or more scans of any static scene (point-to-plane).
     Scene(SessionArgs),
+    /// TCP (the line middle at 380 mm) in the flange from passes over a reflective marker
+    /// (sessions: `swath simulate --plan tcp-marker`, or recorded touches).
+    Tcp(TcpArgs),
+}
+
+/// Arguments of `swath calibrate tcp`.
+#[derive(Debug, clap::Args)]
+pub struct TcpArgs {
+    /// Session file (.mcap); each sweep (cut at pauses of the pose stream) is one pass.
+    session: PathBuf,
+    /// Marker centre in base, "X,Y,Z" mm, when known (e.g. located by a scan); else estimated.
+    #[arg(long, allow_hyphen_values = true)]
+    marker: Option<String>,
+    /// Write the session's cell (TOML, `--cell` of the other commands) here with its
+    /// `flange_from_tcp` replaced by the TCP frame found; a comment header carries σ and RMS.
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 /// Arguments of `swath calibrate time|scene`.
@@ -113,6 +131,7 @@ pub fn run(command: &CalibrateCommand, json: bool) -> Result<()> {
         CalibrateCommand::Plane(args) => plane(args, json),
         CalibrateCommand::Time(args) => from_sessions(args, true, json),
         CalibrateCommand::Scene(args) => from_sessions(args, false, json),
+        CalibrateCommand::Tcp(args) => tcp(args, json),
     }
 }
 
@@ -285,6 +304,83 @@ fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> 
     t.print();
     print_human(&mount, &sigma, &[], &notes);
     Ok(())
+}
+
+/// `swath calibrate tcp`: the session's sweeps as marker passes → the TCP in the flange.
+fn tcp(args: &TcpArgs, json: bool) -> Result<()> {
+    let path = &args.session;
+    let session = read_session(path).with_context(|| format!("reading session {}", path.display()))?;
+    let cell = if session.cell_toml.trim().is_empty() {
+        CellConfig::default()
+    } else {
+        CellConfig::from_toml_str(&session.cell_toml, &path.display().to_string())?
+    };
+    let marker = args.marker.as_deref().map(|m| crate::cmd::demo::parse_center(m).context("--marker")).transpose()?;
+    let (passes, orphans) = marker_passes_of_session(&session, &cell.flange_from_tcp, cell.time_offset_ms)
+        .with_context(|| format!("{}: marker passes", path.display()))?;
+    let result = calibrate_tcp_from_marker(&passes, &cell.flange_from_sensor, marker, &MarkerOptions::default())
+        .with_context(|| format!("{}: TCP from {} marker pass(es)", path.display(), passes.len()))?;
+    let mut value = serde_json::to_value(&result)?;
+    value["passes"] = serde_json::json!(passes.len());
+    value["profiles_outside_sweeps"] = serde_json::json!(orphans);
+    value["nominal_flange_from_sensor"] = serde_json::json!(swath_geom::matrix_rows(&cell.flange_from_sensor));
+    if let Some(out) = &args.out {
+        write_tcp_cell(out, &cell, &result, path)?;
+        value["cell_file"] = serde_json::json!(out.display().to_string());
+    }
+    if json {
+        print_json(&value);
+    } else {
+        print_tcp(&result);
+    }
+    Ok(())
+}
+
+/// Writes `cell` with `flange_from_tcp` = the TCP found, under a comment header.
+fn write_tcp_cell(out: &PathBuf, cell: &CellConfig, result: &swath_calib::TcpCalibration, source: &std::path::Path) -> Result<()> {
+    let tcp_cell = CellConfig { flange_from_tcp: result.flange_from_tcp, ..cell.clone() };
+    let [sx, sy, sz] = result.sigma_mm;
+    let header = format!(
+        "# swath calibrate tcp {} ({}): TCP in the flange σ {sx:.4} {sy:.4} {sz:.4} mm, RMS miss {:.4} mm\n",
+        source.display(),
+        now_rfc3339(),
+        result.rms_mm
+    );
+    let text = tcp_cell.to_toml_string().map_err(|e| anyhow::anyhow!("{e}"))?;
+    std::fs::write(out, header + &text).with_context(|| format!("writing {}", out.display()))
+}
+
+fn print_tcp(result: &swath_calib::TcpCalibration) {
+    let jack = |k: usize| result.jackknife_sigma_mm.map_or("—".to_string(), |s| format!("{:.4}", s[k]));
+    let mut t = Table::new(&["flange axis", "TCP mm", "σ Jacobian mm", "σ jackknife mm"]);
+    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        t.row(&[axis.to_string(), format!("{:.4}", result.tcp_in_flange_mm[k]), format!("{:.4}", result.sigma_mm[k]), jack(k)]);
+    }
+    t.print();
+    let estimated = if result.marker_estimated { " (estimated)" } else { " (given)" };
+    emit(&format!("\nmarker in base{estimated}: {} mm; RMS miss {:.4} mm\n\n", format_xyz(&result.marker_in_base_mm), result.rms_mm));
+    let mut t = Table::new(&["pass", "profiles", "crossing index", "offset x mm", "offset z mm", "residual mm"]);
+    for (i, (c, r)) in result.crossings.iter().zip(&result.residuals_mm).enumerate() {
+        t.row(&[
+            i.to_string(),
+            c.profiles.to_string(),
+            format!("{:.2}", c.crossing_index),
+            format!("{:+.4}", c.offset_in_sensor_mm[0]),
+            format!("{:+.4}", c.offset_in_sensor_mm[2]),
+            format!("{r:.4}"),
+        ]);
+    }
+    t.print();
+    emit("\nflange_from_tcp (mm):\n");
+    let mut t = Table::new(&[]);
+    for row in swath_geom::matrix_rows(&result.flange_from_tcp) {
+        t.row(&row.iter().map(|v| format!("{:.6}", v + 0.0)).collect::<Vec<_>>());
+    }
+    t.print();
+    for note in &result.notes {
+        emit(&format!("\n• {note}"));
+    }
+    emit("\n");
 }
 
 /// Writes the calibration file and the SVG when asked, and notes their paths in `value`.

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use swath::calibration_capture::{record_calibration_session, CalibrationCapture};
+use swath::calibration_capture::{record_calibration_session, record_tcp_marker_session, CalibrationCapture, TcpMarkerCapture};
 use swath::pipeline::{PreparedScene, ScanJob};
 use swath::replay::{build_session_cloud, record_session, BuildOverrides};
 use swath_acquire::session::write_session;
@@ -35,13 +35,15 @@ pub struct Args {
     seed: u64,
     /// What to capture: the steel-node job's six sweeps, or the calibration plan (six passes
     /// over the built-in cuboid, opposite directions, two tilts; the session's cell then holds a
-    /// deliberately wrong mount and no time offset, for `swath calibrate time|scene`).
+    /// deliberately wrong mount and no time offset, for `swath calibrate time|scene`), or the
+    /// TCP plan (six short passes over the reflective marker of the built-in `tcp-marker`, the
+    /// session's mount rotated by about a degree, for `swath calibrate tcp`).
     #[arg(long, value_enum, default_value = "steel-node")]
     plan: Plan,
     /// Profile spacing along each sweep, mm (default 0.1; 0.8 for the calibration plan).
     #[arg(long)]
     spacing_mm: Option<f64>,
-    /// Samples per profile (default 3200; 400 for the calibration plan).
+    /// Samples per profile (default 3200; 400 for the calibration plan, 800 for tcp-marker).
     #[arg(long)]
     samples: Option<usize>,
     /// Robot speed along the sweeps, mm/s.
@@ -67,6 +69,8 @@ pub enum Plan {
     SteelNode,
     /// Six calibration passes over the cuboid.
     Calibration,
+    /// Six touches of the reflective TCP marker, 10 mm/s.
+    TcpMarker,
 }
 
 /// Runs `swath simulate`.
@@ -77,6 +81,9 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     let cell = crate::cmd::cell::load_cell(args.cell.as_ref())?;
     if args.plan == Plan::Calibration {
         return run_calibration_plan(args, &cell, json);
+    }
+    if args.plan == Plan::TcpMarker {
+        return run_tcp_marker_plan(args, &cell, json);
     }
     let scene = load_scene(&args.scene)?;
     let center = args.center.as_deref().map(parse_center).transpose()?;
@@ -147,6 +154,41 @@ fn run_calibration_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) 
     } else {
         let mut t = Table::new(&["", "value"]);
         for key in ["session", "plan", "profiles", "poses", "latency_ms", "recorded_time_offset_ms"] {
+            t.row(&[key.to_string(), summary[key].to_string().trim_matches('"').to_string()]);
+        }
+        t.print();
+    }
+    Ok(())
+}
+
+/// Records the TCP plan: six touches of the reflective marker (see `swath::calibration_capture`).
+/// The plan's own 10 mm/s and synchronised clock hold: `--speed-mm-s` and `--latency-ms` are not used.
+fn run_tcp_marker_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) -> Result<()> {
+    let defaults = TcpMarkerCapture::default();
+    let capture = TcpMarkerCapture {
+        samples: args.samples.unwrap_or(defaults.samples),
+        spacing_mm: args.spacing_mm.unwrap_or(defaults.spacing_mm),
+        seed: args.seed,
+        ..defaults
+    };
+    let session = record_tcp_marker_session(cell, &capture)?;
+    write_session(&args.out, &session).with_context(|| format!("writing {}", args.out.display()))?;
+    let true_tcp = cell.flange_from_sensor * swath_geom::Point3::new(0.0, 0.0, swath_twin::plans::MARKER_TCP_DISTANCE_MM);
+    let summary = serde_json::json!({
+        "session": args.out.display().to_string(),
+        "plan": "tcp-marker",
+        "scene": "tcp-marker",
+        "passes": swath_twin::plans::MARKER_TOUCH_VIEWS.len(),
+        "profiles": session.profiles.len(),
+        "poses": session.poses.len(),
+        "true_tcp_in_flange_mm": [true_tcp.x, true_tcp.y, true_tcp.z],
+        "true_flange_from_sensor": swath_geom::matrix_rows(&cell.flange_from_sensor),
+    });
+    if json {
+        print_json(&summary);
+    } else {
+        let mut t = Table::new(&["", "value"]);
+        for key in ["session", "plan", "passes", "profiles", "poses", "true_tcp_in_flange_mm"] {
             t.row(&[key.to_string(), summary[key].to_string().trim_matches('"').to_string()]);
         }
         t.print();

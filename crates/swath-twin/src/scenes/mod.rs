@@ -10,6 +10,7 @@
 //! | `sphere`         | R 40 sphere on a post on a base plate                    |
 //! | `flat-plate`     | 300×300×5 plate                                          |
 //! | `cuboid`         | 200×150×100 box on a ground slab                         |
+//! | `tcp-marker`     | R 4 reflective disc on a dark 200×200×5 plate (TCP)      |
 
 use crate::error::{Error, Result};
 use crate::scene::Scene;
@@ -22,9 +23,10 @@ pub mod flat_plate;
 pub mod nde_plate;
 pub mod sphere;
 pub mod steel_node;
+pub mod tcp_marker;
 
 /// Names of the built-in scenes, in the order of the table above.
-pub const NAMES: &[&str] = &["steel-node", "ceramic-plates", "double-hull", "nde-plate", "sphere", "flat-plate", "cuboid"];
+pub const NAMES: &[&str] = &["steel-node", "ceramic-plates", "double-hull", "nde-plate", "sphere", "flat-plate", "cuboid", "tcp-marker"];
 
 /// Builds the built-in scene `name`; unknown names list the known ones.
 pub fn build(name: &str) -> Result<Scene> {
@@ -36,6 +38,7 @@ pub fn build(name: &str) -> Result<Scene> {
         "sphere" => sphere::build(),
         "flat-plate" => flat_plate::build(),
         "cuboid" => cuboid::build(),
+        "tcp-marker" => tcp_marker::build(),
         _ => Err(Error::UnknownScene { name: name.into(), known: NAMES.join(", ") }),
     }
 }
