@@ -77,29 +77,40 @@ pub fn perturbed_mount(true_flange_from_sensor: &Iso3, error: &[f64; 6]) -> Iso3
     delta * true_flange_from_sensor
 }
 
+/// The capture's profiler: the LJ-X8400 class with `samples` per profile and range noise σ (mm).
+fn capture_profiler(samples: usize, range_noise_mm: f64, seed: u64) -> ProfilerModel {
+    ProfilerModel { samples, range_noise_mm, ..ProfilerModel::lj_x8400() }.with_seed(seed)
+}
+
+/// The capture's robot stream at the cell's rate, with a transport latency (ns) and a
+/// repeatability (mm, degrees) per pose sample.
+fn capture_robot(cell: &CellConfig, latency_nanos: i64, noise_mm_deg: (f64, f64)) -> RobotStreamModel {
+    RobotStreamModel {
+        rate_hz: cell.pose_rate_hz,
+        latency_nanos,
+        pose_noise_mm: noise_mm_deg.0,
+        pose_noise_deg: noise_mm_deg.1,
+        ..RobotStreamModel::default()
+    }
+}
+
+/// An empty session recording `cell` with the given (wrong, to be calibrated) mount and no time
+/// offset, and its empty ground truth for `scene`.
+fn start_session(cell: &CellConfig, recorded_mount: Iso3, scene: &str) -> Result<(Session, Truth)> {
+    let recorded_cell = CellConfig { flange_from_sensor: recorded_mount, time_offset_ms: 0.0, ..cell.clone() };
+    let cell_toml = recorded_cell.to_toml_string().map_err(|e| Error::BadJob(e.to_string()))?;
+    Ok((Session { cell_toml, ..Session::default() }, Truth { scene: scene.to_string(), ..Truth::default() }))
+}
+
 /// Simulates the six passes with the cell's TRUE mount and TCP and records them as one
 /// session whose cell carries the drawing mount and no time offset.
 pub fn record_calibration_session(cell: &CellConfig, capture: &CalibrationCapture) -> Result<Session> {
     let scene = builtin_scene("cuboid")?;
     let raycaster = scene.raycaster()?;
     let surface = Surface::new(&raycaster, scene.triangle_reflectance())?;
-    let sensor = ProfilerModel { samples: capture.samples, range_noise_mm: capture.sensor_noise_mm, ..ProfilerModel::lj_x8400() }
-        .with_seed(capture.seed);
-    let robot = RobotStreamModel {
-        rate_hz: cell.pose_rate_hz,
-        latency_nanos: capture.latency_nanos,
-        pose_noise_mm: capture.robot_noise.0,
-        pose_noise_deg: capture.robot_noise.1,
-        ..RobotStreamModel::default()
-    };
-    let recorded_cell = CellConfig {
-        flange_from_sensor: perturbed_mount(&cell.flange_from_sensor, &capture.mount_error),
-        time_offset_ms: 0.0,
-        ..cell.clone()
-    };
-    let mut session =
-        Session { cell_toml: recorded_cell.to_toml_string().map_err(|e| Error::BadJob(e.to_string()))?, ..Session::default() };
-    let mut truth = Truth { scene: scene.name.clone(), ..Truth::default() };
+    let sensor = capture_profiler(capture.samples, capture.sensor_noise_mm, capture.seed);
+    let robot = capture_robot(cell, capture.latency_nanos, capture.robot_noise);
+    let (mut session, mut truth) = start_session(cell, perturbed_mount(&cell.flange_from_sensor, &capture.mount_error), &scene.name)?;
     for (i, pass) in calibration_plan().iter().enumerate() {
         let config = SweepConfig {
             speed_mm_s: pass.speed_mm_s,
@@ -215,22 +226,10 @@ pub fn record_tcp_marker_session(cell: &CellConfig, capture: &TcpMarkerCapture) 
     let scene = builtin_scene("tcp-marker")?;
     let raycaster = scene.raycaster()?;
     let surface = Surface::new(&raycaster, scene.triangle_reflectance())?;
-    let sensor = ProfilerModel { samples: capture.samples, range_noise_mm: capture.sensor_noise_mm, ..ProfilerModel::lj_x8400() }
-        .with_seed(capture.seed);
-    let robot = RobotStreamModel {
-        rate_hz: cell.pose_rate_hz,
-        pose_noise_mm: capture.robot_noise.0,
-        pose_noise_deg: capture.robot_noise.1,
-        ..RobotStreamModel::default()
-    };
-    let recorded_cell = CellConfig {
-        flange_from_sensor: rotated_mount(&cell.flange_from_sensor, &capture.mount_rotation_error_deg),
-        time_offset_ms: 0.0,
-        ..cell.clone()
-    };
-    let mut session =
-        Session { cell_toml: recorded_cell.to_toml_string().map_err(|e| Error::BadJob(e.to_string()))?, ..Session::default() };
-    let mut truth = Truth { scene: scene.name.clone(), ..Truth::default() };
+    let sensor = capture_profiler(capture.samples, capture.sensor_noise_mm, capture.seed);
+    let robot = capture_robot(cell, 0, capture.robot_noise);
+    let (mut session, mut truth) =
+        start_session(cell, rotated_mount(&cell.flange_from_sensor, &capture.mount_rotation_error_deg), &scene.name)?;
     for i in 0..MARKER_TOUCH_VIEWS.len() {
         let config = SweepConfig {
             speed_mm_s: capture.speed_mm_s,
