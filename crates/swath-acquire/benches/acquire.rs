@@ -1,5 +1,6 @@
 //! Throughput of robot-mode acquisition (pose sync + mapping), points per second.
 //! 1500 profiles × 3200 samples, poses at 250 Hz, profiles at 1 kHz.
+#![allow(missing_docs)] // criterion_group! generates an undocumented public function
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use swath_acquire::{build_cloud, AcquireConfig};

@@ -1,4 +1,5 @@
 //! Profile → world mapping throughput for 3200-sample profiles (target ≥ 100 M points/s).
+#![allow(missing_docs)] // criterion_group! generates an undocumented public function
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use nalgebra::{Translation3, UnitQuaternion};
 use swath_cloud::{map_profiles, MapOptions, Profile};

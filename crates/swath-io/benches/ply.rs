@@ -2,6 +2,7 @@
 //! 115 MB), in memory and through a file. The file is left at
 //! `$TMPDIR/swath_bench_4p8m.ply` so Open3D can be timed on the same bytes:
 //! `/work/o3d-venv/bin/python ../shared/bench/o3d_baseline.py voxel $TMPDIR/swath_bench_4p8m.ply`.
+#![allow(missing_docs)] // criterion_group! generates an undocumented public function
 
 use std::hint::black_box;
 

@@ -7,6 +7,7 @@
 //! scan plan (the demo's workload); `steel_node` and `sphere` use one pose in the middle of a pass.
 //!
 //! Run: `cargo bench -p swath-twin --bench raycast -- --sample-size 10`.
+#![allow(missing_docs)] // criterion_group! generates an undocumented public function
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rand::{Rng, SeedableRng};

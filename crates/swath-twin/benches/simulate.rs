@@ -2,6 +2,7 @@
 //! per sample) against the built-in steel-node scene, from poses of the steel-node scan plan.
 //!
 //! Run: `cargo bench -p swath-twin -- --sample-size 10`.
+#![allow(missing_docs)] // criterion_group! generates an undocumented public function
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use swath_geom::{Iso3, Point3};

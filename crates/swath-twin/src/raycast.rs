@@ -139,10 +139,12 @@ impl Raycaster {
         Ok(Self { nodes, triangles: triangles.len(), order, corners })
     }
 
-    /// Number of triangles.
+    /// Size of the hierarchy: (triangle references in the leaves after split clipping, nodes).
     pub fn slots(&self) -> (usize, usize) {
         (self.order.len(), self.nodes.len())
     }
+
+    /// Number of triangles of the mesh.
     pub fn triangle_count(&self) -> usize {
         self.triangles
     }
