@@ -112,18 +112,12 @@ impl Calibration {
 
     /// Reads a calibration file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| Error::Io { action: "read", path: path.display().to_string(), source })?;
-        Self::from_toml_str(&text, &path.display().to_string())
+        Self::from_toml_str(&crate::file::read_text(path)?, &path.display().to_string())
     }
 
     /// Writes a calibration file.
     pub fn save(&self, path: &Path) -> Result<()> {
-        std::fs::write(path, self.to_toml_string()?).map_err(|source| Error::Io {
-            action: "write",
-            path: path.display().to_string(),
-            source,
-        })
+        crate::file::write_text(path, &self.to_toml_string()?)
     }
 
     /// The clock offset δ in nanoseconds (rounded to the nearest ns).

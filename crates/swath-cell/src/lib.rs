@@ -33,6 +33,7 @@
 pub mod calibration;
 pub mod config;
 pub mod error;
+mod file;
 pub mod transform;
 
 pub use calibration::{Calibration, CalibrationSigma, ResidualStats};
