@@ -86,27 +86,21 @@ pub fn emit(text: &str) {
 
 /// A byte-progress bar for reads and writes; hidden for JSON output or when stderr is not a terminal.
 pub fn bytes_bar(total: u64, message: &str, json: bool) -> ProgressBar {
-    if json {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(total);
-    let style = ProgressStyle::with_template("{msg:>12} [{bar:32}] {bytes}/{total_bytes} {bytes_per_sec}")
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
-    bar.set_style(style);
-    bar.set_message(message.to_string());
-    bar
+    bar(total, message, "{msg:>12} [{bar:32}] {bytes}/{total_bytes} {bytes_per_sec}", json)
 }
 
 /// A count-progress bar (profiles, sweeps, …); hidden for JSON output or when stderr is not a terminal.
 pub fn count_bar(total: u64, message: &str, json: bool) -> ProgressBar {
+    bar(total, message, "{msg:>12} [{bar:32}] {pos}/{len} {per_sec} eta {eta}", json)
+}
+
+/// A progress bar drawn with an indicatif `template`, or a hidden one for JSON output.
+fn bar(total: u64, message: &str, template: &str, json: bool) -> ProgressBar {
     if json {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(total);
-    let style = ProgressStyle::with_template("{msg:>12} [{bar:32}] {pos}/{len} {per_sec} eta {eta}")
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
+    let style = ProgressStyle::with_template(template).unwrap_or_else(|_| ProgressStyle::default_bar()).progress_chars("=> ");
     bar.set_style(style);
     bar.set_message(message.to_string());
     bar
