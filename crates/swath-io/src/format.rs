@@ -16,6 +16,7 @@ use swath_mesh::TriMesh;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::ply::PlyEncoding;
+use crate::progress::Throttle;
 use crate::{model, obj, pcd, ply, stl, xyz};
 
 /// The file formats Swath reads and writes.
@@ -78,34 +79,6 @@ pub struct Loaded {
     pub format: Format,
     /// Format details, e.g. `binary_little_endian 1.0`.
     pub detail: String,
-}
-
-/// Calls a progress callback at most about 200 times over `total` bytes.
-pub(crate) struct Throttle<'a> {
-    total: u64,
-    step: u64,
-    next: u64,
-    callback: &'a mut dyn FnMut(u64, u64),
-}
-
-impl<'a> Throttle<'a> {
-    /// A throttle over `total` bytes.
-    pub(crate) fn new(total: u64, callback: &'a mut dyn FnMut(u64, u64)) -> Self {
-        Self { total, step: (total / 200).max(1), next: 0, callback }
-    }
-
-    /// Reports `done` bytes if enough progress was made since the last report.
-    pub(crate) fn report(&mut self, done: u64) {
-        if done >= self.next {
-            (self.callback)(done.min(self.total), self.total);
-            self.next = done + self.step;
-        }
-    }
-
-    /// Reports completion.
-    pub(crate) fn finish(&mut self) {
-        (self.callback)(self.total, self.total);
-    }
 }
 
 /// The vertices of `mesh` (with its normals) as a cloud.
@@ -221,7 +194,7 @@ pub fn write_cloud_file_with_progress(
             None
         }
         _ => {
-            ply::check_writable(cloud, &name)?;
+            crate::columns::check_writable(cloud, &name)?;
             None
         }
     };

@@ -20,6 +20,7 @@
 //! | [`format`] | dispatch by extension and the path-based `read_*_file` / `write_*_file` helpers |
 
 pub mod ascan;
+mod columns;
 pub mod error;
 pub mod format;
 pub mod model;
@@ -27,6 +28,7 @@ pub mod obj;
 pub mod pcd;
 pub mod ply;
 pub mod pose_text;
+mod progress;
 pub mod recording;
 pub mod scan_yaml;
 pub mod stl;

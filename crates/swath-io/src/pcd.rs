@@ -1,7 +1,7 @@
 //! PCD (the Point Cloud Library's format), version 0.7: `DATA ascii` and `DATA binary`
 //! (little-endian); `binary_compressed` is reported as [`Error::Unsupported`].
 //!
-//! Fields map like PLY properties (see [`crate::ply`]): `x y z` positions (mm),
+//! Fields map onto cloud columns like PLY properties (the shared column codec): `x y z` positions (mm),
 //! `normal_x normal_y normal_z` (or `nx ny nz`) normals, integer `intensity` / `width` /
 //! `scan_id` / `row` / `col`, `sensor_x sensor_y sensor_z`, anything else a named scalar
 //! (a field with `COUNT` c > 1 becomes scalars `name_0 … name_{c-1}`; `_` padding is skipped).
@@ -14,9 +14,9 @@ use std::io::Write;
 use swath_cloud::{Grid, PointCloud};
 use swath_geom::{Iso3, UnitQuat, Vector3};
 
+use crate::columns::{self, CloudBuilder, OutCol, ScalarType, VertexLayout};
 use crate::error::{Error, Location, Result};
-use crate::format::Throttle;
-use crate::ply::{self, CloudBuilder, OutCol, ScalarType, VertexLayout};
+use crate::progress::Throttle;
 
 /// The body encoding of a PCD file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -116,7 +116,7 @@ fn parse_header(bytes: &[u8], source_name: &str) -> Result<PcdHeader> {
             .map_err(|_| header_err(source_name, "a text header line", format!("non-UTF-8 bytes on line {lines}")))?
             .trim();
         if let Some(comment) = line.strip_prefix('#') {
-            raw.grid_note = raw.grid_note.or(ply::parse_grid_note(comment.trim()));
+            raw.grid_note = raw.grid_note.or(columns::parse_grid_note(comment.trim()));
             continue;
         }
         let mut words = line.split_whitespace();
@@ -348,8 +348,8 @@ fn pcd_name(name: &str) -> &str {
 /// Writes `cloud` as PCD v0.7 (`DATA ascii` when `ascii`, else `DATA binary`) to `out`,
 /// `viewpoint` being the acquisition pose in the cloud's frame (translation mm).
 pub fn write_pcd(out: &mut dyn Write, sink_name: &str, cloud: &PointCloud, viewpoint: &Iso3, ascii: bool) -> Result<()> {
-    ply::check_writable(cloud, sink_name)?;
-    let cols = ply::out_columns(cloud);
+    columns::check_writable(cloud, sink_name)?;
+    let cols = columns::out_columns(cloud);
     let specs: Vec<_> = cols.iter().flat_map(field_spec).collect();
     let join = |f: &dyn Fn(&(String, &str, &str)) -> String| specs.iter().map(f).collect::<Vec<_>>().join(" ");
     let (rows, width) = match cloud.grid {
@@ -386,9 +386,9 @@ pub fn write_pcd(out: &mut dyn Write, sink_name: &str, cloud: &PointCloud, viewp
     for start in (0..cloud.len()).step_by(block) {
         let range = start..(start + block).min(cloud.len());
         if ascii {
-            ply::encode_ascii(&cols, range, b' ', &mut buf);
+            columns::encode_ascii(&cols, range, b' ', &mut buf);
         } else {
-            ply::encode_binary(&cols, range, stride, false, &mut buf);
+            columns::encode_binary(&cols, range, stride, false, &mut buf);
         }
         out.write_all(&buf).map_err(io)?;
     }

@@ -13,9 +13,9 @@ use std::io::Write;
 
 use swath_cloud::{Grid, PointCloud};
 
+use crate::columns::{self, canonical, CloudBuilder, OutCol};
 use crate::error::{Error, Location, Result};
-use crate::format::Throttle;
-use crate::ply::{self, canonical, CloudBuilder, OutCol};
+use crate::progress::Throttle;
 
 /// Names that become integer columns when their values allow it.
 const INTEGER_CANDIDATES: [&str; 5] = ["intensity", "width", "scan_id", "row", "col"];
@@ -86,7 +86,7 @@ pub fn read_xyz_with_progress(bytes: &[u8], source_name: &str, progress: &mut dy
         let line_no = k + 1;
         let line = raw.trim();
         if let Some(comment) = line.strip_prefix('#') {
-            grid = grid.or(ply::parse_grid_note(comment.trim()));
+            grid = grid.or(columns::parse_grid_note(comment.trim()));
             continue;
         }
         if line.is_empty() || line.starts_with("//") && names.is_some() {
@@ -187,8 +187,8 @@ fn assemble(names: &[String], columns: Vec<Values>, rows: usize, grid: Option<Gr
 /// naming the columns (and a `# organised R C` line for an organised cloud). Floats are
 /// printed shortest-round-trip, so reading gives back the same f32 bits.
 pub fn write_xyz(out: &mut dyn Write, sink_name: &str, cloud: &PointCloud, delimiter: u8) -> Result<()> {
-    ply::check_writable(cloud, sink_name)?;
-    let cols = ply::out_columns(cloud);
+    columns::check_writable(cloud, sink_name)?;
+    let cols = columns::out_columns(cloud);
     let names: Vec<&str> = cols
         .iter()
         .flat_map(|c| match c {
@@ -207,7 +207,7 @@ pub fn write_xyz(out: &mut dyn Write, sink_name: &str, cloud: &PointCloud, delim
     let mut buf = Vec::new();
     let block = 1 << 18;
     for start in (0..cloud.len()).step_by(block) {
-        ply::encode_ascii(&cols, start..(start + block).min(cloud.len()), delimiter, &mut buf);
+        columns::encode_ascii(&cols, start..(start + block).min(cloud.len()), delimiter, &mut buf);
         out.write_all(&buf).map_err(io)?;
     }
     out.flush().map_err(io)
