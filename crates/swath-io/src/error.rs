@@ -31,8 +31,9 @@ impl fmt::Display for Location {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The operating system refused.
-    #[error("cannot {action} {path}: {source}")]
+    /// The operating system refused. The OS error is the [`source`](std::error::Error::source)
+    /// and is not repeated in the message (error reporters such as anyhow print it after it).
+    #[error("cannot {action} {path}")]
     Io {
         /// "read", "write", "create" …
         action: &'static str,
@@ -70,6 +71,16 @@ pub enum Error {
         what: String,
         /// File path or other name of the input.
         source_name: String,
+    },
+    /// Writing in the format asked for would lose data (attributes, triangles, the grid …).
+    #[error("{path}: {format} cannot hold {lost}")]
+    WouldLose {
+        /// The path being written.
+        path: String,
+        /// The format's name.
+        format: &'static str,
+        /// What would be lost, as one phrase.
+        lost: String,
     },
     /// Data handed to a writer is inconsistent.
     #[error(transparent)]

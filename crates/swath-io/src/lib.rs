@@ -23,20 +23,26 @@ pub mod ascan;
 mod columns;
 pub mod error;
 pub mod format;
+mod loaded;
 pub mod model;
 pub mod obj;
 pub mod pcd;
 pub mod ply;
 pub mod pose_text;
+mod read_file;
 mod progress;
 pub mod recording;
 pub mod scan_yaml;
 pub mod stl;
+mod write_file;
 pub mod xyz;
 
 pub use error::{Error, Location, Result};
-pub use format::{
-    cloud_of_mesh, read_any_file, read_any_file_with_progress, read_cloud_file, read_mesh_file, write_cloud_file,
-    write_cloud_file_with_progress, write_mesh_file, write_mesh_file_with_progress, Format, Loaded, WriteOptions,
+pub use format::Format;
+pub use loaded::{describe_losses, Loaded, Loss};
+pub use read_file::{cloud_of_mesh, read_any_file, read_any_file_with_progress, read_cloud_file, read_mesh_file};
+pub use write_file::{
+    write_cloud_file, write_cloud_file_with_progress, write_loaded_file, write_loaded_file_with_progress, write_mesh_file,
+    write_mesh_file_with_progress, WriteOptions,
 };
 pub use model::Model;

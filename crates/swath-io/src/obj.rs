@@ -78,7 +78,7 @@ pub fn obj_mesh_bytes(mesh: &TriMesh) -> Result<Vec<u8>> {
 }
 
 /// Parses an OBJ file held in memory into a mesh (a file without faces gives a mesh with
-/// vertices only).
+/// vertices only; a file without vertices is an error).
 pub fn read_obj(bytes: &[u8], source_name: &str) -> Result<TriMesh> {
     let text = std::str::from_utf8(bytes)
         .map_err(|e| Error::malformed(source_name, Location::Byte(e.valid_up_to() as u64), "UTF-8 text", "non-UTF-8 bytes"))?;
@@ -119,6 +119,9 @@ pub fn read_obj(bytes: &[u8], source_name: &str) -> Result<TriMesh> {
             }
             _ => {}
         }
+    }
+    if mesh.vertices.is_empty() {
+        return Err(Error::malformed(source_name, Location::Whole, "at least one vertex ('v x y z' line)", "none"));
     }
     mesh.vertex_normals = if faces_name_normals {
         vertex_normal.iter().map(|n| n.map(|n| normals[n as usize])).collect()

@@ -5,7 +5,8 @@
 //! is not a number; it names the columns like PLY properties (`x y z nx ny nz intensity width
 //! scan_id row col sensor_x sensor_y sensor_z`, others become scalars; names match built-ins
 //! case-insensitively). Columns named intensity / width / scan_id / row / col become integer
-//! columns when every value is a whole number in range, named scalars otherwise. Without a
+//! columns when every value is a whole number in range, named scalars otherwise. A file
+//! without a point line (empty, comments only, or a header only) is an error. Without a
 //! header: 3 columns are x y z, 6 are x y z nx ny nz, other counts (≥ 3) x y z plus scalars
 //! `s3`, `s4`, …. Positions in mm.
 
@@ -122,8 +123,8 @@ pub fn read_xyz_with_progress(bytes: &[u8], source_name: &str, progress: &mut dy
             throttle.report((raw.as_ptr() as usize - text.as_ptr() as usize) as u64);
         }
     }
-    let Some(names) = names else {
-        return Ok(PointCloud::default());
+    let Some(names) = names.filter(|_| rows > 0) else {
+        return Err(Error::malformed(source_name, Location::Whole, "at least one point line", "no points"));
     };
     let cloud = assemble(&names, columns, rows, grid, source_name)?;
     throttle.finish();

@@ -133,6 +133,8 @@ fn swath_reads_what_open3d_writes() {
     let normals: Vec<[f64; 3]> = expected["normals"].as_array().unwrap().iter().map(triple).collect();
     let vertices: Vec<[f64; 3]> = expected["vertices"].as_array().unwrap().iter().map(triple).collect();
     let triangles: Vec<[usize; 3]> = expected["triangles"].as_array().unwrap().iter().map(|t| triple(t).map(|i| i as usize)).collect();
+    assert!(!positions.is_empty() && normals.len() == positions.len(), "{} positions, {} normals", positions.len(), normals.len());
+    assert!(!triangles.is_empty() && !vertices.is_empty());
     let files = expected["files"].as_array().unwrap();
     assert_eq!(files.len(), 9);
     for f in files {
@@ -149,6 +151,7 @@ fn swath_reads_what_open3d_writes() {
             }
             if f["normals"] == true {
                 let n = c.normals.as_ref().unwrap_or_else(|| panic!("{name}: no normals"));
+                assert_eq!(n.len(), normals.len(), "{name}: normal count");
                 for (got, want) in n.iter().zip(&normals) {
                     assert!((0..3).all(|k| close(got[k] as f64, want[k], tol)), "{name}: normal {got:?} vs {want:?}");
                 }
@@ -156,7 +159,9 @@ fn swath_reads_what_open3d_writes() {
         } else {
             let mesh = loaded.mesh.unwrap_or_else(|| panic!("{name}: no mesh"));
             assert_eq!(mesh.triangle_count(), triangles.len(), "{name}");
-            for (got, want) in corners(&mesh).iter().zip(&triangles) {
+            let got_corners = corners(&mesh);
+            assert_eq!(got_corners.len(), triangles.len(), "{name}: corner triples");
+            for (got, want) in got_corners.iter().zip(&triangles) {
                 for k in 0..3 {
                     let w = vertices[want[k]];
                     assert!((0..3).all(|j| close(got[k][j] as f64, w[j], tol)), "{name}: corner {:?} vs {w:?}", got[k]);

@@ -133,7 +133,10 @@ fn xyz_errors() {
     assert_eq!(location(xyz::read_xyz(b"# only\n1 2\n", "2.xyz")), Location::Line(2));
     assert_eq!(location(xyz::read_xyz(b"a b c\n1 2 3\n", "h.xyz")), Location::Header);
     assert_eq!(location(xyz::read_xyz(b"\xff\xfe1 2 3\n", "g.xyz")), Location::Byte(0));
-    assert!(xyz::read_xyz(b"", "e.xyz").unwrap().is_empty());
+    for empty in [&b""[..], b"# only a comment\n", b"x y z\n", b"\n\n"] {
+        let e = xyz::read_xyz(empty, "e.xyz").unwrap_err();
+        assert_eq!(e.to_string(), "input: expected at least one point line, found no points (in e.xyz)");
+    }
 }
 
 #[test]
@@ -156,7 +159,10 @@ fn obj_errors() {
     assert_eq!(location(obj::read_obj(b"v 0 0 0\nv 1 x 0\n", "b.obj")), Location::Line(2));
     assert_eq!(location(obj::read_obj(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "f.obj")), Location::Line(4));
     assert_eq!(location(obj::read_obj(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//2 2//1 3//1\n", "n.obj")), Location::Line(4));
-    assert!(obj::read_obj(b"", "e.obj").unwrap().vertices.is_empty());
+    for empty in [&b""[..], b"# no vertices\nvn 0 0 1\n"] {
+        let e = obj::read_obj(empty, "e.obj").unwrap_err();
+        assert_eq!(e.to_string(), "input: expected at least one vertex ('v x y z' line), found none (in e.obj)");
+    }
 }
 
 #[test]
@@ -212,12 +218,10 @@ fn every_truncation_of_valid_files_is_an_error_or_a_clean_read_never_a_panic() {
         stl::stl_bytes(&mesh, true).unwrap(),
         obj::obj_mesh_bytes(&mesh).unwrap(),
     ];
-    let m = model::Model {
-        vertices: mesh.vertices.clone(),
-        triangles: mesh.triangles.clone(),
-        intensity: Some(vec![1; 4]),
-        ..Default::default()
-    };
+    let mut cloud = swath_io::cloud_of_mesh(&mesh);
+    cloud.intensity = Some(vec![1; 4]);
+    cloud.row = Some(vec![0, 1, 2, 3]);
+    let m = model::Model::new(cloud, mesh.triangles.clone());
     files.push(model::model_bytes(&m).unwrap());
     for f in &files {
         for cut in 0..f.len() {

@@ -98,6 +98,7 @@ fn pose_csv_round_trip_in_every_convention() {
         .collect();
     for convention in Convention::ALL {
         let back = parse_pose_csv(write_pose_csv(&poses, convention).as_bytes(), "rt", convention).unwrap();
+        assert_eq!(back.len(), poses.len(), "{convention:?}");
         for ((s0, p0), (s1, p1)) in poses.iter().zip(&back) {
             assert_eq!(s0, s1);
             let d = (p0.to_homogeneous() - p1.to_homogeneous()).abs().max();

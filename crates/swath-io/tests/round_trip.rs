@@ -235,35 +235,52 @@ fn obj_mesh_round_trip_and_hand_written_faces() {
 
 fn full_model() -> Model {
     let mesh = tetrahedron();
+    let mut cloud = full_cloud(2, 2, 9);
+    cloud.positions = mesh.vertices.clone();
     Model {
         version: "1".into(),
         metadata: vec![("scanner".into(), "LPS <36> & \"friends\"".into()), ("part".into(), "node 7".into())],
-        vertices: mesh.vertices.clone(),
+        cloud,
         triangles: mesh.triangles.clone(),
         trajectory: vec![
             (1_000_000_000, Iso3::from_parts(Vector3::new(100.0, 0.1, -3.0).into(), UnitQuat::from_euler_angles(0.3, 0.2, 0.1))),
             (-5, Iso3::identity()),
         ],
-        intensity: Some(vec![1, 2, 65535, 0]),
-        width: Some(vec![9, 8, 7, 6]),
     }
 }
 
-#[test]
-fn model_round_trips_every_block() {
-    let m = full_model();
-    let back = model::read_model(&model::model_bytes(&m).unwrap(), "m.xml").unwrap();
-    assert_eq!(back.metadata, m.metadata);
-    assert_eq!(back.vertices, m.vertices);
-    assert_eq!(back.triangles, m.triangles);
-    assert_eq!(back.intensity, m.intensity);
-    assert_eq!(back.width, m.width);
-    assert_eq!(back.trajectory.len(), 2);
-    for ((ta, a), (tb, b)) in back.trajectory.iter().zip(&m.trajectory) {
+fn assert_same_trajectory(a: &[(i64, Iso3)], b: &[(i64, Iso3)]) {
+    assert_eq!(a.len(), b.len(), "trajectory length");
+    for ((ta, a), (tb, b)) in a.iter().zip(b) {
         assert_eq!(ta, tb);
         approx::assert_relative_eq!(a.to_homogeneous(), b.to_homogeneous(), epsilon = 1e-15);
         // mm / unitless
     }
+}
+
+#[test]
+fn model_round_trips_every_block_and_every_attribute() {
+    let m = full_model();
+    assert_eq!(m.cloud.attribute_names().len(), 9, "every built-in column and two scalars");
+    let back = model::read_model(&model::model_bytes(&m).unwrap(), "m.xml").unwrap();
+    assert_eq!(back.metadata, m.metadata);
+    assert_same_cloud(&m.cloud, &back.cloud);
+    assert_eq!(back.triangles, m.triangles);
+    assert_same_trajectory(&back.trajectory, &m.trajectory);
+}
+
+#[test]
+fn model_attribute_buffers_of_the_wrong_length_are_errors_at_their_line() {
+    // One vertex, two normals: the Normals block names its line.
+    let one: Vec<u8> = [1.0f32, 2.0, 3.0].iter().flat_map(|v| v.to_le_bytes()).collect();
+    let two: Vec<u8> = [0.0f32, 0.0, 1.0, 0.0, 1.0, 0.0].iter().flat_map(|v| v.to_le_bytes()).collect();
+    let b64 = |b: &[u8]| base64::Engine::encode(&base64::engine::general_purpose::STANDARD, b);
+    let xml = format!("<Model>\n<Vertices>{}</Vertices>\n\n<Normals>{}</Normals>\n</Model>", b64(&one), b64(&two));
+    assert_eq!(common::location(model::read_model(xml.as_bytes(), "n.xml")), swath_io::Location::Line(4));
+    let xml = format!("<Model>\n<Vertices>{}</Vertices>\n<Organised rows='2' cols='1'/>\n</Model>", b64(&one));
+    assert_eq!(common::location(model::read_model(xml.as_bytes(), "g.xml")), swath_io::Location::Line(3));
+    let xml = format!("<Model>\n<Vertices>{}</Vertices>\n<Scalar>{}</Scalar>\n</Model>", b64(&one), b64(&[0u8; 4]));
+    assert_eq!(common::location(model::read_model(xml.as_bytes(), "s.xml")), swath_io::Location::Line(3));
 }
 
 #[test]
@@ -278,9 +295,10 @@ fn model_hand_written_with_comments_reordered_attributes_and_wrapped_base64() {
     );
     let m = model::read_model(xml.as_bytes(), "h.xml").unwrap();
     assert_eq!(m.metadata, vec![("a&b".to_string(), "x < y".to_string())]);
-    assert_eq!(m.vertices, vec![[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
-    assert_eq!(m.width, Some(vec![1, 2])); // AQACAA== is bytes 01 00 02 00
-    assert!(m.triangles.is_empty() && m.trajectory.is_empty() && m.intensity.is_none());
+    assert_eq!(m.cloud.positions, vec![[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
+    assert_eq!(m.cloud.width, Some(vec![1, 2])); // AQACAA== is bytes 01 00 02 00
+    assert!(m.triangles.is_empty() && m.trajectory.is_empty() && m.cloud.intensity.is_none());
+    assert_eq!(m.cloud.attribute_names(), ["width"]);
 }
 
 #[test]
@@ -332,7 +350,10 @@ fn file_helpers_round_trip_clouds_and_meshes_in_every_format() {
     let m = full_model();
     std::fs::write(&path, model::model_bytes(&m).unwrap()).unwrap();
     let loaded = swath_io::read_any_file(&path).unwrap();
-    assert_eq!(loaded.cloud.intensity, m.intensity);
+    assert_same_cloud(&m.cloud, &loaded.cloud);
+    assert_eq!(loaded.mesh.as_ref().map(|mesh| &mesh.triangles), Some(&m.triangles));
+    assert_eq!(loaded.metadata, m.metadata);
+    assert_same_trajectory(&loaded.trajectory, &m.trajectory);
     assert_eq!(loaded.detail, "model v1, 2 metadata entries, 2 trajectory poses");
 }
 
@@ -340,13 +361,24 @@ fn file_helpers_round_trip_clouds_and_meshes_in_every_format() {
 fn writers_refuse_to_drop_columns_a_format_cannot_hold() {
     let dir = tempfile::tempdir().unwrap();
     let cloud = full_cloud(2, 2, 5);
-    for name in ["c.obj", "c.xml", "c.stl"] {
-        let r = swath_io::write_cloud_file(&dir.path().join(name), &cloud, &WriteOptions::default());
-        assert!(matches!(r, Err(swath_io::Error::Unsupported { .. })), "{name}: {r:?}");
-        assert!(!dir.path().join(name).exists(), "{name}: no file is left behind");
-    }
+    let obj = dir.path().join("c.obj");
+    let r = swath_io::write_cloud_file(&obj, &cloud, &WriteOptions::default());
+    let Err(e @ swath_io::Error::WouldLose { .. }) = r else { panic!("{r:?}") };
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "{}: OBJ cannot hold attribute 'intensity', attribute 'width', attribute 'scan_id', attribute 'row', attribute 'col', \
+             attribute 'sensor_position', attribute 'distance_mm', attribute 'quality' and the organised grid (2 rows × 2 cols)",
+            obj.display()
+        )
+    );
+    assert!(!obj.exists(), "no file is left behind");
+    let stl = dir.path().join("c.stl");
+    let r = swath_io::write_cloud_file(&stl, &cloud, &WriteOptions::default());
+    assert!(matches!(r, Err(swath_io::Error::Unsupported { .. })), "{r:?}");
+    assert!(!stl.exists());
     let r = swath_io::write_mesh_file(&dir.path().join("m.pcd"), &tetrahedron(), &WriteOptions::default());
-    assert!(matches!(r, Err(swath_io::Error::Unsupported { .. })));
+    assert!(matches!(&r, Err(swath_io::Error::WouldLose { lost, .. }) if lost == "4 triangles"), "{r:?}");
     let mut bad = PointCloud::from_positions(vec![[0.0; 3]]);
     bad.scalars.push(Scalar { name: "has space".into(), values: vec![1.0] });
     assert!(matches!(ply::ply_bytes(&bad, None, PlyEncoding::Ascii), Err(swath_io::Error::Unsupported { .. })));

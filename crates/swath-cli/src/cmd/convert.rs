@@ -1,10 +1,11 @@
-//! `swath convert IN OUT`: formats chosen by extension, every attribute carried along.
+//! `swath convert IN OUT`: formats chosen by extension, everything the output format can hold
+//! carried along; what it cannot hold is refused by name unless `--drop-attributes` confirms.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
-use swath_io::{Format, Loaded, WriteOptions};
+use anyhow::{bail, Result};
+use swath_io::{describe_losses, Format, Loaded, Loss, WriteOptions};
 
 use crate::output::{bytes_bar, print_json, Table};
 
@@ -18,46 +19,51 @@ pub struct Args {
     /// Write ASCII instead of binary where the format has both (PLY, PCD, STL).
     #[arg(long)]
     ascii: bool,
+    /// Drop what the output format cannot hold (attributes, triangles, the organised grid,
+    /// trajectory …) instead of refusing; what was dropped is printed.
+    #[arg(long)]
+    drop_attributes: bool,
 }
 
 /// Runs `swath convert`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
     let started = Instant::now();
     let out_format = Format::from_path(&args.output)?;
-    let loaded = read_with_progress(&args.input, json)?;
-    let options = WriteOptions { ascii: args.ascii };
+    let mut loaded = read_with_progress(&args.input, json)?;
+    let lost = loaded.losses(out_format);
+    if !lost.is_empty() && !args.drop_attributes {
+        bail!(
+            "{} cannot hold {} of {}; pass --drop-attributes to convert without them",
+            out_format.name(),
+            describe_losses(&lost),
+            args.input.display()
+        );
+    }
+    let dropped = loaded.drop_unheld(out_format);
     let bar = bytes_bar(0, "writing", json);
     let mut progress = |done: u64, total: u64| {
         bar.set_length(total);
         bar.set_position(done);
     };
-    let wrote_mesh = match (&loaded.mesh, out_format) {
-        (Some(mesh), Format::Ply | Format::Stl | Format::Obj) => {
-            swath_io::write_mesh_file_with_progress(&args.output, mesh, &options, &mut progress)
-                .with_context(|| format!("writing {}", args.output.display()))?;
-            true
-        }
-        (_, Format::Stl) => anyhow::bail!("{} holds no triangles: STL needs a mesh", args.input.display()),
-        _ => {
-            swath_io::write_cloud_file_with_progress(&args.output, &loaded.cloud, &options, &mut progress)
-                .with_context(|| format!("writing {}", args.output.display()))?;
-            false
-        }
-    };
+    swath_io::write_loaded_file_with_progress(&args.output, &loaded, &WriteOptions { ascii: args.ascii }, &mut progress)?;
     bar.finish_and_clear();
-    report(args, &loaded, wrote_mesh, started.elapsed().as_secs_f64(), json);
+    if !dropped.is_empty() && !json {
+        eprintln!("dropped (--drop-attributes): {}", describe_losses(&dropped));
+    }
+    report(args, &loaded, &dropped, started.elapsed().as_secs_f64(), json);
     Ok(())
 }
 
-fn report(args: &Args, loaded: &Loaded, wrote_mesh: bool, seconds: f64, json: bool) {
+fn report(args: &Args, loaded: &Loaded, dropped: &[Loss], seconds: f64, json: bool) {
     let triangles = loaded.mesh.as_ref().map_or(0, |m| m.triangle_count());
     if json {
         print_json(&serde_json::json!({
             "input": args.input.display().to_string(),
             "output": args.output.display().to_string(),
             "points": loaded.cloud.len(),
-            "triangles": if wrote_mesh { triangles } else { 0 },
+            "triangles": triangles,
             "attributes": loaded.cloud.attribute_names(),
+            "dropped": dropped.iter().map(Loss::to_string).collect::<Vec<_>>(),
             "seconds": seconds,
         }));
     } else {
@@ -65,7 +71,7 @@ fn report(args: &Args, loaded: &Loaded, wrote_mesh: bool, seconds: f64, json: bo
         t.row(&["input".to_string(), args.input.display().to_string()]);
         t.row(&["output".to_string(), args.output.display().to_string()]);
         t.row(&["points".to_string(), loaded.cloud.len().to_string()]);
-        if wrote_mesh {
+        if triangles > 0 {
             t.row(&["triangles".to_string(), triangles.to_string()]);
         }
         t.row(&["seconds".to_string(), format!("{seconds:.3}")]);
@@ -74,10 +80,12 @@ fn report(args: &Args, loaded: &Loaded, wrote_mesh: bool, seconds: f64, json: bo
 }
 
 /// Reads any supported file with a progress bar on stderr.
-pub fn read_with_progress(path: &Path, json: bool) -> Result<Loaded> {
-    let total = std::fs::metadata(path).map(|m| m.len()).with_context(|| format!("cannot read {}", path.display()))?;
-    let bar = bytes_bar(total, "reading", json);
-    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, _total| bar.set_position(done));
+fn read_with_progress(path: &std::path::Path, json: bool) -> Result<Loaded> {
+    let bar = bytes_bar(0, "reading", json);
+    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    });
     bar.finish_and_clear();
     Ok(loaded?)
 }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::Result;
 use swath_io::Loaded;
 
-use crate::output::{print_json, Table};
+use crate::output::{bytes_bar, print_json, Table};
 
 /// Arguments of `swath info`.
 #[derive(Debug, clap::Args)]
@@ -16,7 +16,13 @@ pub struct Args {
 
 /// Runs `swath info`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
-    let loaded = crate::cmd::convert::read_with_progress(&args.file, json)?;
+    let bar = bytes_bar(0, "reading", json);
+    let loaded = swath_io::read_any_file_with_progress(&args.file, &mut |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    });
+    bar.finish_and_clear();
+    let loaded = loaded?;
     let summary = summarise(&args.file, &loaded);
     if json {
         print_json(&summary);
@@ -40,6 +46,8 @@ fn summarise(path: &std::path::Path, loaded: &Loaded) -> serde_json::Value {
         "triangles": loaded.mesh.as_ref().map_or(0, |m| m.triangle_count()),
         "attributes": cloud.attribute_names(),
         "organised": organised,
+        "trajectory_poses": loaded.trajectory.len(),
+        "metadata_entries": loaded.metadata.len(),
         "bounds_mm": bounds,
     })
 }
