@@ -79,8 +79,8 @@ fn report(args: &Args, loaded: &Loaded, dropped: &[Loss], seconds: f64, json: bo
     }
 }
 
-/// Reads any supported file with a progress bar on stderr.
-fn read_with_progress(path: &std::path::Path, json: bool) -> Result<Loaded> {
+/// Reads any supported file with a progress bar on stderr (also used by `render`).
+pub fn read_with_progress(path: &std::path::Path, json: bool) -> Result<Loaded> {
     let bar = bytes_bar(0, "reading", json);
     let loaded = swath_io::read_any_file_with_progress(path, &mut |done, total| {
         bar.set_length(total);
