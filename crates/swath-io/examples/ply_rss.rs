@@ -2,7 +2,8 @@
 //! (xyz + normals, f32) and `ply_rss read PATH` reads it back with `swath_io::read_any_file`
 //! and prints one JSON line with the point count, the bytes the cloud's columns hold, the
 //! process's peak resident memory (VmHWM) and their ratio. Linux only (reads /proc).
-//! `ply_rss read-memory PATH` times decoding alone, the file already in memory.
+//! `ply_rss read-memory PATH` times decoding alone, the file already in memory, and prints the
+//! peak (file bytes and cloud together) too.
 
 use std::path::Path;
 use std::time::Instant;
@@ -56,7 +57,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let bytes = std::fs::read(&args[2])?;
             let started = Instant::now();
             let data = swath_io::ply::read_ply(&bytes, &args[2])?;
-            println!("{{\"points\": {}, \"decode_s\": {:.4}}}", data.cloud.len(), started.elapsed().as_secs_f64());
+            let decode_s = started.elapsed().as_secs_f64();
+            let hwm = vm_hwm_bytes().unwrap_or(0);
+            println!(
+                "{{\"points\": {}, \"file_bytes\": {}, \"data_bytes\": {}, \"vm_hwm_bytes\": {hwm}, \"decode_s\": {decode_s:.4}}}",
+                data.cloud.len(),
+                bytes.len(),
+                column_bytes(&data.cloud)
+            );
         }
         _ => return Err("usage: ply_rss write PATH N | ply_rss read PATH | ply_rss read-memory PATH".into()),
     }

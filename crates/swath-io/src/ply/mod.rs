@@ -1,6 +1,6 @@
 //! PLY (Stanford polygon format): ASCII, binary little-endian and binary big-endian.
 //!
-//! Vertex properties map onto [`PointCloud`] columns: `x y z` → positions (mm), `nx ny nz` →
+//! Vertex properties map onto [`PointCloud`](swath_cloud::PointCloud) columns (through the shared column codec): `x y z` → positions (mm), `nx ny nz` →
 //! normals, `intensity` / `width` / `scan_id` (any integer type) → u16 columns, `row` / `col`
 //! (any integer type) → u32 columns, `sensor_x sensor_y sensor_z` → sensor positions (mm);
 //! every other property, and a built-in name stored with a float type, becomes a named
@@ -10,7 +10,9 @@
 //! same). Other elements are skipped, as are face properties other than the index list.
 //!
 //! Binary bodies are decoded column by column from one byte slice with rayon, and written by
-//! filling one buffer per block of records: no allocation per point.
+//! filling one buffer per block of records: no allocation per point. Files: `header.rs` (the
+//! header), `body.rs` (a body in memory), `stream.rs` (reading a file in blocks on two
+//! threads), `write.rs` (the writer).
 
 mod body;
 mod header;

@@ -15,7 +15,7 @@ const STREAM_BLOCK_BYTES: usize = 2 << 20;
 
 /// Reads a PLY file from a stream of `total_bytes` bytes. A binary vertex element that comes
 /// first is decoded in blocks as it arrives, so peak memory stays near the size of the cloud;
-/// the rest of the file is read into memory and parsed like [`read_ply`].
+/// the rest of the file is read into memory and parsed like [`read_ply`](super::read_ply).
 pub fn read_ply_stream(
     input: &mut (dyn Read + Send),
     total_bytes: u64,
