@@ -87,4 +87,3 @@ impl Format {
         self == Format::Pcd
     }
 }
-

@@ -40,8 +40,8 @@ pub mod obj;
 pub mod pcd;
 pub mod ply;
 pub mod pose_text;
-mod read_file;
 mod progress;
+mod read_file;
 pub mod recording;
 pub mod scan_yaml;
 pub mod stl;
@@ -51,9 +51,9 @@ pub mod xyz;
 pub use error::{Error, Location, Result};
 pub use format::Format;
 pub use loaded::{describe_losses, Loaded, Loss};
+pub use model::Model;
 pub use read_file::{cloud_of_mesh, read_any_file, read_any_file_with_progress, read_cloud_file, read_mesh_file};
 pub use write_file::{
     write_cloud_file, write_cloud_file_with_progress, write_loaded_file, write_loaded_file_with_progress, write_mesh_file,
     write_mesh_file_with_progress, WriteOptions,
 };
-pub use model::Model;

@@ -114,9 +114,11 @@ impl<'a> Parts<'a> {
         if !self.triangles.is_empty() && !format.holds_meshes() {
             lost.push(Loss::Triangles(self.triangles.len()));
         }
-        let loose = loose_points(self.cloud.len(), self.triangles);
-        if loose > 0 && !self.triangles.is_empty() && !format.holds_loose_points() {
-            lost.push(Loss::LoosePoints(loose));
+        if !self.triangles.is_empty() && !format.holds_loose_points() {
+            let loose = loose_points(self.cloud.len(), self.triangles);
+            if loose > 0 {
+                lost.push(Loss::LoosePoints(loose));
+            }
         }
         if !format.holds_trajectory_and_metadata() {
             if !self.trajectory.is_empty() {

@@ -47,11 +47,8 @@ pub fn read_any_file(path: &Path) -> Result<Loaded> {
 
 /// A [`Loaded`] of `cloud` and `triangles` (a mesh only when there are triangles).
 fn loaded(cloud: PointCloud, triangles: Vec<[u32; 3]>, format: Format, detail: String) -> Loaded {
-    let mesh = (!triangles.is_empty()).then(|| TriMesh {
-        vertices: cloud.positions.clone(),
-        triangles,
-        vertex_normals: cloud.normals.clone(),
-    });
+    let mesh =
+        (!triangles.is_empty()).then(|| TriMesh { vertices: cloud.positions.clone(), triangles, vertex_normals: cloud.normals.clone() });
     Loaded { cloud, mesh, format, detail, metadata: Vec::new(), trajectory: Vec::new(), viewpoint: None }
 }
 

@@ -122,7 +122,9 @@ fn check(format: Format, parts: &Parts, name: &str) -> Result<()> {
         Format::Ply | Format::Pcd | Format::Xyz => check_writable(cloud, name)?,
         _ => cloud.validate()?,
     }
-    if let Some((t, &v)) = parts.triangles.iter().enumerate().find_map(|(t, tri)| tri.iter().find(|&&v| v as usize >= cloud.len()).map(|v| (t, v))) {
+    if let Some((t, &v)) =
+        parts.triangles.iter().enumerate().find_map(|(t, tri)| tri.iter().find(|&&v| v as usize >= cloud.len()).map(|v| (t, v)))
+    {
         return Err(Error::Mesh(swath_mesh::BadTriangle { triangle: t, vertex: v, vertices: cloud.len() }));
     }
     if format == Format::Stl && parts.triangles.is_empty() {

@@ -107,11 +107,13 @@ fn assert_same(want: &Loaded, back: &Loaded, what: &str) {
     assert_eq!(want.trajectory.len(), back.trajectory.len(), "{what}: trajectory length");
     for ((ta, a), (tb, b)) in want.trajectory.iter().zip(&back.trajectory) {
         assert_eq!(ta, tb, "{what}: stamp ns");
-        approx::assert_relative_eq!(a.to_homogeneous(), b.to_homogeneous(), epsilon = 1e-12); // mm / unitless
+        approx::assert_relative_eq!(a.to_homogeneous(), b.to_homogeneous(), epsilon = 1e-12);
+        // mm / unitless
     }
     assert_eq!(want.viewpoint.is_some(), back.viewpoint.is_some(), "{what}: viewpoint");
     if let (Some(a), Some(b)) = (want.viewpoint, back.viewpoint) {
-        approx::assert_relative_eq!(a.to_homogeneous(), b.to_homogeneous(), epsilon = 1e-12); // mm / unitless
+        approx::assert_relative_eq!(a.to_homogeneous(), b.to_homogeneous(), epsilon = 1e-12);
+        // mm / unitless
     }
 }
 
@@ -140,7 +142,10 @@ fn every_format_pair_keeps_what_the_target_holds_and_names_what_it_cannot() {
                 lossless += 1;
             } else {
                 let r = swath_io::write_loaded_file(&path, &read, &WriteOptions::default());
-                assert!(matches!(&r, Err(swath_io::Error::WouldLose { lost, .. }) if *lost == swath_io::describe_losses(&read.losses(target))), "{what}: {r:?}");
+                assert!(
+                    matches!(&r, Err(swath_io::Error::WouldLose { lost, .. }) if *lost == swath_io::describe_losses(&read.losses(target))),
+                    "{what}: {r:?}"
+                );
                 assert!(!path.exists(), "{what}: nothing written");
                 let dropped: Vec<String> = kept.drop_unheld(target).iter().map(ToString::to_string).collect();
                 assert_eq!(dropped, want_lost, "{what}: dropped");

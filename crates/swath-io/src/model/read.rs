@@ -4,10 +4,9 @@ use base64::Engine;
 use swath_cloud::{Grid, PointCloud, Scalar};
 use swath_geom::{Iso3, UnitQuat, Vector3};
 
-use super::xml::{parse_xml, Node};
 use super::content::Model;
+use super::xml::{parse_xml, Node};
 use crate::error::{Error, Location, Result};
-
 
 fn at_line(source_name: &str, node: &Node, expected: impl Into<String>, found: impl Into<String>) -> Error {
     Error::malformed(source_name, Location::Line(node.line), expected, found)
@@ -127,14 +126,20 @@ fn uint_block(node: &Node, source_name: &str, want: &str) -> Result<Vec<u32>> {
     }
     let n = count_of(node, source_name)?.unwrap_or(bytes.len() / size);
     check_len(node, source_name, &bytes, n.saturating_mul(size), &format!("{n} × {want}"))?;
-    Ok(bytes.chunks_exact(size).map(|c| if size == 2 { u16::from_le_bytes([c[0], c[1]]) as u32 } else { u32::from_le_bytes([c[0], c[1], c[2], c[3]]) }).collect())
+    Ok(bytes
+        .chunks_exact(size)
+        .map(|c| if size == 2 { u16::from_le_bytes([c[0], c[1]]) as u32 } else { u32::from_le_bytes([c[0], c[1], c[2], c[3]]) })
+        .collect())
 }
 
 /// A `<Scalar name="…" type="float32">` block.
 fn scalar_block(node: &Node, source_name: &str) -> Result<Scalar> {
     let name = node.attr("name").ok_or_else(|| at_line(source_name, node, "a name=\"…\" attribute on <Scalar>", "none"))?;
     if let Some(ty) = node.attr("type").filter(|t| *t != "float32") {
-        return Err(Error::Unsupported { what: format!("<Scalar type=\"{ty}\"> (line {}); float32", node.line), source_name: source_name.into() });
+        return Err(Error::Unsupported {
+            what: format!("<Scalar type=\"{ty}\"> (line {}); float32", node.line),
+            source_name: source_name.into(),
+        });
     }
     let bytes = payload(node, source_name)?;
     let n = count_of(node, source_name)?.unwrap_or(bytes.len() / 4);

@@ -9,7 +9,6 @@ use swath_mesh::TriMesh;
 use super::content::Model;
 use crate::error::{Error, Result};
 
-
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;").replace('\'', "&apos;")
 }
@@ -60,7 +59,11 @@ pub fn write_model(out: &mut dyn Write, sink_name: &str, model: &Model) -> Resul
     }
     for s in &c.scalars {
         let bytes: Vec<u8> = s.values.iter().flat_map(|v| v.to_le_bytes()).collect();
-        x += &format!("  <Scalar name=\"{}\" count=\"{n}\" type=\"float32\" encoding=\"base64\">{}</Scalar>\n", escape(&s.name), b64(&bytes));
+        x += &format!(
+            "  <Scalar name=\"{}\" count=\"{n}\" type=\"float32\" encoding=\"base64\">{}</Scalar>\n",
+            escape(&s.name),
+            b64(&bytes)
+        );
     }
     if let Some(g) = c.grid {
         x += &format!("  <Organised rows=\"{}\" cols=\"{}\"/>\n", g.rows, g.cols);
@@ -95,11 +98,7 @@ fn trajectory_block(x: &mut String, trajectory: &[(i64, Iso3)]) {
 
 fn triple_block(x: &mut String, name: &str, values: &[[f32; 3]]) {
     let bytes: Vec<u8> = values.iter().flat_map(|v| v.iter().flat_map(|c| c.to_le_bytes())).collect();
-    *x += &format!(
-        "  <{name} count=\"{}\" type=\"float32\" components=\"3\" encoding=\"base64\">{}</{name}>\n",
-        values.len(),
-        b64(&bytes)
-    );
+    *x += &format!("  <{name} count=\"{}\" type=\"float32\" components=\"3\" encoding=\"base64\">{}</{name}>\n", values.len(), b64(&bytes));
 }
 
 /// [`write_model`] into one new buffer.

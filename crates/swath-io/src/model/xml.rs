@@ -3,7 +3,6 @@
 
 use crate::error::{Error, Location, Result};
 
-
 /// One XML element.
 #[derive(Debug, Clone, Default)]
 pub(super) struct Node {
