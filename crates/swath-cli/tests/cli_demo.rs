@@ -1,5 +1,11 @@
-//! `swath demo` end to end, scaled down (coarser profile spacing, fewer samples) so it runs in
-//! the test profile; the full-size run is a benchmark (BENCHMARKS.md).
+//! `swath demo` end to end: scaled down (coarser profile spacing, fewer samples) so it runs in
+//! the test profile, and the full-size run of the real binary (ignored in the test profile; run
+//! `cargo test --release -p swath-cli --test cli_demo -- --ignored`, as CI does).
+//!
+//! Seed-to-seed spread of the scaled-down demo (seeds 1–6, `swath demo --spacing-mm 3
+//! --samples 320 --seed N --json`): RMS to the true surface 0.070, 0.035, 0.032, 0.017, 0.054,
+//! 0.019 mm (σ ≈ 0.02 mm, nearly all of it the calibration's mount error, 0.012–0.104 mm); the
+//! nominal cell's RMS 1.2707–1.2715 mm.
 
 mod common;
 use common::swath;
@@ -35,11 +41,31 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
         total += points;
     }
     assert_eq!(info(&out.join("cloud.ply"))["points"].as_u64(), Some(total));
-    // The profiler's range noise is σ = 0.02 mm along the ray and the pose stream jitters by
-    // 0.1 ms at 100 mm/s (0.01 mm): the points must sit on the true surface at that level.
+    assert!(std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len() > 1000);
+    check_calibration(&summary);
+    // Seed 1 measured 0.0702 mm; σ ≈ 0.02 mm across seeds (module doc).
     let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
-    assert!(rms > 0.005 && rms < 0.05, "RMS to the true surface {rms} mm");
+    assert!(rms > 0.045 && rms < 0.095, "RMS to the true surface {rms} mm");
+    // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds, 18× the calibrated one.
+    let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal rms");
+    assert!(nominal > 1.26 && nominal < 1.28, "nominal RMS {nominal} mm");
+    assert!(summary["nominal_accuracy"]["points"].as_u64().expect("points") > 5000);
     assert_eq!(summary["sweeps"][0]["unposed_profiles"], 0);
+}
+
+/// The calibration the demo reports, against the twin's truth (1.1 mm, 0.5°, 12 ms before it).
+fn check_calibration(summary: &serde_json::Value) {
+    let c = &summary["calibration"];
+    let value = |k: &str| c[k].as_f64().unwrap_or_else(|| panic!("calibration.{k} in {c}"));
+    // Seed 1 measured 0.0996 mm, 0.0046°, +0.0108 ms (seeds 1–6 in the module doc); target
+    // ≤ 0.15 mm, 0.02°, 0.1 ms.
+    assert!(value("mount_error_mm") > 0.06 && value("mount_error_mm") < 0.14, "{c}");
+    assert!(value("mount_error_deg") > 0.002 && value("mount_error_deg") < 0.01, "{c}");
+    assert!(value("time_offset_error_ms").abs() < 0.05 && value("time_offset_error_ms") != 0.0, "{c}");
+    assert!((value("time_offset_ms") - 12.0).abs() < 0.05, "{c}");
+    // The cell the scan used is the calibrated one, not the twin's truth handed over.
+    assert_eq!(summary["time_offset_ms"], c["time_offset_ms"]);
+    assert_eq!(summary["flange_from_sensor"], c["flange_from_sensor"]);
 }
 
 #[test]
@@ -94,7 +120,10 @@ fn demo_on_a_user_mesh_about_a_given_centre() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
     assert_eq!(summary["center_mm"], serde_json::json!([800.0, 0.0, 50.0]));
     assert!(summary["valid_points"].as_u64().expect("points") > 1000);
-    assert!(summary["accuracy"]["rms_mm"].as_f64().expect("rms") < 0.05);
+    // Seed 1's mount error (0.1 mm) shows on the cube's faces, as on the steel node.
+    let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
+    assert!(rms < 0.15, "RMS {rms} mm");
+    assert!(summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal") > 10.0 * rms);
 }
 
 #[test]
@@ -107,4 +136,40 @@ fn demo_rejects_an_unknown_scene_and_a_bad_centre() {
     let (ok, _, stderr) = swath(&["demo", "--center", "1,2", "--out", out.to_str().expect("utf8")]);
     assert!(!ok);
     assert!(stderr.contains("X,Y,Z"), "{stderr}");
+}
+
+/// The real demo, full size: the figures README.md and BENCHMARKS.md quote, and the memory
+/// budget of every later issue (≤ 1.2 GB peak resident).
+#[test]
+#[ignore = "full size (28.8 M samples, ~20–45 s in release): cargo test --release -p swath-cli --test cli_demo -- --ignored"]
+fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out");
+    let (ok, _, stderr) = swath(&["demo", "--out", out.to_str().expect("utf8"), "--json"]);
+    assert!(ok, "{stderr}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
+    // 6 sweeps × 1501 profiles × 3200 samples; the valid points depend on the true mount only
+    // (identical across seeds).
+    assert_eq!(summary["points"].as_u64(), Some(6 * 1501 * 3200));
+    assert_eq!(summary["valid_points"].as_u64(), Some(18_738_619));
+    assert_eq!(info(&out.join("cloud.ply"))["points"].as_u64(), Some(18_738_619));
+    for i in 0..6 {
+        let sweep = info(&out.join(format!("sweep_{i}.ply")));
+        assert_eq!(sweep["points"], summary["sweeps"][i]["valid_points"], "sweep {i}");
+    }
+    check_calibration(&summary);
+    // Measured 0.0703 mm (the scaled-down demo's 0.0702 at the same seed; σ ≈ 0.02 mm).
+    let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
+    assert!(rms > 0.045 && rms < 0.095, "RMS {rms} mm");
+    let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal");
+    assert!(nominal > 1.2 && nominal < 1.3, "nominal RMS {nominal} mm");
+    // Peak resident memory, measured by the process itself (VmHWM): 490 MB; budget 1.2 GB.
+    if let Some(mb) = summary["peak_memory_mb"].as_f64() {
+        assert!(mb > 300.0 && mb < 1200.0, "peak memory {mb} MB");
+    } else {
+        assert!(!cfg!(target_os = "linux"), "Linux reports VmHWM: {summary}");
+    }
+    let png = std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len();
+    assert!(png > 10_000, "cloud.png is {png} bytes");
 }

@@ -1,6 +1,6 @@
-//! Errors of the pipelines: the stage that failed and its own error.
+//! Errors of the jobs: the stage that failed and its own error.
 
-/// A pipeline stage failed.
+/// A job's stage failed.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
@@ -10,13 +10,27 @@ pub enum Error {
     /// Acquisition (pose sync, mapping) refused.
     #[error("acquisition: {0}")]
     Acquire(#[from] swath_acquire::Error),
+    /// A calibration refused its input or did not converge.
+    #[error("calibration: {0}")]
+    Calib(#[from] swath_calib::Error),
     /// Reading or writing a file failed.
     #[error(transparent)]
     Io(#[from] swath_io::Error),
+    /// Reading or writing a file outside the formats of swath-io (e.g. joining PLY files).
+    #[error("cannot {action} {path}: {reason}")]
+    File {
+        /// What was being done ("read", "write", "create").
+        action: &'static str,
+        /// The file.
+        path: String,
+        /// The operating system's error (shown once, in the message; not a `source`, so
+        /// error chains do not print it twice).
+        reason: std::io::Error,
+    },
     /// A job parameter is out of range.
     #[error("{0}")]
     BadJob(String),
 }
 
-/// Result with the pipeline [`Error`].
+/// Result with the jobs' [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,14 +1,14 @@
 //! # swath — the facade
 //!
 //! Re-exports the stages of the data path (acquire → calibrate → cloud → register → mesh →
-//! analyse → plan) under one roof, and holds the pipelines that run whole jobs, kiss-icp style:
-//! [`pipeline`] reads like the method section of the steel-node paper.
+//! analyse → plan) under one roof, and holds the jobs that run whole tasks, kiss-icp style:
+//! [`jobs::steel_node_scan`] reads like the method section of the steel-node paper, and
+//! [`jobs`] lists the others (captures, calibration on the twin, streamed scans).
 //!
 //! Most users want the `swath` command (crate `swath-cli`); programs embed this crate.
 
-pub mod calibration_capture;
 pub mod error;
-pub mod pipeline;
+pub mod jobs;
 pub mod render;
 pub mod replay;
 

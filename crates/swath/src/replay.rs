@@ -14,7 +14,7 @@ use swath_twin::scanner::{Scanner, ScannerInfo, ScannerKind};
 use swath_twin::sweep::SweepRecording;
 
 use crate::error::{Error, Result};
-use crate::pipeline::{simulate, stamped_poses, PreparedScene, ScanJob};
+use crate::jobs::steel_node_scan::{simulate, stamped_poses, PreparedScene, ScanJob};
 
 /// Simulates the sweeps `indices` of `job` into one session: profiles renumbered 0, 1, 2, … in
 /// capture order, the robot streams concatenated (sweeps are seconds apart), the cell as the

@@ -1,7 +1,7 @@
 //! The acquisition proofs of the twin issue, end to end through the pipeline: simulated
 //! profiles + the robot's pose stream → interpolated poses → cloud, against the ground truth.
 
-use swath::pipeline::{simulate, stamped_poses, PreparedScene, ScanJob};
+use swath::jobs::steel_node_scan::{simulate, stamped_poses, PreparedScene, ScanJob};
 use swath_acquire::{build_cloud, AcquireConfig};
 use swath_cell::CellConfig;
 use swath_twin::distance::{distances_to_surface, stats};

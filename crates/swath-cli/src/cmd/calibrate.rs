@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use swath::calibration_capture::{marker_passes_of_session, sweeps_of_session};
+use swath::jobs::session_sweeps::sweeps_of_session;
+use swath::jobs::twin_tcp_marker_capture::marker_passes_of_session;
 use swath_acquire::session::read_session;
 use swath_calib::{
     calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_tcp_from_marker, calibrate_time_and_mount, residual_svg,

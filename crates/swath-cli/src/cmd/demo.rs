@@ -1,19 +1,32 @@
-//! `swath demo`: the steel-node job of the first published system on the digital twin —
-//! six sweeps → organised clouds → files → a summary with accuracy against ground truth.
+//! `swath demo`: the steel-node job of the first published system on the digital twin, honest
+//! end to end — calibrate the twin's cell (its true mount and latency stay inside the twin),
+//! scan the part with the calibrated cell streaming each sweep to disk, and report the
+//! calibration's error and the cloud's accuracy against the twin's truth (and the accuracy the
+//! nominal cell would have given).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use swath::pipeline::{run_sweep, PreparedScene, ScanJob, SweepResult};
+use swath::jobs::steel_node_scan::{PreparedScene, Reference, ScanJob, SweepResult};
+use swath::jobs::streamed_scan::{scan_to_files, StreamedScan, SweepSummary};
+use swath::jobs::twin_calibration::{calibrate_on_twin, TwinCalibration};
+use swath::jobs::twin_calibration_capture::CalibrationCapture;
+use swath::jobs::twin_cell::{CalibrationError, TwinCell};
 use swath_cell::CellConfig;
 use swath_cloud::PointCloud;
 use swath_geom::{Iso3, Point3};
 use swath_io::WriteOptions;
-use swath_twin::distance::{stats, DistanceStats};
+use swath_twin::distance::DistanceStats;
 use swath_twin::scene::{builtin_scene, builtin_scene_names, Scene};
 
 use crate::output::{count_bar, print_json, Table};
+
+/// The nominal-cell comparison acquires every this-many-th profile (enough for its mm-level RMS).
+const NOMINAL_PROFILE_STEP: usize = 10;
+
+/// `cloud.png` draws every this-many-th valid point (millions of points still, a few MB).
+const PICTURE_POINT_STEP: usize = 4;
 
 /// Arguments of `swath demo`.
 #[derive(Debug, clap::Args)]
@@ -27,7 +40,8 @@ pub struct Args {
     /// Centre the sweeps look at, "X,Y,Z" in mm, base frame (default: the scene's scan centre).
     #[arg(long, allow_hyphen_values = true)]
     center: Option<String>,
-    /// Cell configuration (TOML); default: the built-in simulated cell.
+    /// The nominal (CAD) cell (TOML); default: the built-in simulated cell. The twin installs
+    /// its sensor 1.1 mm / 0.5° off this mount, with a 12 ms pose-stream latency.
     #[arg(long)]
     cell: Option<PathBuf>,
     /// Seed of all simulated noise.
@@ -44,40 +58,58 @@ pub struct Args {
 /// Runs `swath demo`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
     let started = Instant::now();
-    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
-    let cell = match &args.cell {
+    prepare_out(&args.out)?;
+    let nominal = match &args.cell {
         Some(path) => CellConfig::load(path)?,
         None => CellConfig::default(),
     };
     let scene = load_scene(&args.scene)?;
     let center = args.center.as_deref().map(parse_center).transpose()?;
-    let mut job = ScanJob::steel_node(scene, center, &cell, args.seed)?;
+    let twin = TwinCell::demo(nominal);
+
+    let capture = CalibrationCapture { seed: args.seed, ..CalibrationCapture::default() };
+    let calibration = calibrate_on_twin(&twin, &capture).context("calibrating the twin's cell")?;
+    let error = twin.truth().error_of(&calibration.cell.flange_from_sensor, calibration.cell.time_offset_ms);
+
+    let mut job = ScanJob::on_twin(scene.clone(), center, &twin, &calibration.cell, args.seed)?;
     job.sweep.profile_spacing_mm = args.spacing_mm;
     job.profiler.samples = args.samples;
+    let nominal_acquire = ScanJob::on_twin(scene, center, &twin, twin.nominal(), args.seed)?.acquire;
+    let reference = Reference { acquire: nominal_acquire, step: NOMINAL_PROFILE_STEP };
 
     let t = Instant::now();
     swath_io::write_mesh_file(&args.out.join("scene.stl"), &job.scene.mesh, &WriteOptions::default())?;
     let prepared = PreparedScene::new(&job.scene)?;
     let scene_seconds = t.elapsed().as_secs_f64();
 
-    let results = run_sweeps(&job, &prepared, &args.out, json)?;
+    let (scan, picture_points) = run_sweeps(&job, &prepared, &reference, &args.out, json)?;
     let t = Instant::now();
-    let merged = merge_sweeps(&results);
-    write_cloud(&args.out.join("cloud.ply"), &merged)?;
-    let picture = crate::cmd::render::draw(&merged, crate::cmd::render::ColourBy::Height, &swath::render::View::default())?;
+    scan.join_into(&args.out.join("cloud.ply"))?;
+    let picture = crate::cmd::render::draw(&picture_points, crate::cmd::render::ColourBy::Height, &swath::render::View::default())?;
     crate::cmd::render::write_png(&args.out.join("cloud.png"), &picture)?;
     let merge_seconds = t.elapsed().as_secs_f64();
 
-    let summary = summarise(args, &job, &results, &merged, scene_seconds, merge_seconds, started.elapsed().as_secs_f64());
+    let seconds = Seconds { scene: scene_seconds, merge: merge_seconds, total: started.elapsed().as_secs_f64() };
+    let summary = summarise(args, &job, &calibration, &error, &scan, &seconds);
     std::fs::write(args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?).context("writing summary.json")?;
     if json {
         print_json(&summary);
     } else {
-        print_summary(&results, &summary);
+        print_summary(&scan, &summary);
     }
     Ok(())
 }
 
+/// Creates `out` and checks that it takes files, before any work is done.
+fn prepare_out(out: &Path) -> Result<()> {
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let probe = out.join(".swath-write-check");
+    std::fs::write(&probe, b"").with_context(|| format!("cannot write into {}", out.display()))?;
+    std::fs::remove_file(&probe).with_context(|| format!("cannot write into {}", out.display()))?;
+    Ok(())
+}
+
+/// A built-in scene by name, or a mesh file in robot-base coordinates (mm).
 pub fn load_scene(spec: &str) -> Result<Scene> {
     if builtin_scene_names().contains(&spec) {
         return Ok(builtin_scene(spec)?);
@@ -103,65 +135,80 @@ pub fn parse_center(text: &str) -> Result<Point3> {
     }
 }
 
-fn run_sweeps(job: &ScanJob, prepared: &PreparedScene, out: &Path, json: bool) -> Result<Vec<SweepResult>> {
+/// Streams the sweeps to their files; returns the scan and every
+/// [`PICTURE_POINT_STEP`]-th valid point for the picture.
+fn run_sweeps(
+    job: &ScanJob,
+    prepared: &PreparedScene,
+    reference: &Reference,
+    out: &Path,
+    json: bool,
+) -> Result<(StreamedScan, PointCloud)> {
     let bar = count_bar(job.paths.len() as u64, "sweeps", json);
-    let mut results = Vec::with_capacity(job.paths.len());
-    for index in 0..job.paths.len() {
-        bar.set_message(format!("sweep {}/{}", index + 1, job.paths.len()));
-        let result = run_sweep(job, prepared, index).with_context(|| format!("sweep {index}"))?;
-        write_cloud(&out.join(format!("sweep_{index}.ply")), &result.cloud.compacted())?;
-        results.push(result);
+    bar.set_message(format!("sweep 1/{}", job.paths.len()));
+    let mut picture = Vec::new();
+    let mut on_sweep = |r: &SweepResult| {
+        let valid = r.cloud.positions.iter().filter(|p| p.iter().all(|v| v.is_finite()));
+        picture.extend(valid.step_by(PICTURE_POINT_STEP).copied());
         bar.inc(1);
-    }
+        bar.set_message(format!("sweep {}/{}", (r.index + 2).min(job.paths.len()), job.paths.len()));
+    };
+    let scan = scan_to_files(job, prepared, Some(reference), out, &mut on_sweep)?;
     bar.finish_and_clear();
-    Ok(results)
+    Ok((scan, PointCloud::from_positions(picture)))
 }
 
-fn write_cloud(path: &Path, cloud: &PointCloud) -> Result<()> {
-    swath_io::write_cloud_file(path, cloud, &WriteOptions::default()).with_context(|| format!("writing {}", path.display()))
-}
-
-/// All sweeps' valid points in one unorganised cloud (scan id tells them apart).
-fn merge_sweeps(results: &[SweepResult]) -> PointCloud {
-    let mut merged = PointCloud::default();
-    for r in results {
-        merged.append(&r.cloud.compacted());
-    }
-    merged
+/// Wall-clock seconds outside the sweeps.
+struct Seconds {
+    scene: f64,
+    merge: f64,
+    total: f64,
 }
 
 fn accuracy_json(a: &DistanceStats) -> serde_json::Value {
     serde_json::json!({ "points": a.count, "mean_mm": a.mean_mm, "rms_mm": a.rms_mm, "p99_mm": a.p99_mm, "max_mm": a.max_mm })
 }
 
+fn sweep_json(s: &SweepSummary) -> serde_json::Value {
+    serde_json::json!({
+        "index": s.index,
+        "profiles": s.profiles,
+        "unposed_profiles": s.unposed_profiles,
+        "pose_samples": s.pose_samples,
+        "points": s.points,
+        "valid_points": s.valid_points,
+        "accuracy": accuracy_json(&s.accuracy),
+        "nominal_accuracy": s.reference_accuracy.as_ref().map(accuracy_json),
+        "seconds": s.seconds,
+        "write_seconds": s.write_seconds,
+        "file": s.file.file_name().map(|n| n.to_string_lossy().into_owned()),
+    })
+}
+
+fn calibration_json(c: &TwinCalibration, error: &CalibrationError) -> serde_json::Value {
+    serde_json::json!({
+        "method": "time + mount from six passes over the cuboid (swath calibrate time), from the nominal mount and 0 ms",
+        "flange_from_sensor": swath_geom::matrix_rows(&c.cell.flange_from_sensor),
+        "time_offset_ms": c.cell.time_offset_ms,
+        "mount_error_mm": error.mount_error_mm,
+        "mount_error_deg": error.mount_error_deg,
+        "time_offset_error_ms": error.time_offset_error_ms,
+        "consistency_rms_mm": c.result.rms_mm,
+        "sweeps": c.sweeps,
+        "profiles_outside_sweeps": c.profiles_outside_sweeps,
+        "seconds": { "capture": c.seconds.0, "calibrate": c.seconds.1 },
+    })
+}
+
 fn summarise(
     args: &Args,
     job: &ScanJob,
-    results: &[SweepResult],
-    merged: &PointCloud,
-    scene_s: f64,
-    merge_s: f64,
-    total_s: f64,
+    calibration: &TwinCalibration,
+    error: &CalibrationError,
+    scan: &StreamedScan,
+    seconds: &Seconds,
 ) -> serde_json::Value {
-    let all: Vec<f32> = results.iter().flat_map(|r| r.distances_mm.iter().copied()).collect();
-    let overall = stats(&all);
-    let sweeps: Vec<serde_json::Value> = results
-        .iter()
-        .map(|r| {
-            serde_json::json!({
-                "index": r.index,
-                "profiles": r.report.profiles,
-                "unposed_profiles": r.report.unposed.len(),
-                "pose_samples": r.pose_samples,
-                "points": r.cloud.len(),
-                "valid_points": r.report.points_valid,
-                "accuracy": accuracy_json(&r.accuracy),
-                "seconds": r.seconds,
-                "file": format!("sweep_{}.ply", r.index),
-            })
-        })
-        .collect();
-    let sum = |f: fn(&SweepResult) -> f64| results.iter().map(f).sum::<f64>();
+    let sum = |f: fn(&SweepSummary) -> f64| scan.sweeps.iter().map(f).sum::<f64>();
     serde_json::json!({
         "job": "steel-node",
         "scene": job.scene.name,
@@ -175,40 +222,67 @@ fn summarise(
         "pose_rate_hz": job.sweep.robot.rate_hz,
         "time_offset_ms": job.acquire.time_offset_nanos as f64 * 1e-6,
         "flange_from_sensor": swath_geom::matrix_rows(&job.acquire.flange_from_sensor),
-        "sweeps": sweeps,
-        "points": results.iter().map(|r| r.cloud.len()).sum::<usize>(),
-        "valid_points": merged.len(),
-        "accuracy": accuracy_json(&overall),
+        "calibration": calibration_json(calibration, error),
+        "sweeps": scan.sweeps.iter().map(sweep_json).collect::<Vec<_>>(),
+        "points": scan.sweeps.iter().map(|s| s.points).sum::<usize>(),
+        "valid_points": scan.valid_points(),
+        "accuracy": accuracy_json(&scan.accuracy),
+        "nominal_accuracy": scan.reference_accuracy.as_ref().map(accuracy_json),
+        "nominal_profile_step": NOMINAL_PROFILE_STEP,
         "seconds": {
-            "scene": scene_s,
-            "simulate": sum(|r| r.seconds.simulate),
-            "acquire": sum(|r| r.seconds.acquire),
-            "accuracy": sum(|r| r.seconds.accuracy),
-            "merge_and_write": merge_s,
-            "total": total_s,
+            "calibration": calibration.seconds.0 + calibration.seconds.1,
+            "scene": seconds.scene,
+            "simulate": sum(|s| s.seconds.simulate),
+            "acquire": sum(|s| s.seconds.acquire),
+            "accuracy": sum(|s| s.seconds.accuracy),
+            "nominal_accuracy": sum(|s| s.seconds.reference),
+            "merge_and_write": seconds.merge + sum(|s| s.write_seconds),
+            "total": seconds.total,
         },
+        "peak_memory_mb": peak_memory_mb(),
         "files": ["scene.stl", "cloud.ply", "cloud.png", "summary.json"],
     })
 }
 
-fn print_summary(results: &[SweepResult], summary: &serde_json::Value) {
-    let mut t = Table::new(&["sweep", "profiles", "valid points", "unposed", "mean mm", "RMS mm", "P99 mm", "sim s", "acq s"]);
-    for r in results {
+/// The process's peak resident memory so far, MB (`VmHWM` of /proc/self/status; `None` where
+/// that file does not exist).
+fn peak_memory_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+fn print_summary(scan: &StreamedScan, summary: &serde_json::Value) {
+    let f = |v: &serde_json::Value| format!("{:.4}", v.as_f64().unwrap_or(f64::NAN));
+    let c = &summary["calibration"];
+    crate::output::emit(&format!(
+        "calibration on the twin (six cuboid passes, from the nominal mount and 0 ms): δ = {:.3} ms; \
+         against the twin's truth: mount {} mm, {}°, δ {:+.4} ms\n\n",
+        c["time_offset_ms"].as_f64().unwrap_or(f64::NAN),
+        f(&c["mount_error_mm"]),
+        f(&c["mount_error_deg"]),
+        c["time_offset_error_ms"].as_f64().unwrap_or(f64::NAN),
+    ));
+    let columns = ["sweep", "profiles", "valid points", "unposed", "mean mm", "RMS mm", "P99 mm", "nominal RMS mm", "sim s", "acq s"];
+    let mut t = Table::new(&columns);
+    for s in &scan.sweeps {
         t.row(&[
-            r.index.to_string(),
-            r.report.profiles.to_string(),
-            r.report.points_valid.to_string(),
-            r.report.unposed.len().to_string(),
-            format!("{:.4}", r.accuracy.mean_mm),
-            format!("{:.4}", r.accuracy.rms_mm),
-            format!("{:.4}", r.accuracy.p99_mm),
-            format!("{:.2}", r.seconds.simulate),
-            format!("{:.2}", r.seconds.acquire),
+            s.index.to_string(),
+            s.profiles.to_string(),
+            s.valid_points.to_string(),
+            s.unposed_profiles.to_string(),
+            format!("{:.4}", s.accuracy.mean_mm),
+            format!("{:.4}", s.accuracy.rms_mm),
+            format!("{:.4}", s.accuracy.p99_mm),
+            s.reference_accuracy.map_or(String::new(), |a| format!("{:.3}", a.rms_mm)),
+            format!("{:.2}", s.seconds.simulate),
+            format!("{:.2}", s.seconds.acquire),
         ]);
     }
     let a = &summary["accuracy"];
-    let f = |v: &serde_json::Value| format!("{:.4}", v.as_f64().unwrap_or(f64::NAN));
-    t.row(&[
+    let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().map_or(String::new(), |v| format!("{v:.3}"));
+    let all = [
         "all".to_string(),
         String::new(),
         summary["valid_points"].to_string(),
@@ -216,20 +290,27 @@ fn print_summary(results: &[SweepResult], summary: &serde_json::Value) {
         f(&a["mean_mm"]),
         f(&a["rms_mm"]),
         f(&a["p99_mm"]),
-        String::new(),
-        String::new(),
-    ]);
+    ];
+    t.row(&[all.as_slice(), &[nominal, String::new(), String::new()]].concat());
     t.print();
     let s = &summary["seconds"];
+    let secs = |k: &str| s[k].as_f64().unwrap_or(0.0);
     crate::output::emit(&format!(
-        "\n{} points from {} sweeps in {:.1} s (simulate {:.1} s, acquire {:.1} s, accuracy {:.1} s, write {:.1} s) → {}\n",
+        "\nerrors against the true surface, mm (nominal: the uncalibrated CAD cell, every {}th profile)\n\
+         {} samples, {} valid points from {} sweeps in {:.1} s (calibration {:.1} s, simulate {:.1} s, acquire {:.1} s, \
+         accuracy {:.1} s + nominal {:.1} s, write {:.1} s), peak memory {} → {}\n",
+        NOMINAL_PROFILE_STEP,
+        summary["points"],
         summary["valid_points"],
-        results.len(),
-        s["total"].as_f64().unwrap_or(0.0),
-        s["simulate"].as_f64().unwrap_or(0.0),
-        s["acquire"].as_f64().unwrap_or(0.0),
-        s["accuracy"].as_f64().unwrap_or(0.0),
-        s["merge_and_write"].as_f64().unwrap_or(0.0),
+        scan.sweeps.len(),
+        secs("total"),
+        secs("calibration"),
+        secs("simulate"),
+        secs("acquire"),
+        secs("accuracy"),
+        secs("nominal_accuracy"),
+        secs("merge_and_write"),
+        summary["peak_memory_mb"].as_f64().map_or("unknown".to_string(), |mb| format!("{mb:.0} MB")),
         summary["out"].as_str().unwrap_or(""),
     ));
 }

@@ -3,8 +3,9 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
-use swath::calibration_capture::{record_calibration_session, record_tcp_marker_session, CalibrationCapture, TcpMarkerCapture};
-use swath::pipeline::{PreparedScene, ScanJob};
+use swath::jobs::steel_node_scan::{PreparedScene, ScanJob};
+use swath::jobs::twin_calibration_capture::{record_calibration_session, CalibrationCapture};
+use swath::jobs::twin_tcp_marker_capture::{record_tcp_marker_session, TcpMarkerCapture};
 use swath::replay::{build_session_cloud, record_session, BuildOverrides};
 use swath_acquire::session::write_session;
 use swath_io::WriteOptions;
@@ -126,7 +127,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     Ok(())
 }
 
-/// Records the calibration plan (see `swath::calibration_capture`).
+/// Records the calibration plan (see `swath::jobs::twin_calibration_capture`).
 fn run_calibration_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) -> Result<()> {
     let defaults = CalibrationCapture::default();
     let capture = CalibrationCapture {
@@ -161,7 +162,7 @@ fn run_calibration_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) 
     Ok(())
 }
 
-/// Records the TCP plan: six touches of the reflective marker (see `swath::calibration_capture`).
+/// Records the TCP plan: six touches of the reflective marker (see `swath::jobs::twin_calibration_capture`).
 /// The plan's own 10 mm/s and synchronised clock hold: `--speed-mm-s` and `--latency-ms` are not used.
 fn run_tcp_marker_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) -> Result<()> {
     let defaults = TcpMarkerCapture::default();

@@ -1,5 +1,8 @@
 //! The steel-node scan job (the first published system, on the digital twin).
 //!
+//! 0. On the twin's cell ([`ScanJob::on_twin`]) the mount and time offset are first
+//!    calibrated ([`crate::jobs::twin_calibration`]); the twin moves the true sensor, the job
+//!    poses its profiles with what the calibration found.
 //! 1. Six straight sweeps on a spherical family around the part centre: φ ∈ {−40°, 0°, 40°} ×
 //!    θ ∈ {−20°, 20°}, 380 mm stand-off, 150 mm each ([`swath_twin::motion::steel_node_sweeps`]).
 //! 2. Along each, the profiler takes a profile every 0.1 mm (1500 profiles × 3200 samples) while
@@ -9,8 +12,9 @@
 //!    ([`swath_acquire::build_cloud`]).
 //! 4. Accuracy against the ground truth: the distance of every valid point to the true surface.
 //!
-//! Frames: everything is in the robot base frame, mm. The sensor is the TCP
-//! (`flange_from_tcp = flange_from_sensor`), so the sweep paths are `base_from_sensor`.
+//! Frames: everything is in the robot base frame, mm. The robot's TCP is the nominal sensor
+//! frame (`flange_from_tcp` = the nominal `flange_from_sensor`), so the sweep paths are where
+//! the nominal sensor would be; the true sensor is off by the install error.
 
 use std::time::Instant;
 
@@ -28,10 +32,7 @@ use swath_twin::sweep::{simulate_sweep_on, Stamping, SweepConfig, SweepRecording
 use swath_twin::Raycaster;
 
 use crate::error::{Error, Result};
-
-/// Transport latency of the demo robot's pose stream, ns: the time offset the demo's cell is
-/// calibrated for.
-pub const DEMO_LATENCY_NANOS: i64 = 12_000_000;
+use crate::jobs::twin_cell::{TwinCell, DEMO_LATENCY_NANOS};
 
 /// Everything that defines one scan job on the twin.
 #[derive(Debug, Clone)]
@@ -44,9 +45,11 @@ pub struct ScanJob {
     pub paths: Vec<LinearPath>,
     /// The simulated profiler.
     pub profiler: ProfilerModel,
-    /// Robot motion and stream; its seed is varied per sweep.
+    /// The twin's side: robot motion and stream, and the mount the simulator moves the sensor
+    /// with (the truth); its seed is varied per sweep.
     pub sweep: SweepConfig,
-    /// How profiles are posed and mapped; its scan id is set per sweep.
+    /// The user's side: how profiles are posed and mapped (the believed mount and time
+    /// offset); its scan id is set per sweep.
     pub acquire: AcquireConfig,
 }
 
@@ -59,6 +62,8 @@ pub struct StageSeconds {
     pub acquire: f64,
     /// Point-to-true-surface distances.
     pub accuracy: f64,
+    /// The reference acquisition and its distances (0 without one).
+    pub reference: f64,
 }
 
 /// What one sweep produced.
@@ -76,33 +81,70 @@ pub struct SweepResult {
     pub distances_mm: Vec<f32>,
     /// Summary of `distances_mm`.
     pub accuracy: DistanceStats,
+    /// Accuracy of the same sweep acquired with a reference configuration (e.g. the nominal
+    /// cell), on every `step`-th profile, when asked for.
+    pub reference_accuracy: Option<(DistanceStats, Vec<f32>)>,
     /// Time per stage.
     pub seconds: StageSeconds,
 }
 
+/// A second acquisition of every sweep to compare with, e.g. with the nominal cell.
+#[derive(Debug, Clone)]
+pub struct Reference {
+    /// How to pose and map the profiles.
+    pub acquire: AcquireConfig,
+    /// Use every `step`-th profile (≥ 1), to keep the comparison cheap.
+    pub step: usize,
+}
+
 impl ScanJob {
     /// The steel-node job of the first published system on `scene`, looking at `center_in_base`
-    /// (the scene's own centre when `None`), with the mount and time offset of `cell`.
+    /// (the scene's own centre when `None`), on a cell known exactly: the twin moves the
+    /// sensor with the mount of `cell`, its robot streams [`DEMO_LATENCY_NANOS`] late, and
+    /// acquisition uses that same mount and latency (what `swath simulate` records).
     pub fn steel_node(scene: Scene, center_in_base: Option<Point3>, cell: &CellConfig, seed: u64) -> Result<Self> {
+        let known = CellConfig { time_offset_ms: DEMO_LATENCY_NANOS as f64 * 1e-6, ..cell.clone() };
+        let tcp = cell.flange_from_sensor;
+        Self::build(scene, center_in_base, (&cell.flange_from_sensor, DEMO_LATENCY_NANOS), &known, &tcp, seed)
+    }
+
+    /// The steel-node job on the twin's cell: the twin moves its true sensor along paths
+    /// planned for the nominal sensor (the robot's TCP is the nominal sensor frame) with its
+    /// true latency, and acquisition uses the mount and time offset of `calibrated` — what a
+    /// calibration found, or the nominal cell itself.
+    pub fn on_twin(scene: Scene, center_in_base: Option<Point3>, twin: &TwinCell, calibrated: &CellConfig, seed: u64) -> Result<Self> {
+        let truth = (&twin.true_flange_from_sensor(), twin.latency_nanos());
+        Self::build(scene, center_in_base, truth, calibrated, &twin.nominal().flange_from_sensor, seed)
+    }
+
+    /// The job with the twin's `(mount, latency ns)`, acquisition by `believed`, and the TCP
+    /// (`flange_from_tcp`, the frame the sweep paths move).
+    fn build(
+        scene: Scene,
+        center_in_base: Option<Point3>,
+        truth: (&Iso3, i64),
+        believed: &CellConfig,
+        flange_from_tcp: &Iso3,
+        seed: u64,
+    ) -> Result<Self> {
         let center_in_base = center_in_base.unwrap_or_else(|| Point3::from(scene.center()));
         let paths = steel_node_sweeps(center_in_base)?;
-        let robot =
-            RobotStreamModel { rate_hz: 50.0, latency_nanos: DEMO_LATENCY_NANOS, jitter_nanos: 100_000.0, ..RobotStreamModel::default() };
+        let robot = RobotStreamModel { rate_hz: 50.0, latency_nanos: truth.1, jitter_nanos: 100_000.0, ..RobotStreamModel::default() };
         let sweep = SweepConfig {
             speed_mm_s: 100.0,
             profile_spacing_mm: 0.1,
-            flange_from_sensor: cell.flange_from_sensor,
-            flange_from_tcp: cell.flange_from_sensor,
+            flange_from_sensor: *truth.0,
+            flange_from_tcp: *flange_from_tcp,
             robot,
             profile_stamping: Stamping::SensorClock,
             seed,
             ..SweepConfig::default()
         };
         let acquire = AcquireConfig {
-            flange_from_sensor: cell.flange_from_sensor,
-            flange_from_tcp: cell.flange_from_sensor,
+            flange_from_sensor: believed.flange_from_sensor,
+            flange_from_tcp: *flange_from_tcp,
             world_from_base: Iso3::identity(),
-            time_offset_nanos: DEMO_LATENCY_NANOS,
+            time_offset_nanos: believed.time_offset_nanos(),
             with_sensor_position: true,
             ..AcquireConfig::default()
         };
@@ -156,8 +198,9 @@ pub fn stamped_poses(recording: &SweepRecording) -> Vec<(i64, Iso3)> {
     recording.poses.iter().map(|p| (p.stamp_nanos, p.base_from_tcp)).collect()
 }
 
-/// Runs sweep `index` of `job`: simulate, acquire, measure accuracy.
-pub fn run_sweep(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Result<SweepResult> {
+/// Runs sweep `index` of `job`: simulate, acquire, measure accuracy — and, with a
+/// `reference`, the accuracy of that acquisition too.
+pub fn run_sweep(job: &ScanJob, prepared: &PreparedScene, index: usize, reference: Option<&Reference>) -> Result<SweepResult> {
     let mut seconds = StageSeconds::default();
     let t = Instant::now();
     let recording = simulate(job, prepared, index)?;
@@ -174,5 +217,25 @@ pub fn run_sweep(job: &ScanJob, prepared: &PreparedScene, index: usize) -> Resul
     let accuracy = stats(&distances_mm);
     seconds.accuracy = t.elapsed().as_secs_f64();
 
-    Ok(SweepResult { index, cloud, report, pose_samples: poses.len(), distances_mm, accuracy, seconds })
+    let t = Instant::now();
+    let reference_accuracy = reference.map(|r| reference_distances(prepared, &recording, &poses, r)).transpose()?;
+    seconds.reference = t.elapsed().as_secs_f64();
+
+    Ok(SweepResult { index, cloud, report, pose_samples: poses.len(), distances_mm, accuracy, reference_accuracy, seconds })
+}
+
+/// Distances to the true surface of every `reference.step`-th profile of `recording` acquired
+/// by `reference.acquire` (valid points only), and their summary.
+fn reference_distances(
+    prepared: &PreparedScene,
+    recording: &SweepRecording,
+    poses: &[(i64, Iso3)],
+    reference: &Reference,
+) -> Result<(DistanceStats, Vec<f32>)> {
+    let profiles: Vec<_> = recording.profiles.iter().step_by(reference.step.max(1)).cloned().collect();
+    let config = AcquireConfig { with_sensor_position: false, ..reference.acquire.clone() };
+    let (cloud, _) = build_cloud(&profiles, poses, &config)?;
+    let mut distances = distances_to_surface(&prepared.raycaster, &cloud.positions);
+    distances.retain(|d| !d.is_nan());
+    Ok((stats(&distances), distances))
 }
