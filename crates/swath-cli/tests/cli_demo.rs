@@ -64,7 +64,8 @@ fn check_calibration(summary: &serde_json::Value) {
     assert!(value("time_offset_error_ms").abs() < 0.05 && value("time_offset_error_ms") != 0.0, "{c}");
     assert!((value("time_offset_ms") - 12.0).abs() < 0.05, "{c}");
     // The cell the scan used is the calibrated one, not the twin's truth handed over.
-    assert_eq!(summary["time_offset_ms"], c["time_offset_ms"]);
+    // (The scan's offset is in whole nanoseconds.)
+    assert!((summary["time_offset_ms"].as_f64().expect("offset") - value("time_offset_ms")).abs() < 1e-6, "{summary}");
     assert_eq!(summary["flange_from_sensor"], c["flange_from_sensor"]);
 }
 

@@ -162,7 +162,7 @@ fn run_calibration_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) 
     Ok(())
 }
 
-/// Records the TCP plan: six touches of the reflective marker (see `swath::jobs::twin_calibration_capture`).
+/// Records the TCP plan: six touches of the reflective marker (see `swath::jobs::twin_tcp_marker_capture`).
 /// The plan's own 10 mm/s and synchronised clock hold: `--speed-mm-s` and `--latency-ms` are not used.
 fn run_tcp_marker_plan(args: &Args, cell: &swath_cell::CellConfig, json: bool) -> Result<()> {
     let defaults = TcpMarkerCapture::default();

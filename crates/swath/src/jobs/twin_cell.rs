@@ -123,9 +123,7 @@ mod tests {
         let lever = 100.0 * r.to_radians();
         assert!(e.mount_error_mm > t - lever && e.mount_error_mm < t + lever, "{e:?}");
         assert_eq!(e.time_offset_error_ms, -12.0);
-        assert_eq!(
-            truth.error_of(&truth.flange_from_sensor, 12.0),
-            CalibrationError { mount_error_mm: 0.0, mount_error_deg: 0.0, time_offset_error_ms: 0.0 }
-        );
+        let exact = truth.error_of(&truth.flange_from_sensor, 12.0);
+        assert!(exact.mount_error_mm < 1e-12 && exact.mount_error_deg < 1e-9 && exact.time_offset_error_ms.abs() < 1e-12, "{exact:?}");
     }
 }
