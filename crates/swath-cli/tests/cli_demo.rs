@@ -166,10 +166,10 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal");
     assert!(nominal > 1.2 && nominal < 1.3, "nominal RMS {nominal} mm");
     // Peak resident memory, measured by the process itself (VmHWM): 490 MB; budget 1.2 GB.
-    if let Some(mb) = summary["peak_memory_mb"].as_f64() {
-        assert!(mb > 300.0 && mb < 1200.0, "peak memory {mb} MB");
-    } else {
-        assert!(!cfg!(target_os = "linux"), "Linux reports VmHWM: {summary}");
+    match summary["peak_memory_mb"].as_f64() {
+        Some(mb) => assert!(mb > 300.0 && mb < 1200.0, "peak memory {mb} MB"),
+        None if cfg!(target_os = "linux") => panic!("Linux reports VmHWM, the summary has no peak_memory_mb: {summary}"),
+        None => eprintln!("peak memory not measured on this system (no /proc/self/status)"),
     }
     let png = std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len();
     assert!(png > 10_000, "cloud.png is {png} bytes");
