@@ -46,6 +46,8 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     // Seed 1 measured 0.0702 mm; σ ≈ 0.02 mm across seeds (module doc).
     let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
     assert!(rms > 0.045 && rms < 0.095, "RMS to the true surface {rms} mm");
+    // Target: the calibrated cell's cloud within 0.1 mm RMS of the true surface.
+    assert!(rms <= 0.1, "RMS to the true surface {rms} mm");
     // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds, 18× the calibrated one.
     let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal rms");
     assert!(nominal > 1.26 && nominal < 1.28, "nominal RMS {nominal} mm");
@@ -163,6 +165,7 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     // Measured 0.0703 mm (the scaled-down demo's 0.0702 at the same seed; σ ≈ 0.02 mm).
     let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
     assert!(rms > 0.045 && rms < 0.095, "RMS {rms} mm");
+    assert!(rms <= 0.1, "target: RMS {rms} mm");
     let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal");
     assert!(nominal > 1.2 && nominal < 1.3, "nominal RMS {nominal} mm");
     // Peak resident memory, measured by the process itself (VmHWM): 490 MB; budget 1.2 GB.

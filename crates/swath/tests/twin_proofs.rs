@@ -1,4 +1,4 @@
-//! The acquisition proofs of the twin issue, end to end through the pipeline: simulated
+//! The acquisition proofs of the twin issue, end to end through the steel-node job: simulated
 //! profiles + the robot's pose stream → interpolated poses → cloud, against the ground truth.
 
 use swath::jobs::steel_node_scan::{simulate, stamped_poses, PreparedScene, ScanJob};
