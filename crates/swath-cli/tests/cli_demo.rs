@@ -29,30 +29,44 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     assert_eq!(summary["sweeps"].as_array().expect("sweeps").len(), 6);
     let scene = info(&out.join("scene.stl"));
     assert!(scene["triangles"].as_u64().expect("triangles") > 100);
+    check_files(&out, &summary);
+    for i in 0..6 {
+        let points = summary["sweeps"][i]["valid_points"].as_u64().expect("valid");
+        assert!(points > 1000, "sweep {i} saw the part: {points} points");
+    }
+    assert!(std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len() > 1000);
+    check_calibration(&summary);
+    // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds (module doc).
+    check_accuracy(&summary, (1.26, 1.28));
+    assert!(summary["nominal_accuracy"]["points"].as_u64().expect("points") > 5000);
+    assert_eq!(summary["sweeps"][0]["unposed_profiles"], 0);
+}
+
+/// The six sweep files (sensor positions and scan ids, the summary's valid points each) and
+/// `cloud.ply` holding all of them, as `swath info` reads them; `summary.valid_points` is their sum.
+fn check_files(out: &Path, summary: &serde_json::Value) {
     let mut total = 0;
     for i in 0..6 {
         let sweep = info(&out.join(format!("sweep_{i}.ply")));
         let attributes: Vec<&str> = sweep["attributes"].as_array().expect("attributes").iter().filter_map(|v| v.as_str()).collect();
-        assert!(attributes.contains(&"sensor_position"), "sweep {i}: {attributes:?}");
-        assert!(attributes.contains(&"scan_id"), "sweep {i}: {attributes:?}");
+        assert!(attributes.contains(&"sensor_position") && attributes.contains(&"scan_id"), "sweep {i}: {attributes:?}");
         let points = sweep["points"].as_u64().expect("points");
-        assert!(points > 1000, "sweep {i} saw the part: {points} points");
-        assert_eq!(points, summary["sweeps"][i]["valid_points"].as_u64().expect("valid"));
+        assert_eq!(points, summary["sweeps"][i]["valid_points"].as_u64().expect("valid"), "sweep {i}");
         total += points;
     }
     assert_eq!(info(&out.join("cloud.ply"))["points"].as_u64(), Some(total));
-    assert!(std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len() > 1000);
-    check_calibration(&summary);
-    // Seed 1 measured 0.0702 mm; σ ≈ 0.02 mm across seeds (module doc).
+    assert_eq!(summary["valid_points"].as_u64(), Some(total));
+}
+
+/// The cloud's RMS to the true surface with the calibrated cell — seed 1 measured 0.0702 mm
+/// (scaled down) and 0.0703 mm (full size), σ ≈ 0.02 mm across seeds; target ≤ 0.1 mm — and
+/// with the nominal cell, within `nominal_mm`.
+fn check_accuracy(summary: &serde_json::Value, nominal_mm: (f64, f64)) {
     let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
     assert!(rms > 0.045 && rms < 0.095, "RMS to the true surface {rms} mm");
-    // Target: the calibrated cell's cloud within 0.1 mm RMS of the true surface.
-    assert!(rms <= 0.1, "RMS to the true surface {rms} mm");
-    // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds, 18× the calibrated one.
+    assert!(rms <= 0.1, "target: RMS to the true surface {rms} mm");
     let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal rms");
-    assert!(nominal > 1.26 && nominal < 1.28, "nominal RMS {nominal} mm");
-    assert!(summary["nominal_accuracy"]["points"].as_u64().expect("points") > 5000);
-    assert_eq!(summary["sweeps"][0]["unposed_profiles"], 0);
+    assert!(nominal > nominal_mm.0 && nominal < nominal_mm.1, "nominal RMS {nominal} mm");
 }
 
 /// The calibration the demo reports, against the twin's truth (1.1 mm, 0.5°, 12 ms before it).
@@ -156,18 +170,11 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     // (identical across seeds).
     assert_eq!(summary["points"].as_u64(), Some(6 * 1501 * 3200));
     assert_eq!(summary["valid_points"].as_u64(), Some(18_738_619));
-    assert_eq!(info(&out.join("cloud.ply"))["points"].as_u64(), Some(18_738_619));
-    for i in 0..6 {
-        let sweep = info(&out.join(format!("sweep_{i}.ply")));
-        assert_eq!(sweep["points"], summary["sweeps"][i]["valid_points"], "sweep {i}");
-    }
+    check_files(&out, &summary);
     check_calibration(&summary);
-    // Measured 0.0703 mm (the scaled-down demo's 0.0702 at the same seed; σ ≈ 0.02 mm).
-    let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
-    assert!(rms > 0.045 && rms < 0.095, "RMS {rms} mm");
-    assert!(rms <= 0.1, "target: RMS {rms} mm");
-    let nominal = summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal");
-    assert!(nominal > 1.2 && nominal < 1.3, "nominal RMS {nominal} mm");
+    // Measured: calibrated 0.0703 mm (the scaled-down demo's 0.0702 at the same seed),
+    // nominal 1.244 mm (every 10th profile).
+    check_accuracy(&summary, (1.22, 1.27));
     // Peak resident memory, measured by the process itself (VmHWM): 490 MB; budget 1.2 GB.
     match summary["peak_memory_mb"].as_f64() {
         Some(mb) => assert!(mb > 300.0 && mb < 1200.0, "peak memory {mb} MB"),
