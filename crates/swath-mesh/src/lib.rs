@@ -1,117 +1,29 @@
-//! # swath-mesh — triangle meshes
+//! # swath-mesh — triangle meshes and the queries on them
 //!
 //! [`TriMesh`]: vertices (f32, mm) and triangles as vertex-index triples, counter-clockwise
 //! seen from outside (so the right-hand normal points out). Readers, writers, the twin's
 //! scenes and later reconstruction all share this one type.
+//!
+//! [`Raycaster`] is our own exact f64 BVH over a mesh ([`bvh`]; parry3d's f32 ray test leaves
+//! holes on shared edges): watertight ray casting and occlusion ([`raycast`]), closest points
+//! ([`closest`]) and parallel point-to-surface distances with their statistics ([`distance`]).
+//! Registration to CAD, deviation, analysis, planning and the twin's simulated sensors query
+//! meshes through it. Every coordinate is in the mesh's own frame, mm.
 
-use swath_geom::Iso3;
-
-/// An indexed triangle mesh, positions in mm.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct TriMesh {
-    /// Vertex positions, mm.
-    pub vertices: Vec<[f32; 3]>,
-    /// Triangles as indices into `vertices`, counter-clockwise seen from outside.
-    pub triangles: Vec<[u32; 3]>,
-    /// Optional per-vertex unit normals.
-    pub vertex_normals: Option<Vec<[f32; 3]>>,
-}
-
-/// A triangle index that points past the vertex list.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("triangle {triangle} refers to vertex {vertex}, but the mesh has {vertices} vertices")]
-pub struct BadTriangle {
-    /// Index of the triangle.
-    pub triangle: usize,
-    /// The offending vertex index.
-    pub vertex: u32,
-    /// Number of vertices.
-    pub vertices: usize,
-}
-
-impl TriMesh {
-    /// Number of triangles.
-    pub fn triangle_count(&self) -> usize {
-        self.triangles.len()
-    }
-
-    /// Checks that every triangle index refers to an existing vertex.
-    pub fn validate(&self) -> Result<(), BadTriangle> {
-        let n = self.vertices.len();
-        for (t, tri) in self.triangles.iter().enumerate() {
-            if let Some(&v) = tri.iter().find(|&&v| v as usize >= n) {
-                return Err(BadTriangle { triangle: t, vertex: v, vertices: n });
-            }
-        }
-        Ok(())
-    }
-
-    /// Unit normal of triangle `t` (right-hand rule); zero for a degenerate triangle.
-    pub fn face_normal(&self, t: usize) -> [f32; 3] {
-        let [a, b, c] = self.triangles[t].map(|i| self.vertices[i as usize]);
-        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-        let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-        let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-        if len > 0.0 {
-            n.map(|x| x / len)
-        } else {
-            [0.0; 3]
-        }
-    }
-
-    /// Appends `other`, renumbering its triangles.
-    pub fn append(&mut self, other: &TriMesh) {
-        let base = self.vertices.len() as u32;
-        self.vertices.extend_from_slice(&other.vertices);
-        self.triangles.extend(other.triangles.iter().map(|t| t.map(|i| i + base)));
-        self.vertex_normals = None;
-    }
-
-    /// The mesh with every vertex mapped through `to_from_mesh` (mm).
-    pub fn transformed(&self, to_from_mesh: &Iso3) -> TriMesh {
-        let vertices = self
-            .vertices
-            .iter()
-            .map(|v| {
-                let p = to_from_mesh * nalgebra_point(v);
-                [p.x as f32, p.y as f32, p.z as f32]
-            })
-            .collect();
-        TriMesh { vertices, triangles: self.triangles.clone(), vertex_normals: None }
-    }
-
-    /// Axis-aligned bounds (min, max) of the vertices, or `None` for an empty mesh.
-    pub fn bounds(&self) -> Option<([f32; 3], [f32; 3])> {
-        let first = *self.vertices.first()?;
-        Some(self.vertices.iter().fold((first, first), |(mut lo, mut hi), v| {
-            for k in 0..3 {
-                lo[k] = lo[k].min(v[k]);
-                hi[k] = hi[k].max(v[k]);
-            }
-            (lo, hi)
-        }))
-    }
-}
-
-fn nalgebra_point(v: &[f32; 3]) -> swath_geom::Point3 {
-    swath_geom::Point3::new(v[0] as f64, v[1] as f64, v[2] as f64)
-}
-
+pub mod bvh;
+pub mod closest;
+pub mod distance;
+pub mod error;
+mod primitives;
+pub mod raycast;
+mod split_clip;
 #[cfg(test)]
-mod tests {
-    use super::*;
+mod test_meshes;
+mod trimesh;
 
-    #[test]
-    fn bad_index_is_reported() {
-        let m = TriMesh { vertices: vec![[0.0; 3]; 3], triangles: vec![[0, 1, 2], [0, 1, 5]], vertex_normals: None };
-        assert_eq!(m.validate(), Err(BadTriangle { triangle: 1, vertex: 5, vertices: 3 }));
-    }
-
-    #[test]
-    fn counter_clockwise_triangle_normal_points_up() {
-        let m =
-            TriMesh { vertices: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], triangles: vec![[0, 1, 2]], vertex_normals: None };
-        assert_eq!(m.face_normal(0), [0.0, 0.0, 1.0]);
-    }
-}
+pub use bvh::Raycaster;
+pub use closest::Closest;
+pub use distance::{distances_to_mesh, distances_to_surface, stats, DistanceStats};
+pub use error::{Error, Result};
+pub use raycast::Hit;
+pub use trimesh::{BadTriangle, TriMesh};

@@ -6,9 +6,9 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use swath_geom::{Iso3, Point3};
+use swath_mesh::Raycaster;
 use swath_twin::motion::{steel_node_sweeps, Path};
 use swath_twin::profiler::ProfilerModel;
-use swath_twin::raycast::Raycaster;
 use swath_twin::scanner::{SimulatedSensor, Surface};
 use swath_twin::scene::builtin_scene;
 use swath_twin::sweep::{simulate_sweep_on, SweepConfig};

@@ -4,25 +4,9 @@
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
-    /// A mesh has no triangles, so nothing can be ray cast or measured against it.
-    #[error("mesh '{name}' has no triangles ({vertices} vertices)")]
-    EmptyMesh {
-        /// Name of the mesh or scene.
-        name: String,
-        /// Number of vertices it has.
-        vertices: usize,
-    },
-    /// A triangle refers to a vertex past the end of the vertex list.
+    /// A mesh the ray caster cannot be built over (empty, bad index, non-finite vertex).
     #[error(transparent)]
-    BadTriangle(#[from] swath_mesh::BadTriangle),
-    /// A vertex coordinate is NaN or infinite.
-    #[error("vertex {vertex} has a non-finite coordinate {coordinate:?} mm")]
-    NonFiniteVertex {
-        /// Index of the vertex.
-        vertex: usize,
-        /// Its coordinates, mm.
-        coordinate: [f32; 3],
-    },
+    Mesh(#[from] swath_mesh::Error),
     /// A scene name that is not built in.
     #[error("unknown scene '{name}'; known scenes: {known}")]
     UnknownScene {

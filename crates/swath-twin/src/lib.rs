@@ -9,9 +9,9 @@
 //!   [`scene::builtin_scene`] (steel node, ceramic plates on a belt, double-hull cell, NDE plate,
 //!   sphere, flat plate, cuboid — see [`scenes`]), user meshes via [`scene::Scene::from_mesh`],
 //!   closed outward building blocks in [`primitives`].
-//! * [`Raycaster`] — watertight f64 ray casting (no holes along mesh edges) and closest-point
-//!   queries over a BVH; [`distance`] turns it into ground-truth accuracy (point-to-surface
-//!   distances and their statistics).
+//! * [`Raycaster`] — swath-mesh's watertight f64 ray casting (no holes along mesh edges) and
+//!   closest-point queries over its own BVH, re-exported; [`distance`] turns it into ground-truth
+//!   accuracy against a scene (point-to-surface distances and their statistics).
 //! * Simulated sensors ([`profiler`], [`lidar`], behind [`scanner`]) ray cast the scene from a
 //!   true sensor pose; robots, conveyors and rotary stages ([`robot`], [`conveyor`], [`rotary`],
 //!   [`motion`], [`sweep`]) move them and report poses with latency and jitter ([`noise`]).
@@ -31,7 +31,6 @@ pub mod noise;
 pub mod plans;
 pub mod primitives;
 pub mod profiler;
-pub mod raycast;
 pub mod robot;
 pub mod rotary;
 pub mod scanner;
@@ -45,9 +44,9 @@ pub use error::{Error, Result};
 pub use lidar::LidarModel;
 pub use motion::{spherical_sweeps, steel_node_sweeps, ArcOrientation, ArcPath, LinearPath, MotionProfile, Path, Trajectory};
 pub use profiler::ProfilerModel;
-pub use raycast::{Closest, Hit, Raycaster};
 pub use robot::{PoseSample, RobotStreamModel};
 pub use rotary::{simulate_rotary, vertical_scan_mount, RotaryRecording, RotaryStage, RotarySweepConfig};
 pub use scanner::{Scanner, ScannerInfo, ScannerKind, Simulated, SimulatedSensor, Surface};
 pub use scene::{builtin_scene, builtin_scene_names, Material, Part, Scene};
+pub use swath_mesh::{Closest, Hit, Raycaster};
 pub use sweep::{simulate_sweep, simulate_sweep_on, Stamping, SweepConfig, SweepRecording};

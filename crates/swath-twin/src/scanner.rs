@@ -16,7 +16,7 @@ use swath_cloud::Profile;
 use swath_geom::Iso3;
 
 use crate::error::{Error, Result};
-use crate::raycast::Raycaster;
+use swath_mesh::Raycaster;
 
 /// How a scanner measures distance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -7,9 +7,9 @@
 //! [`Scene::from_mesh`]; [`SceneBuilder`] assembles new ones part by part.
 
 use crate::error::{Error, Result};
-use crate::raycast::Raycaster;
 use std::ops::Range;
 use swath_geom::Iso3;
+use swath_mesh::Raycaster;
 use swath_mesh::TriMesh;
 
 /// A surface material as the simulated sensors see it.
@@ -77,8 +77,8 @@ impl Scene {
     /// A BVH ray caster over the scene mesh (base frame, mm); errors on an empty or invalid mesh.
     pub fn raycaster(&self) -> Result<Raycaster> {
         Raycaster::new(&self.mesh).map_err(|e| match e {
-            Error::EmptyMesh { vertices, .. } => Error::EmptyMesh { name: self.name.clone(), vertices },
-            other => other,
+            swath_mesh::Error::EmptyMesh { vertices, .. } => swath_mesh::Error::EmptyMesh { name: self.name.clone(), vertices }.into(),
+            other => other.into(),
         })
     }
 
@@ -161,7 +161,7 @@ impl SceneBuilder {
                 why: format!("the scene has {} materials", self.scene.materials.len()),
             });
         }
-        mesh_in_part.validate()?;
+        mesh_in_part.validate().map_err(swath_mesh::Error::from)?;
         let start = self.scene.mesh.triangles.len();
         self.scene.mesh.append(&mesh_in_part.transformed(&base_from_part));
         let end = self.scene.mesh.triangles.len();

@@ -32,10 +32,10 @@ use crate::error::{Error, Result};
 use crate::motion::{MotionProfile, Path, Trajectory};
 use crate::noise::{gauss, mix64};
 use crate::profiler::ProfilerModel;
-use crate::raycast::Raycaster;
 use crate::robot::{PoseSample, RobotStreamModel};
 use crate::scanner::{SimulatedSensor, Surface};
 use crate::scene::Scene;
+use swath_mesh::Raycaster;
 
 /// Which clock a profile's stamp is on.
 #[derive(Debug, Clone, Copy, PartialEq)]

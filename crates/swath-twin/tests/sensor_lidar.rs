@@ -5,8 +5,8 @@ mod sensor_util;
 use approx::assert_relative_eq;
 use sensor_util::aabox;
 use swath_geom::Iso3;
+use swath_mesh::Raycaster;
 use swath_twin::lidar::LidarModel;
-use swath_twin::raycast::Raycaster;
 use swath_twin::scanner::{ScannerKind, SimulatedSensor, Surface};
 
 /// Room interior x ∈ [−2000, 3000], y ∈ [−1000, 1000], z ∈ [−1500, 2500] mm.

@@ -6,8 +6,8 @@ mod sensor_util;
 use approx::assert_relative_eq;
 use sensor_util::{aabox, boxes, looking_down_at};
 use swath_geom::{Iso3, Vector3};
+use swath_mesh::Raycaster;
 use swath_twin::profiler::ProfilerModel;
-use swath_twin::raycast::Raycaster;
 use swath_twin::scanner::{Scanner, ScannerKind, Simulated, SimulatedSensor, Surface};
 
 /// A noise-free profiler with `samples` samples across the LJ-X8400 line.

@@ -6,16 +6,16 @@
 //! `steel_node_plan` replays 16 poses (every 10 mm) of each of the six passes of the steel-node
 //! scan plan (the demo's workload); `steel_node` and `sphere` use one pose in the middle of a pass.
 //!
-//! Run: `cargo bench -p swath-twin --bench raycast -- --sample-size 10`.
+//! Run: `cargo bench -p swath-mesh --bench raycast -- --sample-size 10`.
 #![allow(missing_docs)] // criterion_group! generates an undocumented public function
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use swath_geom::{Iso3, Point3};
+use swath_mesh::Raycaster;
 use swath_twin::motion::{spherical_sweeps, steel_node_sweeps, Path};
 use swath_twin::profiler::ProfilerModel;
-use swath_twin::raycast::Raycaster;
 use swath_twin::scene::builtin_scene;
 
 /// Farthest a laser ray is followed, mm (beyond the LJ-X8400's 440 mm range).

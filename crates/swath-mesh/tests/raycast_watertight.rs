@@ -1,8 +1,8 @@
 //! Watertightness and accuracy of the f64 ray caster on grid-aligned meshes whose shared edges
 //! and vertices are hit exactly by grids of rays (ground truth: ray–plane geometry).
 
+use swath_mesh::Raycaster;
 use swath_mesh::TriMesh;
-use swath_twin::Raycaster;
 
 /// A `cells`×`cells` grid of 1 mm squares (two triangles each, diagonal split) at z = 0 with its
 /// lower corner at `corner` (mm), triangles counter-clockwise seen from +z.
