@@ -17,6 +17,10 @@
 //! [`session`] records a whole capture (profiles, poses, cell, ground truth) to MCAP so that
 //! Foxglove shows it and replay is bit-exact.
 //!
+//! [`Scanner`] is the one driver interface for profile sources (real sensors in the device
+//! service, [`RecordedScanner`] for sessions, the twin's simulated sensors through an adapter);
+//! it hands out stamped profiles and never takes the robot's pose.
+//!
 //! ```
 //! use swath_acquire::{build_cloud, AcquireConfig};
 //! use swath_cloud::Profile;
@@ -35,13 +39,17 @@
 
 pub mod encoder;
 pub mod error;
+pub mod recorded;
 pub mod rotary;
+pub mod scanner;
 pub mod session;
 pub mod stream;
 pub mod sync;
 
 pub use encoder::{build_cloud_encoder, unwrap_counts, EncoderConfig};
 pub use error::{Error, Result};
+pub use recorded::RecordedScanner;
 pub use rotary::{build_cloud_rotary, RotaryConfig};
+pub use scanner::{Scanner, ScannerInfo, ScannerKind};
 pub use stream::{cloud_from_rows, PosedRow, StreamingAcquirer};
 pub use sync::{build_cloud, AcquireConfig, AcquireReport, UnposedRow};

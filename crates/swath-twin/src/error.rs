@@ -25,14 +25,6 @@ pub enum Error {
         /// The rule it breaks.
         why: String,
     },
-    /// A recorded scanner has handed out every profile it holds.
-    #[error("the recording '{name}' has no more profiles (it held {profiles})")]
-    Exhausted {
-        /// Name of the recording.
-        name: String,
-        /// How many profiles it held.
-        profiles: usize,
-    },
 }
 
 /// Result with the twin [`Error`].

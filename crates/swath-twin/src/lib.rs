@@ -46,7 +46,7 @@ pub use motion::{spherical_sweeps, steel_node_sweeps, ArcOrientation, ArcPath, L
 pub use profiler::ProfilerModel;
 pub use robot::{PoseSample, RobotStreamModel};
 pub use rotary::{simulate_rotary, vertical_scan_mount, RotaryRecording, RotaryStage, RotarySweepConfig};
-pub use scanner::{Scanner, ScannerInfo, ScannerKind, Simulated, SimulatedSensor, Surface};
+pub use scanner::{Simulated, SimulatedScanner, SimulatedSensor, Surface};
 pub use scene::{builtin_scene, builtin_scene_names, Material, Part, Scene};
 pub use swath_mesh::{Closest, Hit, Raycaster};
 pub use sweep::{simulate_sweep, simulate_sweep_on, Stamping, SweepConfig, SweepRecording};

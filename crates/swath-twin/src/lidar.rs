@@ -21,7 +21,8 @@ use swath_geom::{Iso3, Vector3};
 
 use crate::error::{Error, Result};
 use crate::noise::{chance, chunk_rng, gauss, CHUNK_SAMPLES};
-use crate::scanner::{ScannerInfo, ScannerKind, SimulatedSensor, Surface};
+use crate::scanner::{SimulatedSensor, Surface};
+use swath_acquire::{ScannerInfo, ScannerKind};
 
 /// Parameters of a simulated 2D LiDAR (see the module docs for the model).
 #[derive(Debug, Clone, PartialEq)]

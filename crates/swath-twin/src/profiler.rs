@@ -32,7 +32,8 @@ use swath_geom::{Iso3, Point3, Vector3};
 
 use crate::error::{Error, Result};
 use crate::noise::{chance, chunk_rng, gauss, CHUNK_SAMPLES};
-use crate::scanner::{ScannerInfo, ScannerKind, SimulatedSensor, Surface};
+use crate::scanner::{SimulatedSensor, Surface};
+use swath_acquire::{ScannerInfo, ScannerKind};
 use swath_mesh::{Hit, Raycaster};
 
 /// Parameters of a simulated line profiler (see the module docs for the model).

@@ -1,57 +1,25 @@
-//! One driver interface for every scanner: simulated devices now, recorded sessions and real
-//! hardware later.
+//! The simulated side of the scanner interface: sensors that need the TRUE pose.
 //!
-//! A [`Scanner`] produces one [`Profile`] per call. The caller passes the TRUE pose of the
-//! sensor at the exposure (`world_from_sensor`, mm) and the stamp to put on the profile: a
-//! simulated scanner ray casts from that pose; a recorded session or a hardware driver ignores
-//! the pose (the real world supplies it) and returns what it read. Profile samples are always
-//! in the sensor frame (X along the line, Z the measuring direction, mm).
+//! The driver interface real sensors and recordings implement is [`swath_acquire::Scanner`]:
+//! it hands out stamped profiles and never takes the robot's pose. A simulated sensor must ray
+//! cast from the true sensor pose at each exposure (`world_from_sensor`, mm), so it takes that
+//! pose through its own types here. Profile samples are always in the sensor frame (X along
+//! the line, Z the measuring direction, mm).
 //!
 //! The simulated devices ([`crate::profiler::ProfilerModel`], [`crate::lidar::LidarModel`])
 //! implement [`SimulatedSensor`], a pure `&self` function of (surface, pose, stamp, seq), so a
-//! whole sweep can be simulated in parallel; [`Simulated`] wraps one into a stateful
-//! [`Scanner`] that numbers its profiles.
+//! whole sweep can be simulated in parallel; [`Simulated`] wraps one into a stateful device
+//! that numbers its profiles, and [`SimulatedScanner`] drives it through a list of true
+//! exposures so that it is a [`Scanner`] like any other.
 
+use std::collections::VecDeque;
+
+use swath_acquire::scanner::{Scanner, ScannerInfo};
 use swath_cloud::Profile;
 use swath_geom::Iso3;
 
 use crate::error::{Error, Result};
 use swath_mesh::Raycaster;
-
-/// How a scanner measures distance.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ScannerKind {
-    /// Laser triangulation (a line profiler: laser fan plus an offset camera).
-    Triangulation,
-    /// Time of flight (a 2D LiDAR).
-    TimeOfFlight,
-}
-
-/// What a scanner is: the facts a pipeline needs before the first profile arrives.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ScannerInfo {
-    /// Model name, e.g. "Keyence LJ-X8400 (simulated)".
-    pub model: String,
-    /// Measuring principle.
-    pub kind: ScannerKind,
-    /// Samples in every profile (valid or not).
-    pub samples_per_profile: usize,
-    /// Highest profile (scan) rate, Hz.
-    pub max_rate_hz: f64,
-    /// Nearest measurable distance along Z (profiler) or the beam (LiDAR), mm.
-    pub min_range_mm: f64,
-    /// Farthest measurable distance along Z (profiler) or the beam (LiDAR), mm.
-    pub max_range_mm: f64,
-}
-
-/// A source of profiles.
-pub trait Scanner {
-    /// Model, kind, samples per profile, rate and range limits.
-    fn info(&self) -> ScannerInfo;
-    /// The next profile, stamped `stamp_nanos`. `world_from_sensor` is the true sensor pose at
-    /// the exposure (mm); simulated scanners measure from it, recorded or real ones ignore it.
-    fn next_profile(&mut self, world_from_sensor: &Iso3, stamp_nanos: i64) -> Result<Profile>;
-}
 
 /// The scene as a simulated sensor sees it: a ray caster (world frame, mm) plus the diffuse
 /// reflectance (0…1) of every triangle.
@@ -141,16 +109,47 @@ impl<'a, S: SimulatedSensor> Simulated<'a, S> {
     pub fn new(sensor: S, surface: &'a Surface<'a>) -> Self {
         Self { sensor, surface, next_seq: 0 }
     }
-}
 
-impl<S: SimulatedSensor> Scanner for Simulated<'_, S> {
-    fn info(&self) -> ScannerInfo {
-        self.sensor.info()
-    }
-
-    fn next_profile(&mut self, world_from_sensor: &Iso3, stamp_nanos: i64) -> Result<Profile> {
+    /// The next profile, measured from the true sensor pose `world_from_sensor` (mm) and
+    /// stamped `stamp_nanos`.
+    pub fn measure_next(&mut self, world_from_sensor: &Iso3, stamp_nanos: i64) -> Result<Profile> {
         let profile = self.sensor.measure(self.surface, world_from_sensor, stamp_nanos, self.next_seq)?;
         self.next_seq += 1;
         Ok(profile)
+    }
+
+    /// A [`Scanner`] that measures at each of `exposures` in turn: (stamp ns, true
+    /// `world_from_sensor`, mm), then ends.
+    pub fn along(self, exposures: impl IntoIterator<Item = (i64, Iso3)>) -> SimulatedScanner<'a, S> {
+        SimulatedScanner { device: self, exposures: exposures.into_iter().collect() }
+    }
+}
+
+/// A simulated sensor driven through a fixed list of true exposures: the adapter that makes
+/// it a [`Scanner`] (the pose stays on the simulated side).
+pub struct SimulatedScanner<'a, S: SimulatedSensor> {
+    device: Simulated<'a, S>,
+    exposures: VecDeque<(i64, Iso3)>,
+}
+
+impl<S: SimulatedSensor> SimulatedScanner<'_, S> {
+    /// Exposures not yet measured.
+    pub fn remaining(&self) -> usize {
+        self.exposures.len()
+    }
+}
+
+impl<S: SimulatedSensor> Scanner for SimulatedScanner<'_, S> {
+    type Error = Error;
+
+    fn info(&self) -> ScannerInfo {
+        self.device.sensor.info()
+    }
+
+    fn next_profile(&mut self) -> Result<Option<Profile>> {
+        let Some((stamp_nanos, world_from_sensor)) = self.exposures.pop_front() else {
+            return Ok(None);
+        };
+        self.device.measure_next(&world_from_sensor, stamp_nanos).map(Some)
     }
 }

@@ -4,10 +4,11 @@ mod sensor_util;
 
 use approx::assert_relative_eq;
 use sensor_util::aabox;
+use swath_acquire::ScannerKind;
 use swath_geom::Iso3;
 use swath_mesh::Raycaster;
 use swath_twin::lidar::LidarModel;
-use swath_twin::scanner::{ScannerKind, SimulatedSensor, Surface};
+use swath_twin::scanner::{SimulatedSensor, Surface};
 
 /// Room interior x ∈ [−2000, 3000], y ∈ [−1000, 1000], z ∈ [−1500, 2500] mm.
 const LO: [f64; 3] = [-2000.0, -1000.0, -1500.0];

@@ -5,10 +5,11 @@ mod sensor_util;
 
 use approx::assert_relative_eq;
 use sensor_util::{aabox, boxes, looking_down_at};
+use swath_acquire::{Scanner, ScannerKind};
 use swath_geom::{Iso3, Vector3};
 use swath_mesh::Raycaster;
 use swath_twin::profiler::ProfilerModel;
-use swath_twin::scanner::{Scanner, ScannerKind, Simulated, SimulatedSensor, Surface};
+use swath_twin::scanner::{Simulated, SimulatedSensor, Surface};
 
 /// A noise-free profiler with `samples` samples across the LJ-X8400 line.
 fn clean_profiler(samples: usize) -> ProfilerModel {
@@ -204,13 +205,33 @@ fn scanner_driver_numbers_and_stamps_profiles() {
     let raycaster = plate();
     let surface = Surface::uniform(&raycaster, 1.0).unwrap();
     let mut scanner = Simulated::new(clean_profiler(32), &surface);
-    let info = scanner.info();
+    let info = scanner.sensor.info();
     assert_eq!(info.kind, ScannerKind::Triangulation);
     assert_eq!((info.samples_per_profile, info.min_range_mm, info.max_range_mm, info.max_rate_hz), (32, 320.0, 440.0, 16_000.0));
     let pose = looking_down_at([0.0, 0.0, 400.0]);
-    let first = scanner.next_profile(&pose, 1_000).unwrap();
-    let second = scanner.next_profile(&pose, 2_000).unwrap();
+    let first = scanner.measure_next(&pose, 1_000).unwrap();
+    let second = scanner.measure_next(&pose, 2_000).unwrap();
     assert_eq!((first.seq, first.stamp_nanos, second.seq, second.stamp_nanos), (0, 1_000, 1, 2_000));
+}
+
+#[test]
+fn simulated_scanner_measures_its_exposures_in_order_then_ends() {
+    let raycaster = plate();
+    let surface = Surface::uniform(&raycaster, 1.0).unwrap();
+    // The plate top is z = 0; sensors 400 and 380 mm above it see it at Z = 400 and 380 mm.
+    let exposures = [(5_000, looking_down_at([0.0, 0.0, 400.0])), (6_000, looking_down_at([10.0, 0.0, 380.0]))];
+    let mut scanner = Simulated::new(clean_profiler(32), &surface).along(exposures);
+    assert_eq!(scanner.info().kind, ScannerKind::Triangulation);
+    assert_eq!(scanner.remaining(), 2);
+    for (seq, (stamp, height)) in [(5_000, 400.0f32), (6_000, 380.0)].into_iter().enumerate() {
+        let profile = scanner.next_profile().unwrap().expect("an exposure is left");
+        assert_eq!((profile.seq, profile.stamp_nanos), (seq as u64, stamp));
+        let valid: Vec<f32> = profile.z_mm.iter().copied().filter(|z| z.is_finite()).collect();
+        assert_eq!(valid.len(), 32, "a clean profiler sees the whole plate");
+        assert!(valid.iter().all(|z| (z - height).abs() < 1e-3), "{valid:?} vs {height}");
+    }
+    assert!(scanner.next_profile().unwrap().is_none(), "no exposures left");
+    assert_eq!(scanner.remaining(), 0);
 }
 
 #[test]

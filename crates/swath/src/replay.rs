@@ -2,6 +2,7 @@
 //!
 //! A session holds the cell configuration it was captured with (TOML), so replaying it needs
 //! nothing else; a calibration file or an explicit time offset override what the cell says.
+//! To hand a session's profiles out one by one, use [`swath_acquire::RecordedScanner`].
 
 use swath_acquire::session::{Session, SessionMeta, Truth};
 use swath_acquire::{build_cloud, AcquireConfig, AcquireReport};
@@ -9,8 +10,6 @@ use swath_cell::{Calibration, CellConfig};
 use swath_cloud::PointCloud;
 use swath_geom::pose::Convention;
 
-use swath_cloud::Profile;
-use swath_twin::scanner::{Scanner, ScannerInfo, ScannerKind};
 use swath_twin::sweep::SweepRecording;
 
 use crate::error::{Error, Result};
@@ -111,56 +110,4 @@ pub fn build_session_cloud(session: &Session, overrides: &BuildOverrides) -> Res
     let config = acquire_config(session, overrides)?;
     let (cloud, report) = build_cloud(&session.profiles, &session.poses, &config)?;
     Ok((cloud, report, config))
-}
-
-/// A recorded session as a [`Scanner`]: the same driver interface as the simulated devices and
-/// (later) real hardware. It ignores the pose and stamp it is given and hands out the recorded
-/// profiles, stamps and all, in order; past the last one it answers
-/// [`swath_twin::Error::Exhausted`].
-#[derive(Debug, Clone)]
-pub struct RecordedScanner {
-    name: String,
-    profiles: Vec<Profile>,
-    next: usize,
-    info: ScannerInfo,
-}
-
-impl RecordedScanner {
-    /// A scanner replaying the profiles of `session`; `kind` says what measured them.
-    pub fn new(session: &Session, kind: ScannerKind) -> Self {
-        let profiles = session.profiles.clone();
-        let z = profiles.iter().flat_map(|p| p.z_mm.iter().copied()).filter(|z| z.is_finite());
-        let (min_z, max_z) = z.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(f64::from(v)), hi.max(f64::from(v))));
-        let shortest_period = profiles.windows(2).map(|w| w[1].stamp_nanos - w[0].stamp_nanos).filter(|&d| d > 0).min();
-        let info = ScannerInfo {
-            model: format!("recording: {}", session.meta.name),
-            kind,
-            samples_per_profile: profiles.first().map_or(0, Profile::len),
-            max_rate_hz: shortest_period.map_or(0.0, |d| 1e9 / d as f64),
-            min_range_mm: if min_z.is_finite() { min_z } else { 0.0 },
-            max_range_mm: if max_z.is_finite() { max_z } else { 0.0 },
-        };
-        Self { name: session.meta.name.clone(), profiles, next: 0, info }
-    }
-
-    /// Profiles not yet handed out.
-    pub fn remaining(&self) -> usize {
-        self.profiles.len() - self.next
-    }
-}
-
-impl Scanner for RecordedScanner {
-    fn info(&self) -> ScannerInfo {
-        self.info.clone()
-    }
-
-    fn next_profile(&mut self, _world_from_sensor: &swath_geom::Iso3, _stamp_nanos: i64) -> swath_twin::Result<Profile> {
-        let profile = self
-            .profiles
-            .get(self.next)
-            .cloned()
-            .ok_or_else(|| swath_twin::Error::Exhausted { name: self.name.clone(), profiles: self.profiles.len() })?;
-        self.next += 1;
-        Ok(profile)
-    }
 }

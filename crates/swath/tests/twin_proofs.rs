@@ -79,8 +79,8 @@ fn noisy_sweeps_report_the_noise_they_were_given() {
 
 #[test]
 fn a_recorded_session_is_a_scanner_like_the_simulated_ones() {
-    use swath::replay::{record_session, RecordedScanner};
-    use swath_twin::scanner::{Scanner, ScannerKind};
+    use swath::replay::record_session;
+    use swath_acquire::{RecordedScanner, Scanner, ScannerKind};
     let job = small_job(0.02, 0.0);
     let prepared = PreparedScene::new(&job.scene).expect("bvh");
     let session = record_session(&job, &prepared, &[0], &CellConfig::default()).expect("session");
@@ -89,7 +89,7 @@ fn a_recorded_session_is_a_scanner_like_the_simulated_ones() {
     let rate = scanner.info().max_rate_hz;
     assert!((rate - job.sweep.speed_mm_s / job.sweep.profile_spacing_mm).abs() < 1.0, "profile rate {rate} Hz");
     for expected in &session.profiles {
-        let got = scanner.next_profile(&swath_geom::Iso3::identity(), 0).expect("profile");
+        let got = scanner.next_profile().expect("infallible").expect("profile");
         // Bit for bit (NaN ≠ NaN under ==, so compare the bits).
         let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!((got.stamp_nanos, got.seq), (expected.stamp_nanos, expected.seq));
@@ -97,6 +97,6 @@ fn a_recorded_session_is_a_scanner_like_the_simulated_ones() {
         assert_eq!(bits(&got.z_mm), bits(&expected.z_mm));
         assert_eq!(got.intensity, expected.intensity);
     }
-    let err = scanner.next_profile(&swath_geom::Iso3::identity(), 0).expect_err("exhausted");
-    assert!(err.to_string().contains("no more profiles"), "{err}");
+    assert!(scanner.next_profile().expect("infallible").is_none(), "exhausted");
+    assert_eq!(scanner.remaining(), 0);
 }
