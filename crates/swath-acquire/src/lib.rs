@@ -9,6 +9,7 @@
 //! | robot | `(stamp_nanos, base_from_tcp)` stream | [`build_cloud`], streaming: [`StreamingAcquirer`] |
 //! | conveyor | one wrapping encoder count per profile | [`build_cloud_encoder`] |
 //! | rotary stage | `(stamp_nanos, angle_rad)` stream | [`build_cloud_rotary`] |
+//! | standstill | one `base_from_tcp` per profile, no timing | [`build_cloud_standstill`] |
 //!
 //! Poses are interpolated (linear + SLERP), never taken from the nearest sample; the clock
 //! offset δ says that the profile stamped t takes the pose stamped t + δ. Every profile stays a
@@ -43,6 +44,7 @@ pub mod recorded;
 pub mod rotary;
 pub mod scanner;
 pub mod session;
+pub mod standstill;
 pub mod stream;
 pub mod sync;
 
@@ -51,5 +53,6 @@ pub use error::{Error, Result};
 pub use recorded::RecordedScanner;
 pub use rotary::{build_cloud_rotary, RotaryConfig};
 pub use scanner::{Scanner, ScannerInfo, ScannerKind};
+pub use standstill::build_cloud_standstill;
 pub use stream::{cloud_from_rows, PosedRow, StreamingAcquirer};
 pub use sync::{build_cloud, AcquireConfig, AcquireReport, UnposedRow};

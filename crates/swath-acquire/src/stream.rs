@@ -18,7 +18,7 @@ use swath_cloud::{PointCloud, Profile};
 use swath_geom::{Iso3, PoseBuffer};
 
 use crate::error::Result;
-use crate::sync::{check_finite_pose, map_rows, row_pose, AcquireConfig, AcquireReport};
+use crate::sync::{insert_flange_pose, map_rows, row_pose, AcquireConfig, AcquireReport};
 
 /// One profile with its pose (or the reason it has none), in arrival order.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,7 +35,6 @@ pub struct PosedRow {
 #[derive(Debug, Clone)]
 pub struct StreamingAcquirer {
     config: AcquireConfig,
-    tcp_from_flange: Iso3,
     buffer: PoseBuffer,
     waiting: VecDeque<(usize, Profile)>,
     next_row: usize,
@@ -46,7 +45,7 @@ impl StreamingAcquirer {
     /// A new acquisition; the pose buffer keeps `config.pose_buffer.capacity` poses.
     pub fn new(config: AcquireConfig) -> Self {
         let buffer = PoseBuffer::new(config.pose_buffer);
-        Self { tcp_from_flange: config.flange_from_tcp.inverse(), config, buffer, waiting: VecDeque::new(), next_row: 0, poses_seen: 0 }
+        Self { config, buffer, waiting: VecDeque::new(), next_row: 0, poses_seen: 0 }
     }
 
     /// Adds one robot pose `base_from_tcp` (mm) stamped on the robot clock (ns).
@@ -54,9 +53,8 @@ impl StreamingAcquirer {
     /// # Errors
     /// A non-finite pose (it is not added).
     pub fn push_pose(&mut self, stamp_nanos: i64, base_from_tcp: Iso3) -> Result<()> {
-        check_finite_pose(&base_from_tcp, self.poses_seen)?;
+        insert_flange_pose(&mut self.buffer, stamp_nanos, &base_from_tcp, &self.config.flange_from_tcp, self.poses_seen)?;
         self.poses_seen += 1;
-        self.buffer.insert(stamp_nanos, base_from_tcp * self.tcp_from_flange);
         Ok(())
     }
 

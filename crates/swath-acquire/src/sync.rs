@@ -66,6 +66,7 @@ impl AcquireConfig {
             world_from_base: cell.world_from_base,
             flange_from_tcp: cell.flange_from_tcp,
             time_offset_nanos: cell.time_offset_nanos(),
+            sensor_from_beam: cell.sensor_from_beam,
             ..Self::default()
         }
     }
@@ -102,23 +103,27 @@ pub struct AcquireReport {
 
 /// A pose buffer of `base_from_flange` from `(stamp_nanos, base_from_tcp)` samples.
 pub fn flange_buffer(poses: &[(i64, Iso3)], config: &AcquireConfig, capacity: usize) -> Result<PoseBuffer> {
-    let tcp_from_flange = config.flange_from_tcp.inverse();
     let mut buffer = PoseBuffer::new(PoseBufferConfig { capacity, ..config.pose_buffer });
     for (i, (stamp, base_from_tcp)) in poses.iter().enumerate() {
-        check_finite_pose(base_from_tcp, i)?;
-        buffer.insert(*stamp, base_from_tcp * tcp_from_flange);
+        insert_flange_pose(&mut buffer, *stamp, base_from_tcp, &config.flange_from_tcp, i)?;
     }
     Ok(buffer)
 }
 
-/// Fails on a pose with a NaN or infinite entry (index `i` of the stream).
-pub(crate) fn check_finite_pose(pose: &Iso3, i: usize) -> Result<()> {
-    let finite = pose.translation.vector.iter().chain(pose.rotation.coords.iter()).all(|v| v.is_finite());
-    if finite {
-        Ok(())
-    } else {
-        Err(Error::BadInput(format!("pose {i} has a non-finite value: {pose}")))
+/// Adds pose `i` of the robot stream (`base_from_tcp`, mm) to the buffer as `base_from_flange`;
+/// a pose with a NaN, infinite or non-unit entry is an error and not added.
+pub(crate) fn insert_flange_pose(
+    buffer: &mut PoseBuffer,
+    stamp_nanos: i64,
+    base_from_tcp: &Iso3,
+    flange_from_tcp: &Iso3,
+    i: usize,
+) -> Result<()> {
+    if !swath_geom::pose_is_finite(base_from_tcp) {
+        return Err(Error::BadInput(format!("pose {i} has a non-finite value: {base_from_tcp}")));
     }
+    buffer.insert(stamp_nanos, swath_cell::base_from_flange(base_from_tcp, flange_from_tcp));
+    Ok(())
 }
 
 /// The world_from_sensor (or world_from_beam) of the profile stamped `stamp_nanos`, or the

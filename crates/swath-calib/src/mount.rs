@@ -110,7 +110,7 @@ pub fn collect_points(
     }
     let mut out = PosedPoints::default();
     for (index, (profile, pose)) in profiles.iter().zip(base_from_flange).enumerate() {
-        if !pose_is_finite(pose) {
+        if !swath_geom::pose_is_finite(pose) {
             return Err(Error::NonFinitePose { index });
         }
         let start = out.samples.len();
@@ -126,12 +126,6 @@ pub fn collect_points(
         out.poses.push(PoseParts::new(pose));
     }
     Ok(out)
-}
-
-/// True when every number of the pose is finite and its rotation is a unit quaternion.
-fn pose_is_finite(pose: &Iso3) -> bool {
-    let q = pose.rotation.coords;
-    pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
 /// Nearest rotation (Frobenius) to a 3×3 matrix, through its SVD; `None` when degenerate.

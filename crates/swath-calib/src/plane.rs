@@ -104,7 +104,7 @@ pub struct PlaneCalibration {
 
 /// Calibrates `flange_from_sensor` from profiles of a plate (see the module doc).
 pub fn calibrate_plane(problem: &PlaneProblem, options: &PlaneOptions) -> Result<PlaneCalibration> {
-    if !pose_ok(&problem.nominal_flange_from_sensor) {
+    if !swath_geom::pose_is_finite(&problem.nominal_flange_from_sensor) {
         return Err(Error::BadNominalMount);
     }
     let data = collect_points("plane", &problem.profiles, &problem.base_from_flange, 3, 3)?;
@@ -143,12 +143,6 @@ pub fn calibrate_plane(problem: &PlaneProblem, options: &PlaneOptions) -> Result
         loss,
         notes,
     })
-}
-
-/// Finite translation and unit rotation.
-fn pose_ok(pose: &Iso3) -> bool {
-    let q = pose.rotation.coords;
-    pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
 /// Unknowns: mount, unit normal, offset along it from the anchor.

@@ -27,7 +27,7 @@ use crate::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
 use crate::mount::{mount_difference, retract_mount};
 use crate::observability::{analyze, sensor_axis_candidates};
 use crate::report::median;
-use crate::time_offset::{iso_is_finite, FlangeMotion, FlangeTrajectory, SweepData};
+use crate::time_offset::{FlangeMotion, FlangeTrajectory, SweepData};
 use crate::uncertainty::{jacobian_covariance, ParameterSigma};
 
 /// Settings of the scene-consistency engine (shared by [`calibrate_scene_consistency`] and
@@ -278,7 +278,7 @@ pub(crate) fn solve_consistency(
     if sweeps.len() < 2 {
         return Err(Error::TooFewPoses { method: "scene-consistency (sweeps)", needed: 2, got: sweeps.len() });
     }
-    if !iso_is_finite(initial) {
+    if !swath_geom::pose_is_finite(initial) {
         return Err(Error::BadOption { name: "initial_flange_from_sensor", value: f64::NAN, expected: "a finite rigid transform" });
     }
     let engine = Engine::prepare(sweeps, initial_offset_ms, options)?;

@@ -91,7 +91,6 @@ impl FlangeTrajectory {
         if base_from_tcp.len() < 2 {
             return Err(Error::TooFewPoses { method: "pose-stream interpolation", needed: 2, got: base_from_tcp.len() });
         }
-        let tcp_from_flange = flange_from_tcp.inverse();
         let mut stamps_nanos = Vec::with_capacity(base_from_tcp.len());
         let mut base_from_flange = Vec::with_capacity(base_from_tcp.len());
         for (index, (stamp, pose)) in base_from_tcp.iter().enumerate() {
@@ -102,11 +101,11 @@ impl FlangeTrajectory {
                     expected: "strictly increasing stamps",
                 });
             }
-            if !iso_is_finite(pose) {
+            if !swath_geom::pose_is_finite(pose) {
                 return Err(Error::NonFinitePose { index });
             }
             stamps_nanos.push(*stamp);
-            base_from_flange.push(pose * tcp_from_flange);
+            base_from_flange.push(swath_cell::base_from_flange(pose, flange_from_tcp));
         }
         Ok(Self { stamps_nanos, base_from_flange })
     }
@@ -158,12 +157,6 @@ impl FlangeTrajectory {
             angular_rad_per_ms: a.rotation * relative.scaled_axis() / dt_ms,
         }
     }
-}
-
-/// True when every number of the pose is finite and its rotation a unit quaternion.
-pub(crate) fn iso_is_finite(pose: &Iso3) -> bool {
-    let q = pose.rotation.coords;
-    pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
 /// Settings of [`calibrate_time_and_mount`].

@@ -32,6 +32,9 @@ pub struct CellConfig {
     /// Sensor mount: the sensor frame in the flange frame. Default 100 mm out along flange Z,
     /// sensor axes parallel to the flange axes (looking along flange +Z).
     pub flange_from_sensor: Iso3,
+    /// For a scanner that reports in its own beam frame: the beam frame in the sensor frame
+    /// (the 3D-modelling system's HSL). Default none: profiles are in the sensor frame.
+    pub sensor_from_beam: Option<Iso3>,
     /// Parts placed in the cell.
     pub parts: Vec<Part>,
     /// The robot's home pose: TCP in base.
@@ -54,6 +57,7 @@ impl Default for CellConfig {
             world_from_base: Iso3::identity(),
             flange_from_tcp: Iso3::identity(),
             flange_from_sensor: Iso3::translation(0.0, 0.0, 100.0),
+            sensor_from_beam: None,
             parts: vec![Part { name: "part".to_string(), base_from_part: Iso3::translation(1000.0, 0.0, 0.0) }],
             home_base_from_tcp: Iso3::from_parts(
                 Translation3::new(1000.0, 0.0, 600.0),
@@ -96,6 +100,8 @@ struct CellToml {
     #[serde(skip_serializing_if = "Option::is_none")]
     flange_from_sensor: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    sensor_from_beam: Option<TransformToml>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     home_base_from_tcp: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
     parts: Option<Vec<PartToml>>,
@@ -136,6 +142,7 @@ impl CellConfig {
             world_from_base: transform_or(raw.world_from_base.as_ref(), "world_from_base", d.world_from_base)?,
             flange_from_tcp: transform_or(raw.flange_from_tcp.as_ref(), "flange_from_tcp", d.flange_from_tcp)?,
             flange_from_sensor: transform_or(raw.flange_from_sensor.as_ref(), "flange_from_sensor", d.flange_from_sensor)?,
+            sensor_from_beam: raw.sensor_from_beam.as_ref().map(|t| t.to_iso("sensor_from_beam")).transpose()?,
             home_base_from_tcp: transform_or(raw.home_base_from_tcp.as_ref(), "home_base_from_tcp", d.home_base_from_tcp)?,
             parts,
             time_offset_ms: raw.time_offset_ms.unwrap_or(d.time_offset_ms),
@@ -169,6 +176,7 @@ impl CellConfig {
             world_from_base: Some(TransformToml::from_iso(&self.world_from_base)),
             flange_from_tcp: Some(TransformToml::from_iso(&self.flange_from_tcp)),
             flange_from_sensor: Some(TransformToml::from_iso(&self.flange_from_sensor)),
+            sensor_from_beam: self.sensor_from_beam.as_ref().map(TransformToml::from_iso),
             home_base_from_tcp: Some(TransformToml::from_iso(&self.home_base_from_tcp)),
             parts: Some(
                 self.parts
@@ -208,7 +216,7 @@ impl CellConfig {
     /// The sensor in base when the TCP is at `base_from_tcp`:
     /// `base_from_tcp · tcp_from_flange · flange_from_sensor`.
     pub fn base_from_sensor(&self, base_from_tcp: &Iso3) -> Iso3 {
-        base_from_tcp * self.flange_from_tcp.inverse() * self.flange_from_sensor
+        crate::base_from_flange(base_from_tcp, &self.flange_from_tcp) * self.flange_from_sensor
     }
 
     /// The part of this name, if the cell has one.

@@ -14,9 +14,11 @@
 pub mod cloud;
 pub mod error;
 pub mod mapping;
+pub mod pad;
 pub mod profile;
 
 pub use cloud::{Bounds, Grid, PointCloud, Scalar};
 pub use error::{Error, Result};
 pub use mapping::{chain, map_profiles, MapOptions, MappedRows, RowPose};
+pub use pad::pad_to_common_width;
 pub use profile::Profile;

@@ -23,11 +23,13 @@
 //! Poses and calibration are `f64`; bulk point storage (other crates) is `f32`.
 
 pub mod error;
+pub mod finite;
 pub mod interpolate;
 pub mod pose;
 pub mod pose_buffer;
 
 pub use error::{Error, Result};
+pub use finite::pose_is_finite;
 pub use pose::Convention;
 pub use pose_buffer::{PoseBuffer, PoseBufferConfig};
 

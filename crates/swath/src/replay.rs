@@ -94,15 +94,7 @@ pub fn acquire_config(session: &Session, overrides: &BuildOverrides) -> Result<A
     if let Some(ms) = overrides.max_gap_ms {
         pose_buffer.max_gap_nanos = (ms * 1e6).round() as i64;
     }
-    Ok(AcquireConfig {
-        pose_buffer,
-        flange_from_sensor: cell.flange_from_sensor,
-        world_from_base: cell.world_from_base,
-        flange_from_tcp: cell.flange_from_tcp,
-        time_offset_nanos: cell.time_offset_nanos(),
-        with_sensor_position: true,
-        ..AcquireConfig::default()
-    })
+    Ok(AcquireConfig { pose_buffer, with_sensor_position: true, ..AcquireConfig::from_cell(&cell) })
 }
 
 /// Builds the organised cloud of a session (world frame, mm).

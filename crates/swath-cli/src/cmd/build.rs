@@ -5,9 +5,9 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use swath::replay::{acquire_config, build_session_cloud, BuildOverrides};
 use swath_acquire::session::{read_session, Session};
-use swath_acquire::{build_cloud, AcquireReport};
+use swath_acquire::{build_cloud, build_cloud_standstill, AcquireReport};
 use swath_cell::Calibration;
-use swath_cloud::{map_profiles, MapOptions, PointCloud, Profile};
+use swath_cloud::{pad_to_common_width, PointCloud, Profile};
 use swath_geom::pose::Convention;
 use swath_io::WriteOptions;
 use swath_twin::distance::{distances_to_scene, stats};
@@ -91,7 +91,8 @@ fn text_session(args: &Args, profiles: Vec<Profile>, poses: Vec<(i64, swath_geom
 fn build_csv(args: &Args, path: &std::path::Path, overrides: &BuildOverrides) -> Result<(PointCloud, AcquireReport)> {
     let convention: Convention = args.pose_format.parse().context("--pose-format")?;
     let poses_path = args.poses.as_ref().context("--profiles needs --poses (CSV: t_ns + pose)")?;
-    let profiles = pad_to_common_width(swath_io::recording::read_profile_csv_file(path)?);
+    let mut profiles = swath_io::recording::read_profile_csv_file(path)?;
+    pad_to_common_width(&mut profiles);
     let poses = swath_io::recording::read_pose_csv_file(poses_path, convention)?;
     let session = text_session(args, profiles, poses)?;
     let config = acquire_config(&session, overrides)?;
@@ -103,46 +104,15 @@ fn build_lines(args: &Args, overrides: &BuildOverrides) -> Result<(PointCloud, A
     let convention: Convention = args.pose_format.parse().context("--pose-format")?;
     let poses_path = args.poses.as_ref().context("--lines needs --poses (one pose per row)")?;
     let files = expand_files(&args.lines)?;
-    let profiles = pad_to_common_width(read_scan_lines(&files)?);
+    let mut profiles = read_scan_lines(&files)?;
+    pad_to_common_width(&mut profiles);
     let poses = read_pose_rows(poses_path, convention)?;
     if poses.len() != profiles.len() {
         bail!("{} scan-line files but {} pose rows in {}: they pair one to one", profiles.len(), poses.len(), poses_path.display());
     }
     let session = text_session(args, profiles, Vec::new())?;
     let config = acquire_config(&session, overrides)?;
-    let tcp_from_flange = config.flange_from_tcp.inverse();
-    let row_poses: Vec<_> = poses
-        .iter()
-        .map(|base_from_tcp| Some(config.world_from_base * base_from_tcp * tcp_from_flange * config.flange_from_sensor))
-        .collect();
-    let mapped = map_profiles(&session.profiles, &row_poses, &MapOptions { with_sensor_position: true, scan_id: None })?;
-    let report = AcquireReport {
-        profiles: session.profiles.len(),
-        posed: session.profiles.len(),
-        points_valid: mapped.cloud.valid_count(),
-        ..AcquireReport::default()
-    };
-    Ok((mapped.cloud, report))
-}
-
-/// Pads every profile with invalid (NaN) samples to the widest one, so profiles of different
-/// lengths (e.g. one YAML file each) still form one organised grid.
-fn pad_to_common_width(mut profiles: Vec<Profile>) -> Vec<Profile> {
-    let width = profiles.iter().map(Profile::len).max().unwrap_or(0);
-    for p in &mut profiles {
-        let n = p.len();
-        if n < width {
-            p.x_mm.resize(width, f32::NAN);
-            p.z_mm.resize(width, f32::NAN);
-            if let Some(v) = p.intensity.as_mut() {
-                v.resize(width, 0);
-            }
-            if let Some(v) = p.width.as_mut() {
-                v.resize(width, 0);
-            }
-        }
-    }
-    profiles
+    Ok(build_cloud_standstill(&session.profiles, &poses, &config)?)
 }
 
 /// Accuracy against the truth, when the session was simulated on a built-in scene.
