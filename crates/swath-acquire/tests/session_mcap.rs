@@ -88,11 +88,14 @@ fn session_round_trip_is_bit_exact_and_replays_to_the_same_cloud() {
         assert_eq!(s0, s1);
         assert_eq!(iso_bits(p0), iso_bits(p1));
     }
-    let value_bits = |v: &Vec<Vec<f64>>| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+    // Row by row, so a lost, extra or shortened row fails (flattening would hide a re-split).
+    let value_bits = |v: &Vec<Vec<f64>>| v.iter().map(|row| row.iter().map(|x| x.to_bits()).collect::<Vec<_>>()).collect::<Vec<_>>();
+    assert_eq!(back.pose_values.len(), session.pose_values.len());
     assert_eq!(value_bits(&back.pose_values), value_bits(&session.pose_values));
     let (t0, t1) = (session.truth.as_ref().unwrap(), back.truth.as_ref().unwrap());
     assert_eq!((&t0.scene, &t0.mesh, &t0.exposure_nanos), (&t1.scene, &t1.mesh, &t1.exposure_nanos));
-    assert!(t0.base_from_sensor.iter().zip(&t1.base_from_sensor).all(|(a, b)| iso_bits(a) == iso_bits(b)));
+    assert_eq!(t1.base_from_sensor.len(), t0.base_from_sensor.len(), "true poses");
+    assert_eq!(t1.base_from_sensor.iter().map(iso_bits).collect::<Vec<_>>(), t0.base_from_sensor.iter().map(iso_bits).collect::<Vec<_>>());
 
     let cell = CellConfig::from_toml_str(&back.cell_toml, "replay").unwrap();
     let config = AcquireConfig::from_cell(&cell);

@@ -137,7 +137,7 @@ fn gather(profiles: &[Profile], column: impl Fn(&Profile) -> Option<&[u16]>) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Translation3, UnitQuaternion, Vector3};
+    use nalgebra::{Translation3, UnitQuaternion};
 
     #[test]
     fn maps_sensor_plane_through_pose_like_nalgebra() {
@@ -159,7 +159,6 @@ mod tests {
         assert!(!out.cloud.is_valid(1), "an invalid sample stays invalid");
         assert_eq!(out.cloud.sensor_position.as_ref().unwrap()[2], [100.0, -20.0, 400.0]);
         assert_eq!(out.cloud.scan_id.as_ref().unwrap(), &vec![3u16; 3]);
-        let _ = Vector3::<f64>::zeros();
     }
 
     #[test]

@@ -102,21 +102,47 @@ fn steel_node_volumes_match_the_catalogue_sections() {
     let s = scene("steel-node");
     // HEA 200: A = 2·200·10 + 170·6.5 + (4 − π)·18² = 5383.1 mm² (53.8 cm² in the tables).
     let exact_area = 2.0 * 200.0 * 10.0 + 170.0 * 6.5 + (4.0 - PI) * 18.0 * 18.0;
-    assert_rel(exact_area, 5380.0, 0.002, "HEA 200 catalogue area");
     // Chords cut inside the fillet arcs, so the section gains four chord-segment areas.
     let polygon_area = exact_area + 4.0 * chord_loss(18.0, 8);
     assert_rel(part_volume(&s, "hea200"), polygon_area * 400.0, 1e-5, "HEA volume");
     assert_rel(part_volume(&s, "hea200"), 53.8e2 * 400.0, 0.002, "HEA volume vs 53.8 cm²");
     // SHS 40×40×3, r_o = 6, r_i = 3: 2t(B + H − 2t) − (4 − π)(r_o² − r_i²) = 420.8 mm² (4.21 cm²).
     let shs_exact = 2.0 * 3.0 * (80.0 - 6.0) - (4.0 - PI) * (36.0 - 9.0);
-    assert_rel(shs_exact, 421.0, 0.001, "SHS catalogue area");
     let shs_polygon = shs_exact - 4.0 * chord_loss(6.0, 4) + 4.0 * chord_loss(3.0, 4);
     assert_rel(part_volume(&s, "shs40x40x3"), shs_polygon * 150.0, 1e-5, "SHS volume");
+    // Four chords per corner arc cut 0.5 % off the exact section: within 1 % of the tables.
+    assert_rel(part_volume(&s, "shs40x40x3"), 4.21e2 * 150.0, 0.01, "SHS volume vs 4.21 cm²");
     // RO 42.5×2.5 cut by a plane through its axis point: volume = section area × axis length.
     let ro_area = unit_ngon_area(96) * (21.25f64.powi(2) - 18.75f64.powi(2));
     assert_rel(part_volume(&s, "ro42.5x2.5"), ro_area * 150.0, 1e-5, "RO volume");
     assert_eq!(s.dimension("hea200", "root_radius_mm"), Some(18.0));
     assert_eq!(s.center(), [800.0, 0.0, 190.0]);
+}
+
+/// Distance (mm) to the first surface along a unit ray, failing the test on a miss.
+fn ray(caster: &swath_mesh::Raycaster, origin: [f64; 3], dir: [f64; 3]) -> f64 {
+    caster.cast(origin, dir, 1000.0).unwrap_or_else(|| panic!("ray from {origin:?} along {dir:?} missed")).distance_mm
+}
+
+#[test]
+fn steel_node_walls_have_their_catalogue_thicknesses_measured_by_rays() {
+    // Catalogue (EN 10365 / EN 10219): HEA 200 t_f = 10, t_w = 6.5 mm; SHS 40×40×3 wall 3 mm.
+    let s = scene("steel-node");
+    let c = s.raycaster().expect("bvh");
+    // Flange at x = 705 (clear of the web): top face z = 190, underside z = 180.
+    assert!((ray(&c, [705.0, 150.0, 500.0], [0.0, 0.0, -1.0]) - 310.0).abs() < 1e-6, "top of the beam at z = 190");
+    assert!((ray(&c, [705.0, 150.0, 185.0], [0.0, 0.0, -1.0]) - 5.0).abs() < 1e-6, "flange 10 mm thick");
+    // Web (centred on x = 800) at mid height: faces at x = 800 ∓ 3.25.
+    let near = ray(&c, [600.0, 150.0, 95.0], [1.0, 0.0, 0.0]);
+    let far = ray(&c, [1000.0, 150.0, 95.0], [-1.0, 0.0, 0.0]);
+    assert!((400.0 - near - far - 6.5).abs() < 1e-6, "web {} mm thick", 400.0 - near - far);
+    // SHS wall facing −x (outer face x = 780): 3 mm to the inner face.
+    assert!((ray(&c, [770.0, -100.0, 265.0], [1.0, 0.0, 0.0]) - 10.0).abs() < 1e-6, "SHS outer face at x = 780");
+    assert!((ray(&c, [780.5, -100.0, 265.0], [1.0, 0.0, 0.0]) - 2.5).abs() < 1e-6, "SHS wall 3 mm thick");
+    let catalogue = [("hea200", "height_mm", 190.0), ("hea200", "flange_width_mm", 200.0), ("hea200", "web_thickness_mm", 6.5)];
+    for (part, key, value) in catalogue.into_iter().chain([("hea200", "flange_thickness_mm", 10.0), ("shs40x40x3", "wall_mm", 3.0)]) {
+        assert_eq!(s.dimension(part, key), Some(value), "{part} {key}");
+    }
 }
 
 #[test]
@@ -162,9 +188,14 @@ fn ceramic_plates_have_their_true_dimensions() {
     assert_rel(part_volume(&s, "circular"), unit_ngon_area(256) * 50.0 * 50.0 * 94.4, 1e-5, "circular");
     // The ellipse polygon is the affine image (×45, ×30) of the regular 256-gon.
     assert_rel(part_volume(&s, "oval"), unit_ngon_area(256) * 45.0 * 30.0 * 19.0, 1e-5, "oval");
+    // Documented: shortest centre-to-border distance 52.5 mm, longest (half diagonal) 85 mm.
     let half_y = (85.0f64 * 85.0 - 52.5 * 52.5).sqrt();
-    assert!((half_y - 66.849).abs() < 1e-3);
     assert_rel(part_volume(&s, "rectangular"), 105.0 * 2.0 * half_y * 17.0, 1e-5, "rectangular");
+    let (lo, hi) = bounds_of(&s.part_mesh("rectangular").expect("rectangular"));
+    let half = [0, 1, 2].map(|k| 0.5 * (hi[k] - lo[k]));
+    assert!((half[0] - 52.5).abs() < 1e-4, "shortest centre-to-border distance {} mm", half[0]);
+    assert!((half[0].hypot(half[1]) - 85.0).abs() < 1e-4, "half diagonal {} mm", half[0].hypot(half[1]));
+    assert!((2.0 * half[2] - 17.0).abs() < 1e-4, "thickness {} mm", 2.0 * half[2]);
     assert_rel(part_volume(&s, "belt"), 1200.0 * 400.0 * 10.0, 1e-6, "belt");
     assert_eq!(s.dimension("circular", "radius_mm"), Some(50.0));
     assert_eq!(s.dimension("rectangular", "half_diagonal_mm"), Some(85.0));
