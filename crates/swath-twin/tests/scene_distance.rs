@@ -85,7 +85,7 @@ fn statistics_of_known_distances() {
 
 /// Throughput check for the report: `cargo test --release -p swath-twin --test scene_distance -- --ignored --nocapture`.
 #[test]
-#[ignore]
+#[ignore = "1 M points, release build only (CI: release --ignored)"]
 fn throughput_one_million_points_on_the_steel_node() {
     let scene = builtin_scene("steel-node").expect("built-in");
     let caster = scene.raycaster().expect("valid");

@@ -133,10 +133,10 @@ fn unit(a: [f64; 3]) -> [f64; 3] {
     a.map(|x| x / n)
 }
 
-/// Throughput check for the report:
-/// `cargo test --release -p swath-twin --test scene_raycast -- --ignored --nocapture`.
+/// The BVH at the million-triangle scale (split budget, depth bound): builds and hits. Release
+/// only (2.5 s there): `cargo test --release -p swath-twin --test scene_raycast -- --ignored --nocapture`.
 #[test]
-#[ignore]
+#[ignore = "1.3 M-triangle BVH build, release build only (CI: release --ignored)"]
 fn throughput_bvh_build_of_a_1_3_million_triangle_sphere() {
     let mesh = swath_twin::primitives::sphere(40.0, 0.0002).expect("valid");
     let start = std::time::Instant::now();
@@ -146,30 +146,20 @@ fn throughput_bvh_build_of_a_1_3_million_triangle_sphere() {
     assert!((hit.distance_mm - 60.0).abs() < 1e-3);
 }
 
-/// Throughput check for the report (see above).
+/// No holes at scale: a dense grid of vertical rays (0.4 mm pitch) over the 80 × 80 mm window
+/// round each scene's centre hits everywhere, also on the 82 k-triangle sphere's many shared
+/// edges. (Ray throughput is measured by `cargo bench -p swath-mesh --bench raycast`.)
 #[test]
-#[ignore]
-fn throughput_one_million_rays() {
+fn dense_vertical_ray_grids_over_every_scene_centre_all_hit() {
     use rayon::prelude::*;
-    for (name, centre) in [("flat-plate", [800.0, 0.0]), ("sphere", [800.0, 0.0]), ("steel-node", [800.0, 0.0])] {
-        let (scene, c) = caster(name);
-        let n = 1_000_000u32;
-        let start = std::time::Instant::now();
-        let hits = (0..n)
+    const SIDE: u32 = 200;
+    for name in ["flat-plate", "sphere", "steel-node"] {
+        let (_, c) = caster(name);
+        let misses: Vec<[f64; 2]> = (0..SIDE * SIDE)
             .into_par_iter()
-            .with_min_len(4096)
-            .filter(|i| {
-                let x = centre[0] - 40.0 + 80.0 * f64::from(i % 1000) / 1000.0;
-                let y = centre[1] - 40.0 + 80.0 * f64::from(i / 1000) / 1000.0;
-                c.cast([x, y, 400.0], DOWN, 1000.0).is_some()
-            })
-            .count();
-        let elapsed = start.elapsed().as_secs_f64();
-        println!(
-            "{name}: {n} vertical rays over 80 × 80 mm, {hits} hits, {} triangles, {elapsed:.3} s: {:.2} M rays/s",
-            scene.mesh.triangles.len(),
-            f64::from(n) / elapsed / 1e6
-        );
-        assert_eq!(hits, n as usize, "every scene covers the 80 × 80 mm window round its centre");
+            .map(|i| [760.0 + 80.0 * f64::from(i % SIDE) / f64::from(SIDE), -40.0 + 80.0 * f64::from(i / SIDE) / f64::from(SIDE)])
+            .filter(|&[x, y]| c.cast([x, y, 400.0], DOWN, 1000.0).is_none())
+            .collect();
+        assert!(misses.is_empty(), "{name}: {} of {} rays missed, e.g. at {:?}", misses.len(), SIDE * SIDE, misses.first());
     }
 }

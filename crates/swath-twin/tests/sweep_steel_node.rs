@@ -26,7 +26,6 @@ fn noise_free_steel_node_points_lie_on_the_surface() {
                 let closest = raycaster.closest_point(p.into()).unwrap();
                 // f32 storage of ~400 mm sensor coordinates: ≤ 3e-5 mm per coordinate.
                 assert!(closest.distance_mm < 1e-3, "sweep {n} sample {i}: {} mm off the surface", closest.distance_mm);
-                // mm
             }
         }
     }
@@ -36,7 +35,7 @@ fn noise_free_steel_node_points_lie_on_the_surface() {
 /// their camera segments. Slow in debug; run with
 /// `cargo test -p swath-twin --release --test sweep_steel_node -- --ignored --nocapture`.
 #[test]
-#[ignore = "demo-scale timing run (release build, ~20 s on 2 cores)"]
+#[ignore = "demo-scale capture, release build only (14 s on 2 loaded cores; CI: release --ignored)"]
 fn full_steel_node_capture() {
     let scene = builtin_scene("steel-node").unwrap();
     let raycaster = scene.raycaster().unwrap();
