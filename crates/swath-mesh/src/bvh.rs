@@ -4,7 +4,7 @@
 //! volume hierarchy (binned surface-area heuristic on the longest centroid axis, ≤ 4 triangle
 //! references per leaf, f64 corners stored contiguously in leaf order: 72 bytes per reference).
 //! Long or diagonal triangles (tube walls, beam faces: their boxes overlap everything) are first
-//! cut into several references with tight boxes by early split clipping ([`crate::split_clip`]);
+//! cut into several references with tight boxes by early split clipping (Ernst & Greiner 2007);
 //! each reference still tests the whole original triangle. Traversal nodes hold both children's
 //! boxes in f32, rounded outwards (one 64-byte line per visit), and every thread reuses one
 //! traversal stack. BVH boxes are padded by a relative 1e-9 (then widened to f32) so culling
