@@ -9,6 +9,7 @@
 //! | robot | `(stamp_nanos, base_from_tcp)` stream | [`build_cloud`], streaming: [`StreamingAcquirer`] |
 //! | conveyor | one wrapping encoder count per profile | [`build_cloud_encoder`] |
 //! | rotary stage | `(stamp_nanos, angle_rad)` stream | [`build_cloud_rotary`] |
+//! | standstill | one `base_from_tcp` per profile, no timing | [`build_cloud_standstill`] |
 //!
 //! Poses are interpolated (linear + SLERP), never taken from the nearest sample; the clock
 //! offset δ says that the profile stamped t takes the pose stamped t + δ. Every profile stays a
@@ -16,6 +17,10 @@
 //!
 //! [`session`] records a whole capture (profiles, poses, cell, ground truth) to MCAP so that
 //! Foxglove shows it and replay is bit-exact.
+//!
+//! [`Scanner`] is the one driver interface for profile sources (real sensors in the device
+//! service, [`RecordedScanner`] for sessions, the twin's simulated sensors through an adapter);
+//! it hands out stamped profiles and never takes the robot's pose.
 //!
 //! ```
 //! use swath_acquire::{build_cloud, AcquireConfig};
@@ -35,13 +40,19 @@
 
 pub mod encoder;
 pub mod error;
+pub mod recorded;
 pub mod rotary;
+pub mod scanner;
 pub mod session;
+pub mod standstill;
 pub mod stream;
 pub mod sync;
 
 pub use encoder::{build_cloud_encoder, unwrap_counts, EncoderConfig};
 pub use error::{Error, Result};
+pub use recorded::RecordedScanner;
 pub use rotary::{build_cloud_rotary, RotaryConfig};
+pub use scanner::{Scanner, ScannerInfo, ScannerKind};
+pub use standstill::build_cloud_standstill;
 pub use stream::{cloud_from_rows, PosedRow, StreamingAcquirer};
 pub use sync::{build_cloud, AcquireConfig, AcquireReport, UnposedRow};
