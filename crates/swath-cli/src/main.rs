@@ -1,12 +1,16 @@
 //! `swath` — glue that brings the Swath crates together: argument parsing, human tables and
 //! `--json` output, progress bars, and exit codes decided in one place.
 
+mod argv;
+mod clock;
 mod cmd;
 mod output;
+mod picture;
+mod preflight;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Calibrated, registered 3D point clouds from 2D laser line profilers and LiDARs on robots.
 #[derive(Debug, Parser)]
@@ -42,7 +46,7 @@ enum Command {
     /// Calibrate the profiler's mount (and clock offset) from target scans.
     #[command(subcommand)]
     Calibrate(cmd::calibrate::CalibrateCommand),
-    /// Draw a cloud as a PNG picture (by height, intensity, width or scan; rainbow or grey).
+    /// Draw a cloud (by height, intensity, width or scan) or a mesh (shaded) as a PNG or JPEG picture.
     Render(cmd::render::Args),
     /// Robot pose conventions.
     #[command(subcommand)]
@@ -50,9 +54,30 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let args = argv::plain_numbers(std::env::args_os());
+    let json = argv::asks_for_json(&args);
+    let parsed = Cli::command().try_get_matches_from(args).and_then(|m| Cli::from_arg_matches(&m).map(|cli| (cli, m)));
+    let (cli, matches) = match parsed {
+        Ok(parsed) => parsed,
+        Err(err) => return usage_error(&err, json),
+    };
     let json = cli.json;
-    let result = match cli.command {
+    match preflight::check_outputs(&matches).and_then(|()| run(cli.command, json)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            let message = output::error_message(&err);
+            if json {
+                output::emit(&format!("{}\n", serde_json::json!({ "error": message, "kind": "failure" })));
+            }
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Runs one command.
+fn run(command: Command, json: bool) -> anyhow::Result<()> {
+    match command {
         Command::Info(args) => cmd::info::run(&args, json),
         Command::Convert(args) => cmd::convert::run(&args, json),
         Command::Pose(command) => cmd::pose::run(&command, json),
@@ -62,15 +87,20 @@ fn main() -> ExitCode {
         Command::Cell(command) => cmd::cell::run(&command, json),
         Command::Calibrate(command) => cmd::calibrate::run(&command, json),
         Command::Render(args) => cmd::render::run(&args, json),
-    };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(err) => {
-            if json {
-                output::emit(&format!("{}\n", serde_json::json!({ "error": format!("{err:#}") })));
-            }
-            eprintln!("error: {err:#}");
-            ExitCode::from(1)
-        }
     }
+}
+
+/// A command line clap could not parse: its message on stderr, and with `--json` also a JSON
+/// object `{"error": …, "kind": "usage"}` on stdout; exit 2. Help and version print as usual.
+fn usage_error(err: &clap::Error, json: bool) -> ExitCode {
+    if !err.use_stderr() {
+        let _ = err.print();
+        return ExitCode::SUCCESS;
+    }
+    if json {
+        let message = output::usage_message(&err.to_string());
+        output::emit(&format!("{}\n", serde_json::json!({ "error": message, "kind": "usage" })));
+    }
+    let _ = err.print();
+    ExitCode::from(2)
 }

@@ -1,4 +1,4 @@
-//! Human output (small aligned tables), JSON output and progress bars.
+//! Human output (small aligned tables), JSON output, error messages and progress bars.
 
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -84,6 +84,26 @@ pub fn emit(text: &str) {
     }
 }
 
+/// The error and its causes, outermost first, joined by `: `; a cause whose text an outer
+/// message already carries (an OS error a library quoted) is said once, not twice.
+pub fn error_message(err: &anyhow::Error) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for cause in err.chain() {
+        let text = cause.to_string();
+        if !parts.iter().any(|p| p.contains(&text)) {
+            parts.push(text);
+        }
+    }
+    parts.join(": ")
+}
+
+/// The first paragraph of clap's rendered usage error on one line, without `error: `.
+pub fn usage_message(rendered: &str) -> String {
+    let paragraph: Vec<&str> = rendered.lines().take_while(|l| !l.trim().is_empty()).map(str::trim).collect();
+    let text = paragraph.join(" ");
+    text.strip_prefix("error: ").unwrap_or(&text).to_string()
+}
+
 /// A byte-progress bar for reads and writes; hidden for JSON output or when stderr is not a terminal.
 pub fn bytes_bar(total: u64, message: &str, json: bool) -> ProgressBar {
     bar(total, message, "{msg:>12} [{bar:32}] {bytes}/{total_bytes} {bytes_per_sec}", json)
@@ -109,6 +129,23 @@ fn bar(total: u64, message: &str, template: &str, json: bool) -> ProgressBar {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_quoted_os_error_is_said_once() {
+        let os = std::io::Error::from_raw_os_error(2);
+        let quoted = format!("cannot read a.ply: {os}");
+        let err = anyhow::Error::new(os).context(quoted).context("reading the cloud");
+        let message = error_message(&err);
+        assert_eq!(message.matches("os error 2").count(), 1, "{message}");
+        assert!(message.starts_with("reading the cloud: cannot read a.ply: "), "{message}");
+    }
+
+    #[test]
+    fn usage_message_is_the_first_line_without_prefix() {
+        assert_eq!(usage_message("error: unexpected argument '-x' found\n\nUsage: swath\n"), "unexpected argument '-x' found");
+        let missing = "error: the following required arguments were not provided:\n  --to <TO>\n\nUsage: swath pose\n";
+        assert_eq!(usage_message(missing), "the following required arguments were not provided: --to <TO>");
+    }
 
     #[test]
     fn table_aligns_numbers_right() {

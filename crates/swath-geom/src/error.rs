@@ -37,7 +37,7 @@ pub enum Error {
         norm: f64,
     },
     /// Unknown convention name.
-    #[error("unknown pose convention '{0}' (expected kuka, fanuc, abb, ur, urdf or matrix)")]
+    #[error("unknown pose convention '{0}' (expected one of {list})", list = crate::pose::Convention::list())]
     UnknownConvention(String),
     /// The pose buffer holds no poses.
     #[error("pose buffer is empty: no pose for stamp {stamp_nanos} ns")]

@@ -62,6 +62,10 @@ pub const MIN_QUATERNION_NORM: f64 = 1e-9;
 
 const MM_PER_M: f64 = 1000.0;
 
+/// The 16 entries of a row-major 4×4 matrix, `m<row><column>`.
+const MATRIX_NAMES: [&str; 16] =
+    ["m00", "m01", "m02", "m03", "m10", "m11", "m12", "m13", "m20", "m21", "m22", "m23", "m30", "m31", "m32", "m33"];
+
 /// A robot pose convention: how a controller writes a pose as a list of numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -96,6 +100,35 @@ impl Convention {
             Convention::Ur => "ur",
             Convention::Urdf => "urdf",
             Convention::Matrix => "matrix",
+        }
+    }
+
+    /// The names of all conventions, comma-separated, for messages (`"kuka, fanuc, …, matrix"`).
+    pub fn list() -> String {
+        Convention::ALL.map(Convention::name).join(", ")
+    }
+
+    /// The names of the values in order, as a controller labels them (`X Y Z A B C` for KUKA;
+    /// `m00 … m33` row-major for a matrix).
+    pub fn value_names(self) -> &'static [&'static str] {
+        match self {
+            Convention::Kuka => &["X", "Y", "Z", "A", "B", "C"],
+            Convention::Fanuc => &["X", "Y", "Z", "W", "P", "R"],
+            Convention::Abb => &["X", "Y", "Z", "q1", "q2", "q3", "q4"],
+            Convention::Ur => &["X", "Y", "Z", "Rx", "Ry", "Rz"],
+            Convention::Urdf => &["x", "y", "z", "roll", "pitch", "yaw"],
+            Convention::Matrix => &MATRIX_NAMES,
+        }
+    }
+
+    /// The unit of each value in order (`mm`, `deg`, `m`, `rad`; empty for a quaternion or
+    /// rotation-matrix entry, which has none).
+    pub fn value_units(self) -> &'static [&'static str] {
+        match self {
+            Convention::Kuka | Convention::Fanuc => &["mm", "mm", "mm", "deg", "deg", "deg"],
+            Convention::Abb => &["mm", "mm", "mm", "", "", "", ""],
+            Convention::Ur | Convention::Urdf => &["m", "m", "m", "rad", "rad", "rad"],
+            Convention::Matrix => &["", "", "", "mm", "", "", "", "mm", "", "", "", "mm", "", "", "", ""],
         }
     }
 
@@ -422,6 +455,18 @@ mod tests {
         assert_eq!(wrap_degrees(-180.0), 180.0);
         assert_eq!(wrap_degrees(180.0), 180.0);
         assert_eq!(wrap_degrees(190.0), -170.0);
+    }
+
+    #[test]
+    fn every_value_has_a_name_and_a_unit() {
+        for c in Convention::ALL {
+            assert_eq!(c.value_names().len(), c.value_count(), "{c}");
+            assert_eq!(c.value_units().len(), c.value_count(), "{c}");
+        }
+        assert_eq!(Convention::Matrix.value_names()[7], "m13", "row 1, column 3: the Y translation");
+        assert_eq!(Convention::Matrix.value_units()[7], "mm");
+        assert_eq!(Convention::Fanuc.value_names()[3..], ["W", "P", "R"]);
+        assert_eq!(Convention::list(), "kuka, fanuc, abb, ur, urdf, matrix");
     }
 
     #[test]

@@ -106,7 +106,7 @@ pub fn write_profile_csv(profiles: &[Profile]) -> String {
 /// Writes `(stamp_nanos, pose)` pairs as a pose CSV in `convention`, with a header line.
 pub fn write_pose_csv(poses: &[(i64, Iso3)], convention: Convention) -> String {
     let mut out = String::from("t_ns");
-    for name in value_names(convention) {
+    for name in convention.value_names() {
         let _ = write!(out, ",{name}");
     }
     out.push('\n');
@@ -140,23 +140,6 @@ pub fn write_profile_csv_file(path: &Path, profiles: &[Profile]) -> Result<()> {
 /// Writes a pose CSV file in `convention`.
 pub fn write_pose_csv_file(path: &Path, poses: &[(i64, Iso3)], convention: Convention) -> Result<()> {
     std::fs::write(path, write_pose_csv(poses, convention)).map_err(|e| Error::io("write", path, e))
-}
-
-/// Column names of a pose CSV header after `t_ns`, per convention.
-pub fn value_names(convention: Convention) -> Vec<String> {
-    let names: &[&str] = match convention {
-        Convention::Kuka => &["X", "Y", "Z", "A", "B", "C"],
-        Convention::Fanuc => &["X", "Y", "Z", "W", "P", "R"],
-        Convention::Abb => &["X", "Y", "Z", "q1", "q2", "q3", "q4"],
-        Convention::Ur => &["X", "Y", "Z", "Rx", "Ry", "Rz"],
-        Convention::Urdf => &["x", "y", "z", "roll", "pitch", "yaw"],
-        Convention::Matrix => &[],
-    };
-    if names.is_empty() {
-        (0..16).map(|i| format!("m{}{}", i / 4, i % 4)).collect()
-    } else {
-        names.iter().map(|s| s.to_string()).collect()
-    }
 }
 
 fn utf8<'a>(bytes: &'a [u8], source_name: &str) -> Result<&'a str> {

@@ -8,12 +8,11 @@ use swath_acquire::session::{read_session, Session};
 use swath_acquire::{build_cloud, AcquireReport};
 use swath_cell::Calibration;
 use swath_cloud::{map_profiles, MapOptions, PointCloud, Profile};
-use swath_geom::pose::Convention;
 use swath_io::WriteOptions;
 use swath_twin::distance::{distances_to_scene, stats};
 use swath_twin::scene::{builtin_scene, builtin_scene_names};
 
-use crate::cmd::inputs::{expand_files, read_pose_rows, read_scan_lines};
+use crate::cmd::inputs::{expand_files, load_cell, pose_convention, read_pose_rows, read_scan_lines};
 use crate::output::{print_json, Table};
 
 /// Arguments of `swath build`.
@@ -43,10 +42,12 @@ pub struct Args {
     /// Poses: CSV (`t_ns` + a pose) with --profiles, or one pose per row with --lines.
     #[arg(long)]
     poses: Option<PathBuf>,
-    /// Convention of the pose values (kuka, fanuc, abb, ur, urdf, matrix).
-    #[arg(long, default_value = "kuka")]
-    pose_format: String,
-    /// Cell configuration (TOML) for plain-text recordings; default: the built-in cell.
+    /// Convention of the pose values (kuka, fanuc, abb, ur, urdf, matrix); plain-text poses
+    /// need it unless the --cell file states its robot_convention.
+    #[arg(long)]
+    pose_format: Option<String>,
+    /// Cell configuration (TOML) for plain-text recordings (frames, mount; its
+    /// robot_convention reads --poses when --pose-format is not given); default: the built-in cell.
     #[arg(long)]
     cell: Option<PathBuf>,
     /// Keep the organised grid (rows = profiles, NaN where invalid) instead of valid points only.
@@ -84,13 +85,13 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
 
 /// The session's cell, with a plain-text recording's profiles and poses.
 fn text_session(args: &Args, profiles: Vec<Profile>, poses: Vec<(i64, swath_geom::Iso3)>) -> Result<Session> {
-    let cell = crate::cmd::cell::load_cell(args.cell.as_ref())?;
+    let cell = load_cell(args.cell.as_deref())?;
     Ok(Session { cell_toml: cell.to_toml_string()?, profiles, poses, ..Session::default() })
 }
 
 fn build_csv(args: &Args, path: &std::path::Path, overrides: &BuildOverrides) -> Result<(PointCloud, AcquireReport)> {
-    let convention: Convention = args.pose_format.parse().context("--pose-format")?;
     let poses_path = args.poses.as_ref().context("--profiles needs --poses (CSV: t_ns + pose)")?;
+    let convention = pose_convention(args.pose_format.as_deref(), args.cell.as_deref())?;
     let profiles = pad_to_common_width(swath_io::recording::read_profile_csv_file(path)?);
     let poses = swath_io::recording::read_pose_csv_file(poses_path, convention)?;
     let session = text_session(args, profiles, poses)?;
@@ -100,8 +101,8 @@ fn build_csv(args: &Args, path: &std::path::Path, overrides: &BuildOverrides) ->
 
 /// YAML scan lines taken at standstill: profile i at pose row i (`base_from_tcp`), no timing.
 fn build_lines(args: &Args, overrides: &BuildOverrides) -> Result<(PointCloud, AcquireReport)> {
-    let convention: Convention = args.pose_format.parse().context("--pose-format")?;
     let poses_path = args.poses.as_ref().context("--lines needs --poses (one pose per row)")?;
+    let convention = pose_convention(args.pose_format.as_deref(), args.cell.as_deref())?;
     let files = expand_files(&args.lines)?;
     let profiles = pad_to_common_width(read_scan_lines(&files)?);
     let poses = read_pose_rows(poses_path, convention)?;

@@ -17,7 +17,8 @@ use swath_cloud::Profile;
 use swath_geom::pose::Convention;
 use swath_geom::Iso3;
 
-use crate::cmd::inputs::{expand_files, read_pose_rows, read_scan_lines};
+use crate::cmd::inputs::{expand_files, load_cell, parse_xyz, pose_convention, read_pose_rows, read_scan_lines};
+use crate::clock::now_rfc3339;
 use crate::output::{emit, print_json, Table};
 
 /// Calibration subcommands.
@@ -75,9 +76,14 @@ pub struct TargetInputs {
     /// Pose file: one `base_from_flange` per row, in --pose-format.
     #[arg(long)]
     poses: PathBuf,
-    /// Convention of the pose rows (kuka, fanuc, abb, ur, urdf, matrix).
-    #[arg(long, default_value = "fanuc")]
-    pose_format: String,
+    /// Convention of the pose rows (kuka, fanuc, abb, ur, urdf, matrix); needed unless the
+    /// --cell file states its robot_convention.
+    #[arg(long)]
+    pose_format: Option<String>,
+    /// Cell configuration (TOML): its robot_convention reads --poses when --pose-format is not
+    /// given; for `plane` its mount is also the starting guess.
+    #[arg(long)]
+    cell: Option<PathBuf>,
     /// Write the calibration file (TOML) here, for `swath build --calib`.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -110,9 +116,6 @@ pub struct PlaneArgs {
     /// Starting mount, 16 numbers row-major (mm); default: the cell's mount.
     #[arg(long, num_args = 16, allow_negative_numbers = true)]
     initial: Option<Vec<f64>>,
-    /// Cell configuration whose mount is the starting guess.
-    #[arg(long)]
-    cell: Option<PathBuf>,
 }
 
 /// Sensor-Y side of the sphere centre.
@@ -137,7 +140,7 @@ pub fn run(command: &CalibrateCommand, json: bool) -> Result<()> {
 
 /// Profiles and poses, checked to pair one to one.
 fn load_inputs(inputs: &TargetInputs) -> Result<(Vec<PathBuf>, Vec<Profile>, Vec<Iso3>)> {
-    let convention: Convention = inputs.pose_format.parse().context("--pose-format")?;
+    let convention = pose_convention(inputs.pose_format.as_deref(), inputs.cell.as_deref())?;
     let files = expand_files(&inputs.lines)?;
     let profiles = read_scan_lines(&files)?;
     let poses = read_pose_rows(&inputs.poses, convention)?;
@@ -217,7 +220,7 @@ fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
     let (files, profiles, base_from_flange) = load_inputs(&args.inputs)?;
     let nominal = match &args.initial {
         Some(values) => swath_geom::pose::iso_from_values(Convention::Matrix, values).context("--initial")?,
-        None => crate::cmd::cell::load_cell(args.cell.as_ref())?.flange_from_sensor,
+        None => load_cell(args.inputs.cell.as_deref())?.flange_from_sensor,
     };
     let problem = PlaneProblem { profiles, base_from_flange, nominal_flange_from_sensor: nominal };
     let options = PlaneOptions { jackknife: !args.inputs.no_jackknife, ..PlaneOptions::default() };
@@ -315,7 +318,7 @@ fn tcp(args: &TcpArgs, json: bool) -> Result<()> {
     } else {
         CellConfig::from_toml_str(&session.cell_toml, &path.display().to_string())?
     };
-    let marker = args.marker.as_deref().map(|m| crate::cmd::demo::parse_center(m).context("--marker")).transpose()?;
+    let marker = args.marker.as_deref().map(|m| parse_xyz(m, "--marker")).transpose()?;
     let (passes, orphans) = marker_passes_of_session(&session, &cell.flange_from_tcp, cell.time_offset_ms)
         .with_context(|| format!("{}: marker passes", path.display()))?;
     let result = calibrate_tcp_from_marker(&passes, &cell.flange_from_sensor, marker, &MarkerOptions::default())
@@ -469,37 +472,4 @@ fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResi
 
 fn format_xyz(v: &[f64; 3]) -> String {
     format!("{:.3} {:.3} {:.3}", v[0], v[1], v[2])
-}
-
-/// The current UTC time as RFC 3339, e.g. `2026-12-12T11:00:00Z`.
-pub fn now_rfc3339() -> String {
-    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as i64;
-    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
-    let (y, m, d) = civil_from_days(days);
-    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
-}
-
-/// Days since 1970-01-01 → (year, month, day), proleptic Gregorian (H. Hinnant's algorithm).
-fn civil_from_days(z: i64) -> (i64, u32, u32) {
-    let z = z + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
-    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
-    (yoe + era * 400 + i64::from(m <= 2), m, d)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn civil_dates_match_known_days() {
-        assert_eq!(civil_from_days(0), (1970, 1, 1));
-        assert_eq!(civil_from_days(11_016), (2000, 2, 29)); // leap day
-        assert_eq!(civil_from_days(20_799), (2026, 12, 12));
-    }
 }

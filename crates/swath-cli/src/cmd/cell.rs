@@ -7,6 +7,7 @@ use swath_cell::CellConfig;
 use swath_geom::pose::kuka_from_iso;
 use swath_geom::{matrix_rows, Iso3};
 
+use crate::cmd::inputs::load_cell;
 use crate::output::{print_json, Table};
 
 /// Cell subcommands.
@@ -30,7 +31,7 @@ pub struct ShowArgs {
 /// Runs a cell subcommand.
 pub fn run(command: &CellCommand, json: bool) -> Result<()> {
     let CellCommand::Show(args) = command;
-    let cell = load_cell(args.cell.as_ref())?;
+    let cell = load_cell(args.cell.as_deref())?;
     if args.toml {
         crate::output::emit(&cell.to_toml_string()?);
     } else if json {
@@ -39,14 +40,6 @@ pub fn run(command: &CellCommand, json: bool) -> Result<()> {
         print_table(&cell);
     }
     Ok(())
-}
-
-/// The cell from `path`, or the built-in simulated cell.
-pub fn load_cell(path: Option<&PathBuf>) -> Result<CellConfig> {
-    Ok(match path {
-        Some(p) => CellConfig::load(p)?,
-        None => CellConfig::default(),
-    })
 }
 
 fn frames(cell: &CellConfig) -> Vec<(String, Iso3)> {

@@ -1,6 +1,6 @@
 //! `swath convert IN OUT`: formats chosen by extension, every attribute carried along.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
@@ -24,7 +24,7 @@ pub struct Args {
 pub fn run(args: &Args, json: bool) -> Result<()> {
     let started = Instant::now();
     let out_format = Format::from_path(&args.output)?;
-    let loaded = read_with_progress(&args.input, json)?;
+    let loaded = crate::cmd::inputs::read_with_progress(&args.input, json)?;
     let options = WriteOptions { ascii: args.ascii };
     let bar = bytes_bar(0, "writing", json);
     let mut progress = |done: u64, total: u64| {
@@ -71,13 +71,4 @@ fn report(args: &Args, loaded: &Loaded, wrote_mesh: bool, seconds: f64, json: bo
         t.row(&["seconds".to_string(), format!("{seconds:.3}")]);
         t.print();
     }
-}
-
-/// Reads any supported file with a progress bar on stderr.
-pub fn read_with_progress(path: &Path, json: bool) -> Result<Loaded> {
-    let total = std::fs::metadata(path).map(|m| m.len()).with_context(|| format!("cannot read {}", path.display()))?;
-    let bar = bytes_bar(total, "reading", json);
-    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, _total| bar.set_position(done));
-    bar.finish_and_clear();
-    Ok(loaded?)
 }

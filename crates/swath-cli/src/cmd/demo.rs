@@ -4,15 +4,14 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use swath::pipeline::{run_sweep, PreparedScene, ScanJob, SweepResult};
 use swath_cell::CellConfig;
 use swath_cloud::PointCloud;
-use swath_geom::{Iso3, Point3};
 use swath_io::WriteOptions;
 use swath_twin::distance::{stats, DistanceStats};
-use swath_twin::scene::{builtin_scene, builtin_scene_names, Scene};
 
+use crate::cmd::inputs::{load_scene, parse_xyz};
 use crate::output::{count_bar, print_json, Table};
 
 /// Arguments of `swath demo`.
@@ -50,7 +49,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         None => CellConfig::default(),
     };
     let scene = load_scene(&args.scene)?;
-    let center = args.center.as_deref().map(parse_center).transpose()?;
+    let center = args.center.as_deref().map(|c| parse_xyz(c, "--center")).transpose()?;
     let mut job = ScanJob::steel_node(scene, center, &cell, args.seed)?;
     job.sweep.profile_spacing_mm = args.spacing_mm;
     job.profiler.samples = args.samples;
@@ -64,8 +63,8 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     let t = Instant::now();
     let merged = merge_sweeps(&results);
     write_cloud(&args.out.join("cloud.ply"), &merged)?;
-    let picture = crate::cmd::render::draw(&merged, crate::cmd::render::ColourBy::Height, &swath::render::View::default())?;
-    crate::cmd::render::write_png(&args.out.join("cloud.png"), &picture)?;
+    let picture = crate::picture::draw(&merged, crate::picture::ColourBy::Height, &swath::render::View::default())?;
+    crate::picture::write_picture(&args.out.join("cloud.png"), &picture)?;
     let merge_seconds = t.elapsed().as_secs_f64();
 
     let summary = summarise(args, &job, &results, &merged, scene_seconds, merge_seconds, started.elapsed().as_secs_f64());
@@ -76,31 +75,6 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         print_summary(&results, &summary);
     }
     Ok(())
-}
-
-pub fn load_scene(spec: &str) -> Result<Scene> {
-    if builtin_scene_names().contains(&spec) {
-        return Ok(builtin_scene(spec)?);
-    }
-    let path = Path::new(spec);
-    if !path.exists() {
-        bail!("'{spec}' is neither a built-in scene ({}) nor a mesh file", builtin_scene_names().join(", "));
-    }
-    let mesh = swath_io::read_mesh_file(path)?;
-    let name = path.file_stem().map_or_else(|| spec.to_string(), |s| s.to_string_lossy().into_owned());
-    Ok(Scene::from_mesh(name, mesh, Iso3::identity()))
-}
-
-/// Parses "X,Y,Z" (mm).
-pub fn parse_center(text: &str) -> Result<Point3> {
-    let values: Vec<f64> = text
-        .split(',')
-        .map(|v| v.trim().parse::<f64>().with_context(|| format!("--center: '{v}' is not a number (expected X,Y,Z in mm)")))
-        .collect::<Result<_>>()?;
-    match values[..] {
-        [x, y, z] if values.iter().all(|v| v.is_finite()) => Ok(Point3::new(x, y, z)),
-        _ => bail!("--center takes three finite numbers X,Y,Z in mm, got '{text}'"),
-    }
 }
 
 fn run_sweeps(job: &ScanJob, prepared: &PreparedScene, out: &Path, json: bool) -> Result<Vec<SweepResult>> {

@@ -16,7 +16,7 @@ pub struct Args {
 
 /// Runs `swath info`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
-    let loaded = crate::cmd::convert::read_with_progress(&args.file, json)?;
+    let loaded = crate::cmd::inputs::read_with_progress(&args.file, json)?;
     let summary = summarise(&args.file, &loaded);
     if json {
         print_json(&summary);

@@ -1,12 +1,18 @@
-//! Input helpers shared by commands: globs of profile files in natural order, pose files.
+//! Input helpers shared by commands: globs of profile files in natural order, pose files and
+//! the one rule for their convention, cells, scenes, `X,Y,Z` points, clouds read with progress.
 
 use std::cmp::Ordering;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
+use swath_cell::CellConfig;
 use swath_cloud::Profile;
 use swath_geom::pose::{iso_from_values, Convention};
-use swath_geom::Iso3;
+use swath_geom::{Iso3, Point3};
+use swath_io::Loaded;
+use swath_twin::scene::{builtin_scene, builtin_scene_names, Scene};
+
+use crate::output::bytes_bar;
 
 /// Expands each argument as a glob (a plain path is its own glob) and sorts the files in
 /// natural order (`line_2` before `line_10`). Errors when nothing matches.
@@ -82,6 +88,84 @@ pub fn read_pose_rows(path: &Path, convention: Convention) -> Result<Vec<Iso3>> 
     Ok(swath_io::pose_text::read_pose_text_file_with(path, convention.value_count(), |v| iso_from_values(convention, v))?)
 }
 
+/// The convention of plain-text poses, by the one rule every command follows: `--pose-format`
+/// when given, else the `robot_convention` the cell file named by `--cell` states. With
+/// neither (or a cell file that does not state one) the poses are refused: a guess would turn
+/// a sphere into a cloud hundreds of mm across without a word. The built-in cell's default
+/// never applies here.
+pub fn pose_convention(pose_format: Option<&str>, cell: Option<&Path>) -> Result<Convention> {
+    if let Some(name) = pose_format {
+        return name.parse().context("--pose-format");
+    }
+    let Some(path) = cell else {
+        bail!(
+            "the poses are plain numbers: say which robot convention they are in with --pose-format (one of {}), \
+             or name a cell file that states its robot_convention with --cell",
+            Convention::list()
+        );
+    };
+    let stated = stated_robot_convention(path)?;
+    stated.with_context(|| {
+        format!(
+            "{} does not state robot_convention, so the convention of the poses is unknown: add `robot_convention = \"…\"` \
+             to it or give --pose-format (one of {})",
+            path.display(),
+            Convention::list()
+        )
+    })
+}
+
+/// The `robot_convention` a cell file states itself (not the built-in default it would take).
+fn stated_robot_convention(path: &Path) -> Result<Option<Convention>> {
+    let cell = CellConfig::load(path)?;
+    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let table: toml::Table = toml::from_str(&text).with_context(|| format!("{}: not TOML", path.display()))?;
+    Ok(table.contains_key("robot_convention").then_some(cell.robot_convention))
+}
+
+/// The cell from `path`, or the built-in simulated cell.
+pub fn load_cell(path: Option<&Path>) -> Result<CellConfig> {
+    Ok(match path {
+        Some(p) => CellConfig::load(p)?,
+        None => CellConfig::default(),
+    })
+}
+
+/// A built-in scene by name, or a mesh file in robot-base coordinates (mm).
+pub fn load_scene(spec: &str) -> Result<Scene> {
+    if builtin_scene_names().contains(&spec) {
+        return Ok(builtin_scene(spec)?);
+    }
+    let path = Path::new(spec);
+    if !path.exists() {
+        bail!("'{spec}' is neither a built-in scene ({}) nor a mesh file", builtin_scene_names().join(", "));
+    }
+    let mesh = swath_io::read_mesh_file(path)?;
+    let name = path.file_stem().map_or_else(|| spec.to_string(), |s| s.to_string_lossy().into_owned());
+    Ok(Scene::from_mesh(name, mesh, Iso3::identity()))
+}
+
+/// Parses the value of `flag`, "X,Y,Z" (mm), three finite numbers in any f64 syntax.
+pub fn parse_xyz(text: &str, flag: &str) -> Result<Point3> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().with_context(|| format!("{flag}: '{v}' is not a number (expected X,Y,Z in mm)")))
+        .collect::<Result<_>>()?;
+    match values[..] {
+        [x, y, z] if values.iter().all(|v| v.is_finite()) => Ok(Point3::new(x, y, z)),
+        _ => bail!("{flag} takes three finite numbers X,Y,Z in mm, got '{text}'"),
+    }
+}
+
+/// Reads any supported cloud or mesh file with a progress bar on stderr.
+pub fn read_with_progress(path: &Path, json: bool) -> Result<Loaded> {
+    let total = std::fs::metadata(path).map(|m| m.len()).with_context(|| format!("cannot read {}", path.display()))?;
+    let bar = bytes_bar(total, "reading", json);
+    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, _total| bar.set_position(done));
+    bar.finish_and_clear();
+    Ok(loaded?)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -91,5 +175,12 @@ mod tests {
         let mut v = vec!["line_10.yml", "line_2.yml", "line_1.yml", "line_02b.yml"];
         v.sort_by(|a, b| natural_cmp(a, b));
         assert_eq!(v, vec!["line_1.yml", "line_2.yml", "line_02b.yml", "line_10.yml"]);
+    }
+
+    #[test]
+    fn xyz_takes_scientific_notation_and_refuses_two_numbers() {
+        assert_eq!(parse_xyz("-1e-3, 2E2,-1.5e-3", "--center").expect("parses"), Point3::new(-0.001, 200.0, -0.0015));
+        let err = parse_xyz("1,2", "--marker").expect_err("two numbers");
+        assert!(err.to_string().starts_with("--marker takes three finite numbers"), "{err}");
     }
 }

@@ -24,7 +24,8 @@ pub struct ConvertArgs {
     /// Convention to print.
     #[arg(long)]
     to: String,
-    /// The values, in the `--from` convention's order and units (negative numbers welcome).
+    /// The values, in the `--from` convention's order and units: any f64 syntax (`-8.3e-17`,
+    /// `2E2`), so a matrix printed by NumPy pastes as it is.
     #[arg(required = true, allow_negative_numbers = true, num_args = 1..)]
     values: Vec<f64>,
 }
@@ -56,22 +57,10 @@ fn convert(args: &ConvertArgs, json: bool) -> Result<()> {
         print_json(&serde_json::json!({ "pose": values }));
     } else {
         let mut t = Table::new(&["value", to.name()]);
-        for (name, v) in value_names(to).iter().zip(&values) {
-            t.row(&[name.to_string(), format!("{v:.9}")]);
+        for ((name, unit), v) in to.value_names().iter().zip(to.value_units()).zip(&values) {
+            t.row(&[format!("{name} {unit}").trim_end().to_string(), format!("{v:.9}")]);
         }
         t.print();
     }
     Ok(())
-}
-
-/// Names (with units) of a convention's values, in order.
-fn value_names(convention: Convention) -> &'static [&'static str] {
-    match convention {
-        Convention::Kuka => &["X mm", "Y mm", "Z mm", "A deg", "B deg", "C deg"],
-        Convention::Fanuc => &["X mm", "Y mm", "Z mm", "W deg", "P deg", "R deg"],
-        Convention::Abb => &["X mm", "Y mm", "Z mm", "q1 (w)", "q2 (x)", "q3 (y)", "q4 (z)"],
-        Convention::Ur => &["X m", "Y m", "Z m", "Rx rad", "Ry rad", "Rz rad"],
-        Convention::Urdf => &["x m", "y m", "z m", "roll rad", "pitch rad", "yaw rad"],
-        Convention::Matrix => &[],
-    }
 }

@@ -1,42 +1,30 @@
-//! `swath render CLOUD --out PICTURE.png`: look at a cloud — coloured by height, reflected
-//! intensity, reflection width or scan, in a rainbow or grey ramp.
+//! `swath render FILE --out PICTURE.png|.jpg`: look at a cloud — coloured by height, reflected
+//! intensity, reflection width or scan — or a mesh as shaded triangles, with a colour bar.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
-use swath::render::{render, Image, Ramp, View};
-use swath_cloud::PointCloud;
+use anyhow::Result;
+use swath::render::{Ramp, View};
 
+use crate::cmd::inputs::read_with_progress;
 use crate::output::print_json;
-
-/// What the colour shows.
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-pub enum ColourBy {
-    /// Height (base Z), mm.
-    Height,
-    /// Reflected intensity.
-    Intensity,
-    /// Reflection (beam) width.
-    Width,
-    /// Scan (sweep) id.
-    Scan,
-}
+use crate::picture::{draw_loaded, picture_format, write_picture, ColourBy};
 
 /// Arguments of `swath render`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The cloud to draw (any format `swath info` reads).
+    /// The cloud or mesh to draw (any format `swath info` reads).
     cloud: PathBuf,
-    /// The PNG to write.
+    /// The picture to write: .png, or .jpg / .jpeg.
     #[arg(long)]
     out: PathBuf,
-    /// What the colour shows.
+    /// What the colour shows (a mesh: height only).
     #[arg(long, value_enum, default_value = "height")]
     by: ColourBy,
     /// Grey ramp instead of rainbow.
     #[arg(long)]
     grey: bool,
-    /// Picture width, pixels.
+    /// Picture width including the colour bar, pixels.
     #[arg(long, default_value_t = 1200)]
     width: usize,
     /// View direction: rotation about the vertical, degrees.
@@ -49,46 +37,25 @@ pub struct Args {
 
 /// Runs `swath render`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
-    let cloud = crate::cmd::convert::read_with_progress(&args.cloud, json)?.cloud;
+    picture_format(&args.out)?;
+    let loaded = read_with_progress(&args.cloud, json)?;
     let view = View {
-        width_px: args.width.clamp(16, 8192),
+        width_px: args.width.clamp(160, 8192),
         yaw_rad: args.yaw_deg.to_radians(),
         pitch_rad: args.pitch_deg.to_radians(),
         ramp: if args.grey { Ramp::Grey } else { Ramp::Rainbow },
     };
-    let image = draw(&cloud, args.by, &view)?;
-    write_png(&args.out, &image)?;
+    let image = draw_loaded(&loaded, args.by, &view)?;
+    write_picture(&args.out, &image)?;
     if json {
-        print_json(
-            &serde_json::json!({ "out": args.out.display().to_string(), "width": image.width, "height": image.height, "points": cloud.valid_count() }),
-        );
+        print_json(&serde_json::json!({
+            "out": args.out.display().to_string(),
+            "width": image.width,
+            "height": image.height,
+            "points": loaded.cloud.valid_count(),
+            "triangles": loaded.mesh.as_ref().map_or(0, |m| m.triangle_count()),
+            "colour_range": image.value_range,
+        }));
     }
-    Ok(())
-}
-
-/// The picture of `cloud` coloured `by`.
-pub fn draw(cloud: &PointCloud, by: ColourBy, view: &View) -> Result<Image> {
-    let values: Option<Vec<f32>> = match by {
-        ColourBy::Height => None,
-        ColourBy::Intensity => {
-            Some(cloud.intensity.as_ref().context("the cloud has no intensity")?.iter().map(|&v| f32::from(v)).collect())
-        }
-        ColourBy::Width => Some(cloud.width.as_ref().context("the cloud has no reflection width")?.iter().map(|&v| f32::from(v)).collect()),
-        ColourBy::Scan => Some(cloud.scan_id.as_ref().context("the cloud has no scan id")?.iter().map(|&v| f32::from(v)).collect()),
-    };
-    if cloud.valid_count() == 0 {
-        bail!("the cloud has no valid points to draw");
-    }
-    Ok(render(cloud, values.as_deref(), view))
-}
-
-/// Writes an RGB image as PNG.
-pub fn write_png(path: &Path, image: &Image) -> Result<()> {
-    let file = std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
-    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), image.width as u32, image.height as u32);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header().with_context(|| format!("writing {}", path.display()))?;
-    writer.write_image_data(&image.rgb).with_context(|| format!("writing {}", path.display()))?;
     Ok(())
 }

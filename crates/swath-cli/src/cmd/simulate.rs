@@ -9,7 +9,7 @@ use swath::replay::{build_session_cloud, record_session, BuildOverrides};
 use swath_acquire::session::write_session;
 use swath_io::WriteOptions;
 
-use crate::cmd::demo::{load_scene, parse_center};
+use crate::cmd::inputs::{load_cell, load_scene, parse_xyz};
 use crate::output::{print_json, Table};
 
 /// Arguments of `swath simulate`.
@@ -78,7 +78,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     if !(args.latency_ms.is_finite() && args.speed_mm_s.is_finite() && args.speed_mm_s > 0.0) {
         bail!("--latency-ms must be finite and --speed-mm-s finite and > 0");
     }
-    let cell = crate::cmd::cell::load_cell(args.cell.as_ref())?;
+    let cell = load_cell(args.cell.as_deref())?;
     if args.plan == Plan::Calibration {
         return run_calibration_plan(args, &cell, json);
     }
@@ -86,7 +86,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         return run_tcp_marker_plan(args, &cell, json);
     }
     let scene = load_scene(&args.scene)?;
-    let center = args.center.as_deref().map(parse_center).transpose()?;
+    let center = args.center.as_deref().map(|c| parse_xyz(c, "--center")).transpose()?;
     let mut job = ScanJob::steel_node(scene, center, &cell, args.seed)?;
     job.sweep.profile_spacing_mm = args.spacing_mm.unwrap_or(0.1);
     job.sweep.speed_mm_s = args.speed_mm_s;
