@@ -53,9 +53,7 @@ fn published_mount() -> Iso3 {
 
 #[test]
 fn published_solution_scores_0_202_mm_with_our_metric() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     let (profiles, poses) = load(&dir);
     let metric = sphere_metric(&profiles, &poses, &published_mount(), 40.0).unwrap();
     eprintln!("published mount: {metric:?}");
@@ -64,9 +62,7 @@ fn published_solution_scores_0_202_mm_with_our_metric() {
 
 #[test]
 fn real_sphere_calibration_reaches_0_125_mm_rms() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     let (profiles, poses) = load(&dir);
     let problem = SphereProblem {
         profiles: profiles.clone(),
@@ -100,9 +96,7 @@ fn real_sphere_calibration_reaches_0_125_mm_rms() {
 
 #[test]
 fn real_sphere_with_unknown_radius_finds_the_40_mm_ball() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     let (profiles, poses) = load(&dir);
     let problem = SphereProblem { profiles, base_from_flange: poses, radius_mm: None, center_side: CenterSide::NegativeY };
     let options = SphereOptions { jackknife: false, ..SphereOptions::default() };

@@ -6,14 +6,14 @@ use common::{json, s, swath};
 
 use std::path::{Path, PathBuf};
 
-/// The real capture beside the project, or `None` (a clear skip; a failure under CI).
-fn real_sphere_dir() -> Option<PathBuf> {
+/// The real capture beside the project (a failure with the reason when it is missing).
+fn real_sphere_dir() -> PathBuf {
     swath_testdata::real_data("sphere-r40-15poses")
 }
 
 #[test]
 fn real_sphere_capture_calibrates_to_at_most_0_125_mm() {
-    let Some(dir) = real_sphere_dir() else { return };
+    let dir = real_sphere_dir();
     let tmp = tempfile::tempdir().expect("tempdir");
     let calib = tmp.path().join("calib.toml");
     let svg = tmp.path().join("residuals.svg");
@@ -113,12 +113,12 @@ fn bad_inputs_fail_with_clear_messages() {
     std::fs::write(&poses, "0 0 500 180 0 0\n").expect("write");
     let lines = format!("{}/line_*.yml", tmp.path().display());
     // two profiles, one pose row
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("2 profile files but 1 pose rows"), "{stderr}");
     // too few poses
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n").expect("write");
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("at least 3 poses, got 2"), "{stderr}");
     // a NaN-only profile among good ones is named by its index
@@ -126,15 +126,15 @@ fn bad_inputs_fail_with_clear_messages() {
     std::fs::write(&a, format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
     std::fs::write(tmp.path().join("line_3.yml"), format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n2 0 500 180 0 0\n").expect("write");
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("profile 1") && stderr.contains("NaN"), "{stderr}");
     // unreadable pose file
-    let (ok, _, stderr) = swath(&["calibrate", "plane", "--lines", &lines, "--poses", "/no/such/file.txt"]);
+    let (ok, _, stderr) = swath(&["calibrate", "plane", "--lines", &lines, "--poses", "/no/such/file.txt", "--pose-format", "fanuc"]);
     assert!(!ok);
     assert!(stderr.contains("/no/such/file.txt"), "{stderr}");
     // no file matches
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", "/no/such/dir/*.yml", "--poses", s(&poses)]);
+    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", "/no/such/dir/*.yml", "--poses", s(&poses), "--pose-format", "fanuc"]);
     assert!(!ok);
     assert!(stderr.contains("no file matches"), "{stderr}");
 }

@@ -121,7 +121,7 @@ fn a_malformed_pose_csv_is_reported_with_its_line() {
     std::fs::write(&profiles, "t_ns,seq,x0,z0\n0,0,1,380\n").expect("write");
     std::fs::write(&poses, "t_ns,X,Y,Z,A,B,C\n0,0,0,500,0,0,180\n5,0,0,oops,0,0,180\n").expect("write");
     let out = dir.path().join("cloud.ply");
-    let (ok, _, stderr) = swath(&["build", "--profiles", s(&profiles), "--poses", s(&poses), "--out", s(&out)]);
+    let (ok, _, stderr) = swath(&["build", "--profiles", s(&profiles), "--poses", s(&poses), "--pose-format", "kuka", "--out", s(&out)]);
     assert!(!ok);
     assert!(stderr.contains("line 3") && stderr.contains("poses.csv"), "{stderr}");
 }

@@ -1,6 +1,6 @@
 //! Independent reader: files written by Swath are opened by Open3D 0.20
 //! (tests/interop/check_open3d.py), which must find the same counts, coordinates, normals and
-//! triangles. Needs SWATH_PYTHON = a python with open3d; skipped without it, except in CI.
+//! triangles. Needs SWATH_PYTHON = a python with open3d; fails with the reason without it.
 
 mod common;
 
@@ -10,16 +10,6 @@ use common::{corners, full_cloud, tetrahedron};
 use serde_json::{json, Value};
 use swath_cloud::PointCloud;
 use swath_io::WriteOptions;
-
-fn python() -> Option<String> {
-    match std::env::var("SWATH_PYTHON") {
-        Ok(p) if !p.is_empty() => Some(p),
-        _ if std::env::var_os("CI").is_some() => {
-            panic!("Open3D is required in CI: set SWATH_PYTHON to a python with open3d==0.20.0 (see tests/interop/check_open3d.py)")
-        }
-        _ => None,
-    }
-}
 
 fn cloud_spec(path: &Path, cloud: &PointCloud) -> Value {
     let valid: Vec<usize> = (0..cloud.len()).filter(|&i| cloud.is_valid(i)).step_by(5).collect();
@@ -41,10 +31,7 @@ fn mesh_spec(path: &Path, mesh: &swath_mesh::TriMesh, vertices: Option<usize>) -
 
 #[test]
 fn open3d_reads_what_swath_writes() {
-    let Some(python) = python() else {
-        println!("skipped: set SWATH_PYTHON to a python with open3d (e.g. /work/o3d-venv/bin/python)");
-        return;
-    };
+    let python = swath_testdata::open3d_python();
     let dir = tempfile::tempdir().unwrap();
     let at = |name: &str| -> PathBuf { dir.path().join(name) };
     // An organised cloud with NaN points and every column (Open3D must skip the extra
@@ -119,10 +106,7 @@ fn close(a: f64, b: f64, relative: f64) -> bool {
 
 #[test]
 fn swath_reads_what_open3d_writes() {
-    let Some(python) = python() else {
-        println!("skipped: set SWATH_PYTHON to a python with open3d (e.g. /work/o3d-venv/bin/python)");
-        return;
-    };
+    let python = swath_testdata::open3d_python();
     let dir = tempfile::tempdir().unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/interop/check_open3d.py");
     let out = std::process::Command::new(&python).arg(&script).arg("--write").arg(dir.path()).output().expect("running the Open3D writer");

@@ -8,9 +8,7 @@ use swath_io::ascan::{parse_ascan_csv, read_ascan_csv_file};
 
 #[test]
 fn real_file_has_750_rows_of_64_traces_at_25_mhz() {
-    let Some(dir) = real_data("ut-aluminium-40mm") else {
-        return;
-    };
+    let dir = real_data("ut-aluminium-40mm");
     let scans = read_ascan_csv_file(&dir.join("ascans_pulse_echo.csv")).unwrap();
     assert_eq!(scans.time_us.len(), 750);
     assert_eq!(scans.names.len(), 64);

@@ -15,9 +15,7 @@ fn translation_only(v: &[f64]) -> Result<Iso3, swath_geom::Error> {
 
 #[test]
 fn real_fanuc_file_has_15_rows_of_6() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     let poses = read_pose_text_file_with(&dir.join("poses_xyzwpr.txt"), 6, translation_only).unwrap();
     assert_eq!(poses.len(), 15);
     // Row 1 is "-683.432 1182.213 591.413 …", row 15 "-446.113 1157.804 591.257 …".
@@ -55,9 +53,7 @@ fn fanuc_rotation(w_deg: f64, p_deg: f64, r_deg: f64) -> nalgebra::Matrix3<f64> 
 
 #[test]
 fn real_fanuc_poses_through_the_convention() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     let poses = read_pose_text_file(&dir.join("poses_xyzwpr.txt"), Convention::Fanuc).unwrap();
     assert_eq!(poses.len(), 15);
     // Row 13: -557.611 1172.025 591.355 178.563 -0.059 -172.843

@@ -12,9 +12,7 @@ fn parse_err(text: &str) -> String {
 
 #[test]
 fn real_sphere_lines_parse_with_y_zero_and_plausible_geometry() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     for n in 1..=15 {
         let path = dir.join(format!("line_{n:02}.yml"));
         let profile = read_scan_line_yaml_file(&path).unwrap();
@@ -32,9 +30,7 @@ fn real_sphere_lines_parse_with_y_zero_and_plausible_geometry() {
 
 #[test]
 fn first_sample_of_line_01_matches_the_file_text() {
-    let Some(dir) = real_data("sphere-r40-15poses") else {
-        return;
-    };
+    let dir = real_data("sphere-r40-15poses");
     let profile = read_scan_line_yaml_file(&dir.join("line_01.yml")).unwrap();
     // The file opens with `scan_line: [ 1.63199997e+01, 0., -1.16626301e+01, …` and ends `93., 0., -7.65632010e+00 ]`.
     assert_eq!(profile.x_mm[0], 16.32);

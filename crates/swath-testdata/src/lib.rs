@@ -1,9 +1,12 @@
 //! # swath-testdata — test support only
 //!
-//! The real captures live beside the project root in `../shared/data/real/<name>/` (each with a
-//! README of its format and provenance). Tests find them through [`real_data`]: when a folder is
-//! missing, a test run on a developer's machine says so clearly and skips; under CI (env `CI`
-//! set) a missing folder is a failure, so CI can never pass by skipping.
+//! What the tests need from outside the repository, and one rule for when it is missing: the
+//! test **fails** with the reason and the way to fix it — never a quiet `ok`, on a developer's
+//! machine as in CI. `./scripts/test` sets both up.
+//!
+//! * the real captures beside the project root, `../shared/data/real/<name>/` ([`real_data`]);
+//! * a Python with Open3D 0.20, the independent reader of the file-format checks, named by
+//!   `SWATH_PYTHON` ([`open3d_python`]).
 
 use std::path::PathBuf;
 
@@ -12,17 +15,30 @@ fn workspace_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// `../shared/data/real/<name>` beside the project root, or `None` after printing
-/// `SKIPPED: …` when it is missing.
+/// `../shared/data/real/<name>` beside the project root.
 ///
 /// # Panics
-/// When the folder is missing and the environment variable `CI` is set.
-pub fn real_data(name: &str) -> Option<PathBuf> {
+/// When the folder is missing: the test cannot run, and says why.
+pub fn real_data(name: &str) -> PathBuf {
     let dir = workspace_root().join("../shared/data/real").join(name);
-    if dir.is_dir() {
-        return Some(dir);
+    assert!(
+        dir.is_dir(),
+        "shared real data {} is missing: this test reads a real capture from ../shared beside the project root (./scripts/test checks it)",
+        dir.display()
+    );
+    dir
+}
+
+/// The Python named by `SWATH_PYTHON` (one with `open3d==0.20.0`).
+///
+/// # Panics
+/// When `SWATH_PYTHON` is unset or empty: the independent Open3D check cannot run, and says why.
+pub fn open3d_python() -> String {
+    match std::env::var("SWATH_PYTHON") {
+        Ok(p) if !p.is_empty() => p,
+        _ => panic!(
+            "SWATH_PYTHON is not set: this test has Open3D 0.20 read what Swath writes; run ./scripts/test (it creates the venv) \
+             or set SWATH_PYTHON to a python with open3d==0.20.0"
+        ),
     }
-    assert!(std::env::var_os("CI").is_none(), "shared real data {} is missing, and CI is set", dir.display());
-    eprintln!("SKIPPED: shared real data {} is missing (expected ../shared beside the project root)", dir.display());
-    None
 }
