@@ -74,7 +74,8 @@ pub fn write_picture(path: &Path, image: &Image) -> Result<()> {
     match picture_format(path)? {
         PictureFormat::Png => write_png(path, image).with_context(context),
         PictureFormat::Jpeg => {
-            let (w, h) = (u16::try_from(image.width).context("too wide for JPEG")?, u16::try_from(image.height).context("too tall for JPEG")?);
+            let (w, h) =
+                (u16::try_from(image.width).context("too wide for JPEG")?, u16::try_from(image.height).context("too tall for JPEG")?);
             let encoder = jpeg_encoder::Encoder::new_file(path, 90).with_context(context)?;
             encoder.encode(&image.rgb, w, h, jpeg_encoder::ColorType::Rgb).with_context(context)
         }

@@ -113,12 +113,14 @@ fn bad_inputs_fail_with_clear_messages() {
     std::fs::write(&poses, "0 0 500 180 0 0\n").expect("write");
     let lines = format!("{}/line_*.yml", tmp.path().display());
     // two profiles, one pose row
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
+    let (ok, _, stderr) =
+        swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("2 profile files but 1 pose rows"), "{stderr}");
     // too few poses
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n").expect("write");
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
+    let (ok, _, stderr) =
+        swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("at least 3 poses, got 2"), "{stderr}");
     // a NaN-only profile among good ones is named by its index
@@ -126,7 +128,8 @@ fn bad_inputs_fail_with_clear_messages() {
     std::fs::write(&a, format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
     std::fs::write(tmp.path().join("line_3.yml"), format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n2 0 500 180 0 0\n").expect("write");
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
+    let (ok, _, stderr) =
+        swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("profile 1") && stderr.contains("NaN"), "{stderr}");
     // unreadable pose file

@@ -67,8 +67,9 @@ fn wrong_value_count_and_unknown_convention_fail_cleanly() {
 }
 
 /// A rotation of 90° about Z as NumPy prints it: tiny round-off terms in scientific notation.
-const NUMPY_MATRIX: [&str; 16] =
-    ["-8.3e-17", "-1.0", "0.0", "1.5e2", "1.0", "-8.3e-17", "-1e-13", "2E2", "1e-16", "-1.5e-9", "1.0", "-2.5e1", "0.0", "0.0", "0.0", "1.0"];
+const NUMPY_MATRIX: [&str; 16] = [
+    "-8.3e-17", "-1.0", "0.0", "1.5e2", "1.0", "-8.3e-17", "-1e-13", "2E2", "1e-16", "-1.5e-9", "1.0", "-2.5e1", "0.0", "0.0", "0.0", "1.0",
+];
 
 #[test]
 fn numpy_matrices_in_scientific_notation_convert() {
@@ -188,7 +189,8 @@ fn render_of_a_mesh_fills_its_triangles_and_reports_the_colour_range() {
     std::fs::write(&obj, "v 0 0 0\nv 100 0 0\nv 0 30 30\nv 100 30 30\nv 0 60 0\nv 100 60 0\nf 1 2 4\nf 1 4 3\nf 3 4 6\nf 3 6 5\n")
         .expect("write");
     let png = dir.path().join("tent.png");
-    let (ok, stdout, stderr) = swath(&["render", s(&obj), "--out", s(&png), "--pitch-deg", "90", "--yaw-deg", "0", "--width", "400", "--json"]);
+    let (ok, stdout, stderr) =
+        swath(&["render", s(&obj), "--out", s(&png), "--pitch-deg", "90", "--yaw-deg", "0", "--width", "400", "--json"]);
     assert!(ok, "{stderr}");
     let report = json(&stdout);
     assert_eq!(report["triangles"], 4);
@@ -198,7 +200,8 @@ fn render_of_a_mesh_fills_its_triangles_and_reports_the_colour_range() {
     assert_eq!(width, 400);
     // Seen from above the tent is a 100 × 60 rectangle: filled, not six vertex dots.
     let plot = width - 140;
-    let coloured = (0..height).flat_map(|y| (0..plot).map(move |x| 3 * (y * width + x))).filter(|&i| rgb[i..i + 3] != [255, 255, 255]).count();
+    let coloured =
+        (0..height).flat_map(|y| (0..plot).map(move |x| 3 * (y * width + x))).filter(|&i| rgb[i..i + 3] != [255, 255, 255]).count();
     let scale = (plot - 13) as f64 / 100.0;
     let expect = 100.0 * 60.0 * scale * scale;
     assert!((coloured as f64 - expect).abs() < 0.1 * expect, "{coloured} coloured pixels, ≈ {expect:.0} expected");

@@ -142,9 +142,8 @@ impl Frame {
     /// Fits the (finite) view-coordinate points into a plot `width_px` minus the legend wide.
     fn fit(seen: &[[f32; 3]], width_px: usize) -> Option<Self> {
         let finite = seen.iter().filter(|p| p.iter().all(|c| c.is_finite()));
-        let (umin, umax, vmin, vmax) = finite.fold((f32::MAX, f32::MIN, f32::MAX, f32::MIN), |(a, b, c, d), p| {
-            (a.min(p[0]), b.max(p[0]), c.min(p[1]), d.max(p[1]))
-        });
+        let (umin, umax, vmin, vmax) =
+            finite.fold((f32::MAX, f32::MIN, f32::MAX, f32::MIN), |(a, b, c, d), p| (a.min(p[0]), b.max(p[0]), c.min(p[1]), d.max(p[1])));
         if umin > umax {
             return None;
         }
@@ -182,7 +181,8 @@ fn finish(mut canvas: Canvas, frame: &Frame, label: &str, ramp: Ramp) -> Image {
 
 /// 1st and 99th percentiles of the visible values, so a few outliers do not wash out the ramp.
 fn robust_range(canvas: &Canvas) -> [f32; 2] {
-    let mut v: Vec<f32> = (0..canvas.value.len()).filter(|&i| canvas.covered(i)).map(|i| canvas.value[i]).filter(|v| v.is_finite()).collect();
+    let mut v: Vec<f32> =
+        (0..canvas.value.len()).filter(|&i| canvas.covered(i)).map(|i| canvas.value[i]).filter(|v| v.is_finite()).collect();
     if v.is_empty() {
         return [0.0, 1.0];
     }
@@ -229,7 +229,8 @@ pub fn colour(t: f32, ramp: Ramp) -> [u8; 3] {
 mod tests {
     use super::*;
 
-    const FROM_ABOVE: View = View { width_px: 64 + LEGEND_WIDTH, yaw_rad: 0.0, pitch_rad: std::f64::consts::FRAC_PI_2, ramp: Ramp::Rainbow };
+    const FROM_ABOVE: View =
+        View { width_px: 64 + LEGEND_WIDTH, yaw_rad: 0.0, pitch_rad: std::f64::consts::FRAC_PI_2, ramp: Ramp::Rainbow };
     const HEIGHT: Colouring = Colouring { values: None, label: "z mm" };
 
     #[test]
@@ -258,8 +259,7 @@ mod tests {
 
     #[test]
     fn a_few_tall_points_do_not_take_the_colour_range() {
-        let mut points: Vec<[f32; 3]> =
-            (0..100).flat_map(|i| (0..100).map(move |j| [i as f32, j as f32, 0.1 * (i as f32)])).collect();
+        let mut points: Vec<[f32; 3]> = (0..100).flat_map(|i| (0..100).map(move |j| [i as f32, j as f32, 0.1 * (i as f32)])).collect();
         points.extend((0..5).map(|k| [50.0 + k as f32 * 0.3, 50.0, 500.0]));
         let image = render(&PointCloud::from_positions(points), &HEIGHT, &FROM_ABOVE);
         let [lo, hi] = image.value_range;
@@ -288,7 +288,14 @@ mod tests {
     fn the_face_turned_to_the_light_on_the_left_is_brighter() {
         // A roof along Y: the left face's normal leans to −X, towards the upper-left light.
         let mesh = TriMesh {
-            vertices: vec![[0.0, 0.0, 0.0], [0.0, 100.0, 0.0], [50.0, 0.0, 30.0], [50.0, 100.0, 30.0], [100.0, 0.0, 0.0], [100.0, 100.0, 0.0]],
+            vertices: vec![
+                [0.0, 0.0, 0.0],
+                [0.0, 100.0, 0.0],
+                [50.0, 0.0, 30.0],
+                [50.0, 100.0, 30.0],
+                [100.0, 0.0, 0.0],
+                [100.0, 100.0, 0.0],
+            ],
             triangles: vec![[0, 2, 1], [1, 2, 3], [2, 4, 3], [3, 4, 5]],
             vertex_normals: None,
         };

@@ -17,8 +17,8 @@ use swath_cloud::Profile;
 use swath_geom::pose::Convention;
 use swath_geom::Iso3;
 
-use crate::cmd::inputs::{expand_files, load_cell, parse_xyz, pose_convention, read_pose_rows, read_scan_lines};
 use crate::clock::now_rfc3339;
+use crate::cmd::inputs::{expand_files, load_cell, parse_xyz, pose_convention, read_pose_rows, read_scan_lines};
 use crate::output::{emit, print_json, Table};
 
 /// Calibration subcommands.

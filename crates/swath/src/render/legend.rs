@@ -53,7 +53,7 @@ pub struct Tick {
 /// when the range is empty.
 pub fn ticks(lo: f32, hi: f32) -> Vec<Tick> {
     let span = f64::from(hi - lo);
-    if !(span > 0.0) {
+    if span.is_nan() || span <= 0.0 {
         return vec![Tick { value: lo, label: format_tick(f64::from(lo), 0) }];
     }
     let raw = span / 5.0;

@@ -69,7 +69,8 @@ impl Canvas {
         }
         let top = |p: ScreenPoint| self.height as f32 - 1.0 - p.v;
         let (xmin, xmax) = (a.u.min(b.u).min(c.u).floor().max(0.0), a.u.max(b.u).max(c.u).ceil().min(self.width as f32 - 1.0));
-        let (ymin, ymax) = (top(a).min(top(b)).min(top(c)).floor().max(0.0), top(a).max(top(b)).max(top(c)).ceil().min(self.height as f32 - 1.0));
+        let (ymin, ymax) =
+            (top(a).min(top(b)).min(top(c)).floor().max(0.0), top(a).max(top(b)).max(top(c)).ceil().min(self.height as f32 - 1.0));
         for y in ymin as i64..=ymax as i64 {
             let v = self.height as f32 - 1.0 - y as f32;
             for x in xmin as i64..=xmax as i64 {

@@ -11,7 +11,7 @@ const AMBIENT: f32 = 0.35;
 /// Lambert shade in [0, 1] of a surface with the view-frame normal `n` (either side lit).
 pub fn lambert(n: [f32; 3]) -> f32 {
     let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-    if !(len > 0.0) {
+    if len.is_nan() || len <= 0.0 {
         return 1.0;
     }
     let cos = (n[0] * LIGHT[0] + n[1] * LIGHT[1] + n[2] * LIGHT[2]).abs() / len;
