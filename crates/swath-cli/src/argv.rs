@@ -37,9 +37,11 @@ mod tests {
     #[test]
     fn negative_exponents_become_the_same_number_in_plain_notation() {
         let out = plain_numbers(words(&["swath", "-8.3e-17", "-1e-13", "-2E2", "-1.5e-3", "-1e+3", "-.5e1"]));
+        // Each word reads back to the bit-identical f64 (checked below).
         let expect = ["swath", "-0.000000000000000083", "-0.0000000000001", "-200", "-0.0015", "-1000", "-5"];
         assert_eq!(out, words(&expect));
-        for (word, plain) in ["-8.3e-17", "-1e-13", "-1.5e-3"].iter().zip(&expect[1..]) {
+        let given = ["-8.3e-17", "-1e-13", "-2E2", "-1.5e-3", "-1e+3", "-.5e1"];
+        for (word, plain) in given.iter().zip(&expect[1..]) {
             assert_eq!(word.parse::<f64>(), plain.parse::<f64>(), "{word} must keep its exact value");
         }
     }
