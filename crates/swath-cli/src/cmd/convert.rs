@@ -29,7 +29,7 @@ pub struct Args {
 pub fn run(args: &Args, json: bool) -> Result<()> {
     let started = Instant::now();
     let out_format = Format::from_path(&args.output)?;
-    let mut loaded = read_with_progress(&args.input, json)?;
+    let mut loaded = crate::cmd::inputs::read_with_progress(&args.input, json)?;
     let lost = loaded.losses(out_format);
     if !lost.is_empty() && !args.drop_attributes {
         bail!(
@@ -77,15 +77,4 @@ fn report(args: &Args, loaded: &Loaded, dropped: &[Loss], seconds: f64, json: bo
         t.row(&["seconds".to_string(), format!("{seconds:.3}")]);
         t.print();
     }
-}
-
-/// Reads any supported file with a progress bar on stderr (also used by `render`).
-pub fn read_with_progress(path: &std::path::Path, json: bool) -> Result<Loaded> {
-    let bar = bytes_bar(0, "reading", json);
-    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, total| {
-        bar.set_length(total);
-        bar.set_position(done);
-    });
-    bar.finish_and_clear();
-    Ok(loaded?)
 }

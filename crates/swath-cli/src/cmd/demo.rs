@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use swath::jobs::steel_node_scan::{PreparedScene, Reference, ScanJob, SweepResult};
 use swath::jobs::streamed_scan::{scan_to_files, StreamedScan, SweepSummary};
 use swath::jobs::twin_calibration::{calibrate_on_twin, TwinCalibration};
@@ -15,11 +15,10 @@ use swath::jobs::twin_calibration_capture::CalibrationCapture;
 use swath::jobs::twin_cell::{CalibrationError, TwinCell};
 use swath_cell::CellConfig;
 use swath_cloud::PointCloud;
-use swath_geom::{Iso3, Point3};
 use swath_io::WriteOptions;
 use swath_twin::distance::DistanceStats;
-use swath_twin::scene::{builtin_scene, builtin_scene_names, Scene};
 
+use crate::cmd::inputs::{load_scene, parse_xyz};
 use crate::output::{count_bar, print_json, Table};
 
 /// The nominal-cell comparison acquires every this-many-th profile (enough for its mm-level RMS).
@@ -58,13 +57,13 @@ pub struct Args {
 /// Runs `swath demo`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
     let started = Instant::now();
-    prepare_out(&args.out)?;
+    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
     let nominal = match &args.cell {
         Some(path) => CellConfig::load(path)?,
         None => CellConfig::default(),
     };
     let scene = load_scene(&args.scene)?;
-    let center = args.center.as_deref().map(parse_center).transpose()?;
+    let center = args.center.as_deref().map(|c| parse_xyz(c, "--center")).transpose()?;
     let twin = TwinCell::demo(nominal);
 
     let capture = CalibrationCapture { seed: args.seed, ..CalibrationCapture::default() };
@@ -85,8 +84,8 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     let (scan, picture_points) = run_sweeps(&job, &prepared, &reference, &args.out, json)?;
     let t = Instant::now();
     scan.join_into(&args.out.join("cloud.ply"))?;
-    let picture = crate::cmd::render::draw(&picture_points, crate::cmd::render::ColourBy::Height, &swath::render::View::default())?;
-    crate::cmd::render::write_png(&args.out.join("cloud.png"), &picture)?;
+    let picture = crate::picture::draw(&picture_points, crate::picture::ColourBy::Height, &swath::render::View::default())?;
+    crate::picture::write_picture(&args.out.join("cloud.png"), &picture)?;
     let merge_seconds = t.elapsed().as_secs_f64();
 
     let seconds = Seconds { scene: scene_seconds, merge: merge_seconds, total: started.elapsed().as_secs_f64() };
@@ -98,41 +97,6 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         print_summary(&scan, &summary);
     }
     Ok(())
-}
-
-/// Creates `out` and checks that it takes files, before any work is done.
-fn prepare_out(out: &Path) -> Result<()> {
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    let probe = out.join(".swath-write-check");
-    std::fs::write(&probe, b"").with_context(|| format!("cannot write into {}", out.display()))?;
-    std::fs::remove_file(&probe).with_context(|| format!("cannot write into {}", out.display()))?;
-    Ok(())
-}
-
-/// A built-in scene by name, or a mesh file in robot-base coordinates (mm).
-pub fn load_scene(spec: &str) -> Result<Scene> {
-    if builtin_scene_names().contains(&spec) {
-        return Ok(builtin_scene(spec)?);
-    }
-    let path = Path::new(spec);
-    if !path.exists() {
-        bail!("'{spec}' is neither a built-in scene ({}) nor a mesh file", builtin_scene_names().join(", "));
-    }
-    let mesh = swath_io::read_mesh_file(path)?;
-    let name = path.file_stem().map_or_else(|| spec.to_string(), |s| s.to_string_lossy().into_owned());
-    Ok(Scene::from_mesh(name, mesh, Iso3::identity()))
-}
-
-/// Parses "X,Y,Z" (mm).
-pub fn parse_center(text: &str) -> Result<Point3> {
-    let values: Vec<f64> = text
-        .split(',')
-        .map(|v| v.trim().parse::<f64>().with_context(|| format!("--center: '{v}' is not a number (expected X,Y,Z in mm)")))
-        .collect::<Result<_>>()?;
-    match values[..] {
-        [x, y, z] if values.iter().all(|v| v.is_finite()) => Ok(Point3::new(x, y, z)),
-        _ => bail!("--center takes three finite numbers X,Y,Z in mm, got '{text}'"),
-    }
 }
 
 /// Streams the sweeps to their files; returns the scan and every
