@@ -21,10 +21,10 @@ fn run(dir: PathBuf, svg: Option<PathBuf>) -> Result<(), String> {
     let poses = swath_io::pose_text::read_pose_text_file(&dir.join("poses_xyzwpr.txt"), Convention::Fanuc).map_err(|e| e.to_string())?;
     let problem = SphereProblem { profiles, base_from_flange: poses, radius_mm: Some(40.0), center_side: CenterSide::NegativeY };
     let calibration = calibrate_sphere(&problem, &SphereOptions::default()).map_err(|e| e.to_string())?;
-    eprint!("{}", swath_calib::residual_table(&calibration.per_pose));
+    eprint!("{}", swath_calib::residual_table(&calibration.mount.per_pose));
     println!("{}", serde_json::to_string_pretty(&calibration).map_err(|e| e.to_string())?);
     if let Some(svg) = svg {
-        std::fs::write(&svg, residual_svg(&calibration.per_pose)).map_err(|e| format!("cannot write {}: {e}", svg.display()))?;
+        std::fs::write(&svg, residual_svg(&calibration.mount.per_pose)).map_err(|e| format!("cannot write {}: {e}", svg.display()))?;
     }
     Ok(())
 }

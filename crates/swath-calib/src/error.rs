@@ -24,9 +24,9 @@ pub enum Error {
         poses: usize,
     },
     /// A profile has too few valid samples.
-    #[error("profile {index} has {valid} valid samples, at least {needed} needed (all-NaN profiles cannot be used)")]
+    #[error("profile {} has {valid} valid samples, at least {needed} needed (all-NaN profiles cannot be used)", .index + 1)]
     TooFewSamples {
-        /// Index of the profile.
+        /// Index of the profile, from 0 (messages count from 1, as the files are numbered).
         index: usize,
         /// Valid samples found.
         valid: usize,
@@ -34,9 +34,9 @@ pub enum Error {
         needed: usize,
     },
     /// A pose holds NaN or infinite values.
-    #[error("pose {index} (base_from_flange) is not finite")]
+    #[error("pose {} (base_from_flange) is not finite", .index + 1)]
     NonFinitePose {
-        /// Index of the pose.
+        /// Index of the pose, from 0 (messages count from 1, as pose rows are).
         index: usize,
     },
     /// The nominal mount given as a start is not a finite rigid transform.
@@ -49,9 +49,9 @@ pub enum Error {
         radius_mm: f64,
     },
     /// A profile's circle is larger than the sphere it should lie on.
-    #[error("profile {index}: circle radius {circle_radius_mm:.3} mm exceeds the sphere radius {sphere_radius_mm:.3} mm")]
+    #[error("profile {}: circle radius {circle_radius_mm:.3} mm exceeds the sphere radius {sphere_radius_mm:.3} mm", .index + 1)]
     CircleLargerThanSphere {
-        /// Index of the profile.
+        /// Index of the profile, from 0 (messages count from 1, as the files are numbered).
         index: usize,
         /// Fitted circle radius.
         circle_radius_mm: f64,
@@ -59,9 +59,9 @@ pub enum Error {
         sphere_radius_mm: f64,
     },
     /// No circle could be fitted to a profile (e.g. all samples collinear).
-    #[error("profile {index}: no circle fits its {points} samples ({reason})")]
+    #[error("profile {}: no circle fits its {points} samples ({reason})", .index + 1)]
     NoCircle {
-        /// Index of the profile.
+        /// Index of the profile, from 0 (messages count from 1, as the files are numbered).
         index: usize,
         /// Samples used.
         points: usize,
@@ -86,6 +86,24 @@ pub enum Error {
         /// What it must be.
         expected: &'static str,
     },
+}
+
+impl Error {
+    /// The profile (from 0) the error is about, when it is about one.
+    pub fn profile_index(&self) -> Option<usize> {
+        match self {
+            Self::TooFewSamples { index, .. } | Self::CircleLargerThanSphere { index, .. } | Self::NoCircle { index, .. } => Some(*index),
+            _ => None,
+        }
+    }
+
+    /// The pose (from 0) the error is about, when it is about one.
+    pub fn pose_index(&self) -> Option<usize> {
+        match self {
+            Self::NonFinitePose { index } => Some(*index),
+            _ => None,
+        }
+    }
 }
 
 /// Result with the calibration [`Error`].

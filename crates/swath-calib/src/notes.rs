@@ -6,6 +6,7 @@ use crate::uncertainty::Uncertainty;
 
 /// Notes on what limits the calibration: robot pose error vs sensor noise, disagreeing poses,
 /// unobservable directions, convergence. `fit_kind` names the per-profile fit ("circle", "line").
+/// Poses are counted from 1, as the profile files are numbered.
 pub fn calibration_notes(
     rms_mm: f64,
     per_pose: &[PoseResidual],
@@ -29,10 +30,13 @@ pub fn calibration_notes(
     if let Some(loo) = &uncertainty.leave_one_out {
         notes.push(format!(
             "Leaving one pose out moves the mount by up to {:.3} mm (pose {}) and {:.3}° (pose {}).",
-            loo.max_translation_mm, loo.max_translation_pose, loo.max_rotation_deg, loo.max_rotation_pose
+            loo.max_translation_mm,
+            loo.max_translation_pose + 1,
+            loo.max_rotation_deg,
+            loo.max_rotation_pose + 1
         ));
     }
-    let outliers: Vec<String> = per_pose.iter().filter(|p| p.outlier).map(|p| format!("{} ({:.4} mm)", p.index, p.rms_mm)).collect();
+    let outliers: Vec<String> = per_pose.iter().filter(|p| p.outlier).map(|p| format!("{} ({:.4} mm)", p.index + 1, p.rms_mm)).collect();
     if !outliers.is_empty() {
         notes.push(format!("Poses disagreeing with the rest (robust z-score of the per-pose RMS): {}.", outliers.join(", ")));
     }

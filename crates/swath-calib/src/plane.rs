@@ -23,8 +23,10 @@ use swath_geom::{Iso3, Vector3};
 use crate::error::{Error, Result};
 use crate::lm::{evaluate_full, minimize, normal_equations, LeastSquares, LmOptions, Loss};
 use crate::mount::{collect_points, retract_mount, PosedPoints, MOUNT_PARAMETER_NAMES};
+use crate::mount_calibration::{MountCalibration, SolvedMount, TargetKind};
 use crate::observability::{analyze, sensor_axis_candidates, Candidate, Observability};
-use crate::report::{flag_outliers, outlier_indices, residual_stats, serialize_rows, PoseResidual};
+use crate::plausibility::PlausibilityLimits;
+use crate::report::{flag_outliers, residual_stats, PoseResidual};
 use crate::sphere::{length_scale, point_budget, robust_loss, sample_centroid, RobustLoss};
 use crate::uncertainty::{jackknife_covariance, jacobian_covariance, leave_one_out, parameter_sigmas, Uncertainty};
 
@@ -54,6 +56,8 @@ pub struct PlaneOptions {
     pub outlier_z: f64,
     /// Relative singular value below which a mount direction is unobservable.
     pub degeneracy_threshold: f64,
+    /// When the fit is judged implausible.
+    pub plausibility: PlausibilityLimits,
 }
 
 impl Default for PlaneOptions {
@@ -65,41 +69,22 @@ impl Default for PlaneOptions {
             reference_distance_mm: 380.0,
             outlier_z: 3.5,
             degeneracy_threshold: 1e-4,
+            plausibility: PlausibilityLimits::default(),
         }
     }
 }
 
-/// The calibrated mount, the plate, and the quality of both.
+/// The calibrated mount with the plate it was fitted to.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct PlaneCalibration {
-    /// The mount, serialised as nested 4×4 rows (mm).
-    #[serde(serialize_with = "serialize_rows")]
-    pub flange_from_sensor: Iso3,
+    /// The mount and its quality (`rms_mm`: point-to-plane, one plane; `circle_rms_mm` of
+    /// `per_pose` is each profile's own straight-line fit).
+    #[serde(flatten)]
+    pub mount: MountCalibration,
     /// Unit normal of the plate in base (of the plain fit behind `rms_mm`).
     pub plane_normal_in_base: [f64; 3],
     /// Plate offset: points satisfy `n·p = offset`, mm.
     pub plane_offset_mm: f64,
-    /// RMS point-to-plane distance of ALL valid points mapped through the mount, one plane
-    /// fitted by plain least squares, mm.
-    pub rms_mm: f64,
-    /// Valid points used.
-    pub points: usize,
-    /// Residuals per pose (`circle_rms_mm` is the profile's own straight-line fit here).
-    pub per_pose: Vec<PoseResidual>,
-    /// Poses flagged as disagreeing with the rest.
-    pub outlier_poses: Vec<usize>,
-    /// Jacobian and jackknife σ, leave-one-out shifts, point budget.
-    pub uncertainty: Uncertainty,
-    /// Which mount directions this pose set determines.
-    pub observability: Observability,
-    /// Solver iterations.
-    pub iterations: usize,
-    /// True when the solver met a tolerance.
-    pub converged: bool,
-    /// The robust loss used (scale in mm).
-    pub loss: Loss,
-    /// Plain-language findings, degeneracy warnings first.
-    pub notes: Vec<String>,
 }
 
 /// Calibrates `flange_from_sensor` from profiles of a plate (see the module doc).
@@ -126,22 +111,12 @@ pub fn calibrate_plane(problem: &PlaneProblem, options: &PlaneOptions) -> Result
     flag_outliers(&mut per_pose, options.outlier_z);
     let observability = plane_observability(&lsq, &state, options.degeneracy_threshold);
     let uncertainty = plane_uncertainty(&lsq, &state, loss, &residuals, &line_rms, options);
-    let rms_mm = residual_stats(&residuals).0;
-    let notes = crate::notes::calibration_notes(rms_mm, &per_pose, &uncertainty, &observability, converged, "line");
+    let solved = SolvedMount { flange_from_sensor: state.mount, iterations, converged, loss };
+    let target = TargetKind { fit_kind: "line", radius_given: false };
     Ok(PlaneCalibration {
-        flange_from_sensor: state.mount,
+        mount: MountCalibration::assemble(solved, &residuals, per_pose, (uncertainty, observability), target, &options.plausibility),
         plane_normal_in_base: normal.into(),
         plane_offset_mm: offset,
-        rms_mm,
-        points: points.len(),
-        outlier_poses: outlier_indices(&per_pose),
-        per_pose,
-        uncertainty,
-        observability,
-        iterations,
-        converged,
-        loss,
-        notes,
     })
 }
 

@@ -26,6 +26,7 @@ use crate::error::{Error, Result};
 use crate::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
 use crate::mount::{mount_difference, retract_mount};
 use crate::observability::{analyze, sensor_axis_candidates};
+use crate::plausibility::{FitFigures, FitVerdict, LikelyCause, PlausibilityLimits};
 use crate::report::median;
 use crate::time_offset::{iso_is_finite, FlangeMotion, FlangeTrajectory, SweepData};
 use crate::uncertainty::{jacobian_covariance, ParameterSigma};
@@ -64,6 +65,9 @@ pub struct ConsistencyOptions {
     pub time_window_ms: f64,
     /// Relative singular value below which a mount direction is reported unobservable.
     pub degeneracy_threshold: f64,
+    /// When the fit is judged implausible (the RMS is `after.rms_mm`, the jackknife the
+    /// largest delete-a-block shift).
+    pub plausibility: PlausibilityLimits,
 }
 
 impl Default for ConsistencyOptions {
@@ -84,6 +88,7 @@ impl Default for ConsistencyOptions {
             reference_distance_mm: 380.0,
             time_window_ms: 50.0,
             degeneracy_threshold: 1e-4,
+            plausibility: PlausibilityLimits::default(),
         }
     }
 }
@@ -148,6 +153,8 @@ pub struct SceneConsistencyCalibration {
     pub iterations: usize,
     /// True when the step tolerance ended the run.
     pub converged: bool,
+    /// Whether the fit is plausible (see [`crate::plausibility`]).
+    pub verdict: FitVerdict,
     /// Findings in plain language.
     pub notes: Vec<String>,
 }
@@ -188,6 +195,7 @@ pub fn calibrate_scene_consistency(
         sigma: out.sigma,
         iterations: out.iterations,
         converged: out.converged,
+        verdict: out.verdict,
         notes,
     })
 }
@@ -202,6 +210,7 @@ pub(crate) struct EngineOutcome {
     pub after: ConsistencyStats,
     pub iterations: usize,
     pub converged: bool,
+    pub verdict: FitVerdict,
     pub notes: Vec<String>,
 }
 
@@ -303,9 +312,20 @@ pub(crate) fn solve_consistency(
     }
     let problem = engine.problem(&state, &sources, options.min_gate_mm, estimate_time, options)?;
     let loss = robust_loss(&problem, &state, options);
-    let (sigma, information) = uncertainty(&problem, &state, loss, n, engine.block_count());
+    let (sigma, information, shift) = uncertainty(&problem, &state, loss, n, engine.block_count());
     let after = engine.stats(&state, &sources, estimate_time, options)?;
-    let notes = engine.notes(&state, &information, problem.pairs.len(), converged, options);
+    let mut notes = engine.notes(&state, &information, problem.pairs.len(), converged, options);
+    let figures = FitFigures {
+        rms_mm: after.rms_mm,
+        measured_sensor_mm: None,
+        jackknife_translation_mm: shift.map(|s| s.0),
+        jackknife_rotation_deg: shift.map(|s| s.1),
+    };
+    let causes = vec![LikelyCause::PoseConvention, LikelyCause::InitialGuess, LikelyCause::TargetType];
+    let verdict = FitVerdict::judge(&figures, &options.plausibility, causes);
+    if !verdict.plausible {
+        notes.insert(0, verdict.message());
+    }
     Ok(EngineOutcome {
         flange_from_sensor: state.flange_from_sensor,
         time_offset_ms: state.offset_ms,
@@ -314,6 +334,7 @@ pub(crate) fn solve_consistency(
         after,
         iterations,
         converged,
+        verdict,
         notes,
     })
 }
@@ -695,14 +716,15 @@ impl LeastSquares for PairProblem<'_> {
 const NAMES: [(&str, &str); 7] = [("tx", "mm"), ("ty", "mm"), ("tz", "mm"), ("rx", "deg"), ("ry", "deg"), ("rz", "deg"), ("dt", "ms")];
 
 /// Jacobian σ (IRLS-weighted final system) and the linearised delete-a-block jackknife σ;
-/// also returns the weighted information matrix `JᵀWJ` for the observability check.
+/// also returns the weighted information matrix `JᵀWJ` for the observability check and the
+/// largest shift a deleted block causes (translation mm, rotation degrees).
 fn uncertainty(
     problem: &PairProblem<'_>,
     state: &MountTime,
     loss: Loss,
     n: usize,
     blocks: usize,
-) -> (Vec<ParameterSigma>, Option<DMatrix<f64>>) {
+) -> (Vec<ParameterSigma>, Option<DMatrix<f64>>, Option<(f64, f64)>) {
     let (r, j) = evaluate_full(problem, state);
     let root_w: Vec<f64> = r.iter().map(|&v| loss.weight(v).sqrt()).collect();
     let rw: Vec<f64> = r.iter().zip(&root_w).map(|(v, w)| v * w).collect();
@@ -730,6 +752,11 @@ fn uncertainty(
         .filter(|(_, _, count)| *count > 0)
         .filter_map(|(hb, gb, _)| (&h - hb).try_inverse().map(|inv| -(inv * (&g - gb))))
         .collect();
+    let shift = (thetas.len() >= 2).then(|| {
+        thetas.iter().fold((0.0f64, 0.0f64), |(t, r), v| {
+            (t.max(Vector3::new(v[0], v[1], v[2]).norm()), r.max(Vector3::new(v[3], v[4], v[5]).norm().to_degrees()))
+        })
+    });
     let jackknife_cov = (thetas.len() >= 2).then(|| {
         let m = thetas.len() as f64;
         let mean = thetas.iter().fold(DVector::zeros(n), |acc, t| acc + t) / m;
@@ -746,15 +773,15 @@ fn uncertainty(
                     v.max(0.0).sqrt()
                 }
             };
-            ParameterSigma {
-                name: name.to_string(),
+            ParameterSigma::new(
+                name,
                 unit,
-                jacobian_sigma: jacobian_cov.as_ref().map_or(f64::NAN, |c| convert(c[(k, k)])),
-                jackknife_sigma: jackknife_cov.as_ref().map(|c| convert(c[(k, k)])),
-            }
+                jacobian_cov.as_ref().map_or(f64::NAN, |c| convert(c[(k, k)])),
+                jackknife_cov.as_ref().map(|c| convert(c[(k, k)])),
+            )
         })
         .collect();
-    (sigma, Some(h))
+    (sigma, Some(h), shift)
 }
 
 #[cfg(test)]

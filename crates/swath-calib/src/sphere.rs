@@ -27,8 +27,10 @@ use crate::circle::{fit_circle, Circle, CircleOptions};
 use crate::error::{Error, Result};
 use crate::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
 use crate::mount::{collect_points, nearest_rotation, retract_mount, PosedPoints, MOUNT_PARAMETER_NAMES};
+use crate::mount_calibration::{MountCalibration, SolvedMount, TargetKind};
 use crate::observability::{analyze, sensor_axis_candidates, Observability};
-use crate::report::{flag_outliers, median, outlier_indices, residual_stats, serialize_rows, PoseResidual};
+use crate::plausibility::PlausibilityLimits;
+use crate::report::{flag_outliers, median, residual_stats, PoseResidual};
 use crate::uncertainty::{
     jackknife_covariance, jacobian_covariance, leave_one_out, mount_block, parameter_sigmas, point_sigma_mm, PointBudget, Uncertainty,
 };
@@ -90,6 +92,8 @@ pub struct SphereOptions {
     pub outlier_z: f64,
     /// Relative singular value below which a mount direction is reported unobservable.
     pub degeneracy_threshold: f64,
+    /// When the fit is judged implausible.
+    pub plausibility: PlausibilityLimits,
 }
 
 impl Default for SphereOptions {
@@ -102,43 +106,23 @@ impl Default for SphereOptions {
             reference_distance_mm: 380.0,
             outlier_z: 3.5,
             degeneracy_threshold: 1e-4,
+            plausibility: PlausibilityLimits::default(),
         }
     }
 }
 
-/// The calibrated mount and everything known about its quality.
+/// The calibrated mount with the sphere it was fitted to.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct SphereCalibration {
-    /// The mount, serialised as nested 4×4 rows (mm).
-    #[serde(serialize_with = "serialize_rows")]
-    pub flange_from_sensor: Iso3,
+    /// The mount and its quality (`rms_mm`: point-to-sphere, one sphere of `radius_mm`).
+    #[serde(flatten)]
+    pub mount: MountCalibration,
     /// Sphere centre in the robot base frame, mm (of the plain fit behind `rms_mm`).
     pub sphere_center_in_base: [f64; 3],
     /// Sphere radius, mm (given, or estimated when `radius_estimated`).
     pub radius_mm: f64,
     /// True when the radius was estimated.
     pub radius_estimated: bool,
-    /// RMS point-to-sphere distance of ALL valid points mapped through the mount, one sphere of
-    /// `radius_mm` fitted by plain least squares, mm.
-    pub rms_mm: f64,
-    /// Valid points used.
-    pub points: usize,
-    /// Residuals per pose.
-    pub per_pose: Vec<PoseResidual>,
-    /// Poses flagged as disagreeing with the rest.
-    pub outlier_poses: Vec<usize>,
-    /// Jacobian and jackknife σ, leave-one-out shifts, point budget.
-    pub uncertainty: Uncertainty,
-    /// Observability of the mount from this pose set.
-    pub observability: Observability,
-    /// Solver iterations of the full-data fit.
-    pub iterations: usize,
-    /// True when the solver met a tolerance.
-    pub converged: bool,
-    /// The robust loss actually used (with its scale in mm).
-    pub loss: Loss,
-    /// Plain-language findings: pose error, outliers, degeneracy.
-    pub notes: Vec<String>,
 }
 
 /// The quality metric of a given mount (see [`sphere_metric`]).
@@ -182,31 +166,19 @@ pub fn calibrate_sphere(problem: &SphereProblem, options: &SphereOptions) -> Res
     flag_outliers(&mut per_pose, options.outlier_z);
     let uncertainty = sphere_uncertainty(&data, &fitted, fit_radius, &circles, &residuals, options);
     let observability = sphere_observability(&data, &fitted.state, fit_radius, options.degeneracy_threshold);
-    let mut calibration = SphereCalibration {
+    let solved = SolvedMount {
         flange_from_sensor: fitted.state.mount,
-        sphere_center_in_base: center.into(),
-        radius_mm: fitted.state.radius,
-        radius_estimated: fit_radius,
-        rms_mm: residual_stats(&residuals).0,
-        points: points.len(),
-        outlier_poses: outlier_indices(&per_pose),
-        per_pose,
-        uncertainty,
-        observability,
         iterations: fitted.iterations,
         converged: fitted.converged,
         loss: fitted.loss,
-        notes: Vec::new(),
     };
-    calibration.notes = crate::notes::calibration_notes(
-        calibration.rms_mm,
-        &calibration.per_pose,
-        &calibration.uncertainty,
-        &calibration.observability,
-        calibration.converged,
-        "circle",
-    );
-    Ok(calibration)
+    let target = TargetKind { fit_kind: "circle", radius_given: !fit_radius };
+    Ok(SphereCalibration {
+        mount: MountCalibration::assemble(solved, &residuals, per_pose, (uncertainty, observability), target, &options.plausibility),
+        sphere_center_in_base: center.into(),
+        radius_mm: fitted.state.radius,
+        radius_estimated: fit_radius,
+    })
 }
 
 /// Unknowns of the full fit.

@@ -33,7 +33,9 @@ use swath_cloud::Profile;
 use swath_geom::{Iso3, Point3, Vector3};
 
 use crate::error::{Error, Result};
+use crate::plausibility::{FitFigures, FitVerdict, LikelyCause, PlausibilityLimits};
 use crate::report::median;
+use crate::uncertainty::reported_sigma;
 
 /// How bright samples are found.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -46,6 +48,9 @@ pub struct MarkerOptions {
     pub min_bright_samples: usize,
     /// How the bright samples are weighted in the centroids.
     pub weighting: MarkerWeighting,
+    /// When the fit is judged implausible (the RMS is the RMS miss, the jackknife the largest
+    /// leave-one-pass-out TCP shift).
+    pub plausibility: PlausibilityLimits,
 }
 
 /// Weight of a bright sample in the centroids.
@@ -61,7 +66,13 @@ pub enum MarkerWeighting {
 
 impl Default for MarkerOptions {
     fn default() -> Self {
-        Self { threshold_counts: None, reference_distance_mm: 380.0, min_bright_samples: 2, weighting: MarkerWeighting::Mask }
+        Self {
+            threshold_counts: None,
+            reference_distance_mm: 380.0,
+            min_bright_samples: 2,
+            weighting: MarkerWeighting::Mask,
+            plausibility: PlausibilityLimits::default(),
+        }
     }
 }
 
@@ -114,11 +125,17 @@ pub struct TcpCalibration {
     pub marker_in_base_mm: [f64; 3],
     /// True when the marker position was estimated.
     pub marker_estimated: bool,
-    /// σ of the TCP position per flange axis from the least-squares Jacobian, mm.
+    /// The σ of the TCP position per flange axis this calibration reports (CLI, cell file,
+    /// coverage), mm: the larger of the Jacobian and the jackknife σ (the Jacobian alone misses
+    /// the per-view centroid biases).
     pub sigma_mm: [f64; 3],
+    /// σ of the TCP position per flange axis from the least-squares Jacobian, mm.
+    pub jacobian_sigma_mm: [f64; 3],
     /// σ per flange axis from the leave-one-pass-out jackknife (`(n−1)/n · Σ(tᵢ − t̄)²`), mm;
     /// `None` with too few passes to leave one out.
     pub jackknife_sigma_mm: Option<[f64; 3]>,
+    /// Whether the fit is plausible (see [`crate::plausibility`]).
+    pub verdict: FitVerdict,
     /// |residual| per pass, mm: how far each touch misses the common point.
     pub residuals_mm: Vec<f64>,
     /// RMS of the residual vectors, mm.
@@ -289,19 +306,29 @@ pub fn calibrate_tcp_from_marker(
     let dof = rows.saturating_sub(unknowns).max(1) as f64;
     let s2 = e.norm_squared() / dof;
     let cov = (a.transpose() * &a).try_inverse().map(|m| m * s2);
-    let sigma_mm = [0, 1, 2].map(|k| cov.as_ref().map_or(f64::NAN, |c| c[(k, k)].max(0.0).sqrt()));
-    let jackknife_sigma_mm = leave_one_pass_out(&a, &b, crossings.len(), needed);
+    let jacobian_sigma_mm = [0, 1, 2].map(|k| cov.as_ref().map_or(f64::NAN, |c| c[(k, k)].max(0.0).sqrt()));
     let t = Vector3::new(x[0], x[1], x[2]);
+    let jackknife = leave_one_pass_out(&a, &b, crossings.len(), needed, &t);
+    let jackknife_sigma_mm = jackknife.map(|j| j.0);
+    let sigma_mm = [0, 1, 2].map(|k| reported_sigma(jacobian_sigma_mm[k], jackknife_sigma_mm.map(|j| j[k])));
     let marker = marker_in_base.map_or_else(|| Vector3::new(x[3], x[4], x[5]), |p| p.coords);
     let rms_mm = (e.norm_squared() / crossings.len() as f64).sqrt();
-    let notes = tcp_notes(&crossings, &residuals_mm, rms_mm, &sigma_mm, marker_in_base.is_none());
+    let figures =
+        FitFigures { rms_mm, measured_sensor_mm: None, jackknife_translation_mm: jackknife.map(|j| j.1), jackknife_rotation_deg: None };
+    let verdict = FitVerdict::judge(&figures, &options.plausibility, vec![LikelyCause::PoseConvention, LikelyCause::TargetType]);
+    let mut notes = tcp_notes(&crossings, &residuals_mm, rms_mm, &sigma_mm, marker_in_base.is_none());
+    if !verdict.plausible {
+        notes.insert(0, verdict.message());
+    }
     Ok(TcpCalibration {
         tcp_in_flange_mm: [t.x, t.y, t.z],
         flange_from_tcp: Iso3::from_parts(t.into(), r_mount),
         marker_in_base_mm: [marker.x, marker.y, marker.z],
         marker_estimated: marker_in_base.is_none(),
         sigma_mm,
+        jacobian_sigma_mm,
         jackknife_sigma_mm,
+        verdict,
         residuals_mm,
         rms_mm,
         crossings,
@@ -310,8 +337,9 @@ pub fn calibrate_tcp_from_marker(
 }
 
 /// Jackknife σ of the first three unknowns (the TCP) over passes (3 rows each): each pass
-/// left out in turn, the rest solved by least squares; needs `needed + 1` passes.
-fn leave_one_pass_out(a: &DMatrix<f64>, b: &DVector<f64>, passes: usize, needed: usize) -> Option<[f64; 3]> {
+/// left out in turn, the rest solved by least squares; needs `needed + 1` passes. Also the
+/// largest distance of a leave-one-out TCP from `full`, mm.
+fn leave_one_pass_out(a: &DMatrix<f64>, b: &DVector<f64>, passes: usize, needed: usize, full: &Vector3) -> Option<([f64; 3], f64)> {
     if passes < needed + 1 || passes < 2 {
         return None;
     }
@@ -332,7 +360,8 @@ fn leave_one_pass_out(a: &DMatrix<f64>, b: &DVector<f64>, passes: usize, needed:
     let mean = solutions.iter().fold(Vector3::zeros(), |acc, v| acc + v) / n;
     let spread = solutions.iter().fold(Vector3::zeros(), |acc, v| acc + (v - mean).component_mul(&(v - mean)));
     let var = spread * ((n - 1.0) / n);
-    Some([var.x.sqrt(), var.y.sqrt(), var.z.sqrt()])
+    let largest_shift = solutions.iter().map(|v| (v - full).norm()).fold(0.0f64, f64::max);
+    Some(([var.x.sqrt(), var.y.sqrt(), var.z.sqrt()], largest_shift))
 }
 
 fn tcp_notes(crossings: &[MarkerCrossing], residuals_mm: &[f64], rms_mm: f64, sigma_mm: &[f64; 3], estimated: bool) -> Vec<String> {

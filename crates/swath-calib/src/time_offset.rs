@@ -202,6 +202,8 @@ pub struct TimeMountCalibration {
     pub iterations: usize,
     /// True when the step tolerance (not the iteration limit) ended the run.
     pub converged: bool,
+    /// Whether the fit is plausible (see [`crate::plausibility`]).
+    pub verdict: crate::plausibility::FitVerdict,
     /// Findings in plain language.
     pub notes: Vec<String>,
 }
@@ -245,6 +247,7 @@ pub fn calibrate_time_and_mount(
         after: out.after,
         iterations: out.iterations,
         converged: out.converged,
+        verdict: out.verdict,
         notes,
     })
 }

@@ -29,6 +29,28 @@ pub struct ParameterSigma {
     pub jacobian_sigma: f64,
     /// σ from the leave-one-pose-out jackknife, when computed (mount parameters only).
     pub jackknife_sigma: Option<f64>,
+    /// The σ this calibration reports (CLI, files, coverage): the larger of the two above —
+    /// the Jacobian alone misses per-pose errors, the jackknife alone can be short of a
+    /// well-determined parameter's noise floor.
+    pub sigma: f64,
+}
+
+impl ParameterSigma {
+    /// A parameter's σ with the reported `sigma` = max(Jacobian, jackknife) (NaN Jacobian σ:
+    /// the jackknife's; neither: NaN).
+    pub fn new(name: &str, unit: &'static str, jacobian_sigma: f64, jackknife_sigma: Option<f64>) -> Self {
+        let sigma = reported_sigma(jacobian_sigma, jackknife_sigma);
+        Self { name: name.to_string(), unit, jacobian_sigma, jackknife_sigma, sigma }
+    }
+}
+
+/// max(Jacobian σ, jackknife σ), ignoring a missing or NaN one (NaN when both are).
+pub fn reported_sigma(jacobian_sigma: f64, jackknife_sigma: Option<f64>) -> f64 {
+    match jackknife_sigma.filter(|s| !s.is_nan()) {
+        Some(j) if jacobian_sigma.is_nan() => j,
+        Some(j) => jacobian_sigma.max(j),
+        None => jacobian_sigma,
+    }
 }
 
 /// How far the mount moves when a single pose is left out.
@@ -150,12 +172,12 @@ pub fn parameter_sigmas(names: &[&str], jacobian_cov: Option<&DMatrix<f64>>, jac
                     v.max(0.0).sqrt()
                 }
             };
-            ParameterSigma {
-                name: name.to_string(),
-                unit: if is_rotation { "deg" } else { "mm" },
-                jacobian_sigma: jacobian_cov.map_or(f64::NAN, |c| convert(c[(k, k)])),
-                jackknife_sigma: jackknife_cov.filter(|_| k < 6).map(|c| convert(c[(k, k)])),
-            }
+            ParameterSigma::new(
+                name,
+                if is_rotation { "deg" } else { "mm" },
+                jacobian_cov.map_or(f64::NAN, |c| convert(c[(k, k)])),
+                jackknife_cov.filter(|_| k < 6).map(|c| convert(c[(k, k)])),
+            )
         })
         .collect()
 }
@@ -184,6 +206,15 @@ mod tests {
         cov[(3, 3)] = 1e-6;
         let s = point_sigma_mm(&cov, &Iso3::identity(), &Vector3::new(0.0, 0.0, 380.0));
         assert!((s - 0.38).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_reported_sigma_is_the_larger_one_and_survives_a_missing_one() {
+        assert_eq!(ParameterSigma::new("tx", "mm", 0.01, Some(0.2)).sigma, 0.2);
+        assert_eq!(ParameterSigma::new("tx", "mm", 0.3, Some(0.2)).sigma, 0.3);
+        assert_eq!(ParameterSigma::new("cx", "mm", 0.3, None).sigma, 0.3);
+        assert_eq!(ParameterSigma::new("tx", "mm", f64::NAN, Some(0.2)).sigma, 0.2);
+        assert!(ParameterSigma::new("tx", "mm", f64::NAN, None).sigma.is_nan());
     }
 
     #[test]

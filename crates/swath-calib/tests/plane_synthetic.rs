@@ -76,16 +76,16 @@ fn tilted_poses_recover_the_mount_from_a_rough_start() {
         })
         .collect();
     let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &fast()).unwrap();
-    assert!(!cal.observability.degenerate, "{:?}", cal.observability);
-    let dt = (cal.flange_from_sensor.translation.vector - true_mount().translation.vector).norm();
-    let dr = (cal.flange_from_sensor.rotation * true_mount().rotation.inverse()).angle();
+    assert!(!cal.mount.observability.degenerate, "{:?}", cal.mount.observability);
+    let dt = (cal.mount.flange_from_sensor.translation.vector - true_mount().translation.vector).norm();
+    let dr = (cal.mount.flange_from_sensor.rotation * true_mount().rotation.inverse()).angle();
     assert!(dt < 1e-5, "translation error {dt:e} mm"); // mm (samples are f32)
     assert!(dr < 1e-7, "rotation error {dr:e} rad");
     let (n, d) = plate();
     let got = Vector3::from(cal.plane_normal_in_base);
     let sign = got.dot(&n).signum();
     assert!((got * sign - n).norm() < 1e-7 && (cal.plane_offset_mm * sign - d).abs() < 1e-5);
-    assert!(cal.rms_mm < 1e-5);
+    assert!(cal.mount.rms_mm < 1e-5);
 }
 
 #[test]
@@ -96,7 +96,7 @@ fn pure_translations_are_degenerate_and_the_directions_are_named() {
     let heights = [20.0, 35.0, 25.0, 40.0, 22.0, 30.0, 28.0, 38.0];
     let sensors: Vec<Iso3> = lateral.iter().zip(heights).map(|(&l, h)| sensor_pose(tilt, l, h)).collect();
     let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &fast()).unwrap();
-    let o = &cal.observability;
+    let o = &cal.mount.observability;
     assert!(o.degenerate);
     let mut names: Vec<&str> = o.unobservable.iter().map(|d| d.name.as_str()).collect();
     names.sort();
@@ -114,7 +114,7 @@ fn pure_translations_are_degenerate_and_the_directions_are_named() {
     // Two of six directions remain observable: the two tilts of the laser plane against the plate.
     assert_eq!(o.relative_singular_values.iter().filter(|s| **s >= o.threshold).count(), 2, "{o:?}");
     assert!(o.unobservable.iter().all(|d| d.hint.contains("15°")));
-    assert!(cal.notes.iter().filter(|n| n.starts_with("DEGENERATE")).count() == 4, "{:?}", cal.notes);
+    assert!(cal.mount.notes.iter().filter(|n| n.starts_with("DEGENERATE")).count() == 4, "{:?}", cal.mount.notes);
 }
 
 #[test]
@@ -126,11 +126,11 @@ fn tilts_about_one_axis_leave_the_translation_along_it_unobservable() {
         .map(|k| sensor_pose(Vector3::new(-0.35 + 0.1 * k as f64, 0.0, 0.0), (5.0 * k as f64, 3.0 * k as f64), 25.0 + k as f64))
         .collect();
     let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &fast()).unwrap();
-    assert!(cal.observability.degenerate, "{:?}", cal.observability);
+    assert!(cal.mount.observability.degenerate, "{:?}", cal.mount.observability);
     assert!(
-        cal.observability.unobservable.iter().any(|d| d.name == "translation along the plate (along the laser line)"),
+        cal.mount.observability.unobservable.iter().any(|d| d.name == "translation along the plate (along the laser line)"),
         "{:?}",
-        cal.observability
+        cal.mount.observability
     );
 }
 
@@ -158,7 +158,7 @@ fn plane_result_serialises_with_jackknife() {
     let cal = calibrate_plane(&problem_from(&sensors, perturbed_nominal()), &PlaneOptions::default()).unwrap();
     let json = serde_json::to_value(&cal).unwrap();
     assert_eq!(json["flange_from_sensor"].as_array().unwrap().len(), 4);
-    let loo = cal.uncertainty.leave_one_out.as_ref().unwrap();
+    let loo = cal.mount.uncertainty.leave_one_out.as_ref().unwrap();
     assert_eq!(loo.shifts.len(), 6);
     // Exact data: every leave-one-out fit lands on the same mount.
     assert!(loo.max_translation_mm < 1e-4, "{loo:?}");

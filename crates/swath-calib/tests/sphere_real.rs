@@ -76,25 +76,25 @@ fn real_sphere_calibration_reaches_0_125_mm_rms() {
     };
     let cal = calibrate_sphere(&problem, &SphereOptions::default()).unwrap();
     eprintln!("{}", serde_json::to_string_pretty(&cal).unwrap());
-    assert!(cal.rms_mm <= 0.125, "rms {:.4} mm", cal.rms_mm);
+    assert!(cal.mount.rms_mm <= 0.125, "rms {:.4} mm", cal.mount.rms_mm);
     // rms_mm is exactly the published metric applied to our mount.
-    let metric = sphere_metric(&profiles, &poses, &cal.flange_from_sensor, 40.0).unwrap();
-    assert!((metric.rms_mm - cal.rms_mm).abs() < 1e-6, "{} vs {}", metric.rms_mm, cal.rms_mm);
-    assert_eq!(cal.points, profiles.iter().map(Profile::valid_count).sum::<usize>());
+    let metric = sphere_metric(&profiles, &poses, &cal.mount.flange_from_sensor, 40.0).unwrap();
+    assert!((metric.rms_mm - cal.mount.rms_mm).abs() < 1e-6, "{} vs {}", metric.rms_mm, cal.mount.rms_mm);
+    assert_eq!(cal.mount.points, profiles.iter().map(Profile::valid_count).sum::<usize>());
     // Per profile the sensor is far better than the joint fit: the robot pose error dominates.
-    assert!(cal.per_pose.iter().all(|p| p.circle_rms_mm < 0.03), "{:?}", cal.per_pose);
-    assert!(cal.notes[0].contains("robot's pose error"), "{:?}", cal.notes);
+    assert!(cal.mount.per_pose.iter().all(|p| p.circle_rms_mm < 0.03), "{:?}", cal.mount.per_pose);
+    assert!(cal.mount.notes[0].contains("robot's pose error"), "{:?}", cal.mount.notes);
     // Jacobian σ is optimistic, the jackknife over poses is not (README: up to 0.7 mm / 0.4°).
-    let tx = &cal.uncertainty.parameters[0];
+    let tx = &cal.mount.uncertainty.parameters[0];
     let jk = tx.jackknife_sigma.unwrap();
     assert!(tx.jacobian_sigma < 0.05 && jk > 5.0 * tx.jacobian_sigma, "{tx:?}");
-    let loo = cal.uncertainty.leave_one_out.as_ref().unwrap();
+    let loo = cal.mount.uncertainty.leave_one_out.as_ref().unwrap();
     assert!(loo.max_translation_mm > 0.1 && loo.max_translation_mm < 3.0, "{loo:?}");
-    assert!(!cal.observability.degenerate, "{:?}", cal.observability);
+    assert!(!cal.mount.observability.degenerate, "{:?}", cal.mount.observability);
     // Same side of the sphere as the published solution: mounts agree to a few mm.
-    let d = (cal.flange_from_sensor.translation.vector - published_mount().translation.vector).norm();
+    let d = (cal.mount.flange_from_sensor.translation.vector - published_mount().translation.vector).norm();
     assert!(d < 5.0, "mount differs from the published one by {d} mm");
-    let svg = residual_svg(&cal.per_pose);
+    let svg = residual_svg(&cal.mount.per_pose);
     assert_eq!(svg.matches("<rect").count(), 45);
 }
 
@@ -107,9 +107,9 @@ fn real_sphere_with_unknown_radius_finds_the_40_mm_ball() {
     let problem = SphereProblem { profiles, base_from_flange: poses, radius_mm: None, center_side: CenterSide::NegativeY };
     let options = SphereOptions { jackknife: false, ..SphereOptions::default() };
     let cal = calibrate_sphere(&problem, &options).unwrap();
-    eprintln!("estimated radius {:.4} mm, rms {:.4} mm", cal.radius_mm, cal.rms_mm);
+    eprintln!("estimated radius {:.4} mm, rms {:.4} mm", cal.radius_mm, cal.mount.rms_mm);
     assert!(cal.radius_estimated);
     assert!((cal.radius_mm - 40.0).abs() < 0.5, "radius {} mm", cal.radius_mm);
     // A free radius fits at least as well as R held at 40 (0.1216 mm with the same options).
-    assert!(cal.rms_mm <= 0.122, "rms {} mm", cal.rms_mm);
+    assert!(cal.mount.rms_mm <= 0.122, "rms {} mm", cal.mount.rms_mm);
 }

@@ -58,14 +58,14 @@ fn mount_error(a: &Iso3) -> (f64, f64) {
 #[test]
 fn exact_arcs_recover_the_mount_within_a_micrometre_fraction() {
     let cal = calibrate_sphere(&problem(1, 10, Some(RADIUS)), &fast()).unwrap();
-    let (dt, dr) = mount_error(&cal.flange_from_sensor);
+    let (dt, dr) = mount_error(&cal.mount.flange_from_sensor);
     // Samples are stored as f32 (≈ 2e-6 mm steps at 40 mm), hence not 1e-12.
-    eprintln!("exact: {dt:e} mm {dr:e} rad rms {:e}", cal.rms_mm);
+    eprintln!("exact: {dt:e} mm {dr:e} rad rms {:e}", cal.mount.rms_mm);
     assert!(dt < 1e-6, "translation error {dt:e} mm"); // mm
     assert!(dr < 1e-8, "rotation error {dr:e} rad"); // rad
     assert!((Vector3::from(cal.sphere_center_in_base) - center_in_base()).norm() < 1e-6);
-    assert!(cal.rms_mm < 1e-5, "{}", cal.rms_mm);
-    assert!(!cal.observability.degenerate);
+    assert!(cal.mount.rms_mm < 1e-5, "{}", cal.mount.rms_mm);
+    assert!(!cal.mount.observability.degenerate);
 }
 
 #[test]
@@ -73,7 +73,7 @@ fn unknown_radius_is_estimated_with_the_mount() {
     let cal = calibrate_sphere(&problem(2, 8, None), &fast()).unwrap();
     assert!(cal.radius_estimated);
     assert!((cal.radius_mm - RADIUS).abs() < 1e-6, "{}", cal.radius_mm);
-    let (dt, dr) = mount_error(&cal.flange_from_sensor);
+    let (dt, dr) = mount_error(&cal.mount.flange_from_sensor);
     assert!(dt < 1e-5 && dr < 1e-7, "{dt:e} mm {dr:e} rad");
 }
 
@@ -83,8 +83,8 @@ fn a_pose_with_a_robot_error_is_flagged_by_index() {
     // Pose 7 is reported 1.5 mm off where the robot really was.
     p.base_from_flange[7] = Iso3::translation(1.5, 0.0, 0.0) * p.base_from_flange[7];
     let cal = calibrate_sphere(&p, &fast()).unwrap();
-    assert_eq!(cal.outlier_poses, vec![7], "{:?}", cal.per_pose);
-    assert!(cal.notes.iter().any(|n| n.contains("7 (")), "{:?}", cal.notes);
+    assert_eq!(cal.mount.outlier_poses, vec![7], "{:?}", cal.mount.per_pose);
+    assert!(cal.mount.notes.iter().any(|n| n.contains("7 (")), "{:?}", cal.mount.notes);
 }
 
 #[test]
@@ -111,10 +111,10 @@ fn pure_translations_leave_the_mount_offset_unobservable() {
     }
     let p = SphereProblem { profiles, base_from_flange: poses, radius_mm: Some(RADIUS), center_side: CenterSide::NegativeY };
     let cal = calibrate_sphere(&p, &fast()).unwrap();
-    assert!(cal.observability.degenerate);
-    let names: Vec<&str> = cal.observability.unobservable.iter().map(|d| d.name.as_str()).collect();
+    assert!(cal.mount.observability.degenerate);
+    let names: Vec<&str> = cal.mount.observability.unobservable.iter().map(|d| d.name.as_str()).collect();
     assert_eq!(names.iter().filter(|n| n.starts_with("translation")).count(), 3, "{names:?}");
-    assert!(cal.notes.iter().any(|n| n.starts_with("DEGENERATE")), "{:?}", cal.notes);
+    assert!(cal.mount.notes.iter().any(|n| n.starts_with("DEGENERATE")), "{:?}", cal.mount.notes);
 }
 
 #[test]
@@ -166,8 +166,8 @@ fn centre_on_the_positive_y_side_is_supported() {
     p.center_side = CenterSide::PositiveY;
     let cal = calibrate_sphere(&p, &fast()).unwrap();
     let expected = true_mount() * Iso3::rotation(Vector3::new(0.0, 0.0, std::f64::consts::PI));
-    let dt = (cal.flange_from_sensor.translation.vector - expected.translation.vector).norm();
-    let dr = (cal.flange_from_sensor.rotation * expected.rotation.inverse()).angle();
+    let dt = (cal.mount.flange_from_sensor.translation.vector - expected.translation.vector).norm();
+    let dr = (cal.mount.flange_from_sensor.rotation * expected.rotation.inverse()).angle();
     assert!(dt < 1e-5 && dr < 1e-7, "{dt:e} mm {dr:e} rad");
 }
 
@@ -189,9 +189,9 @@ fn with_robot_pose_error_the_jackknife_covers_the_truth_and_the_jacobian_does_no
     let truth = true_mount().translation.vector;
     let mut worst_in_jacobian_sigmas = 0.0f64;
     for k in 0..3 {
-        let sigma = &cal.uncertainty.parameters[k];
+        let sigma = &cal.mount.uncertainty.parameters[k];
         let jk = sigma.jackknife_sigma.unwrap();
-        let error = (cal.flange_from_sensor.translation.vector[k] - truth[k]).abs();
+        let error = (cal.mount.flange_from_sensor.translation.vector[k] - truth[k]).abs();
         eprintln!("{}: error {error:.4} mm, jackknife σ {jk:.4} mm, Jacobian σ {:.4} mm", sigma.name, sigma.jacobian_sigma);
         assert!(error < 4.0 * jk, "{}: error {error} mm, jackknife σ {jk} mm", sigma.name);
         assert!(jk > 3.0 * sigma.jacobian_sigma, "{sigma:?}");
@@ -200,7 +200,7 @@ fn with_robot_pose_error_the_jackknife_covers_the_truth_and_the_jacobian_does_no
     // Points are not independent when the error is per pose: the Jacobian σ is overconfident.
     assert!(worst_in_jacobian_sigmas > 3.0, "{worst_in_jacobian_sigmas}");
     // The sensor noise is read from the circle fits, the rest is attributed to the robot.
-    let budget = &cal.uncertainty.budget;
+    let budget = &cal.mount.uncertainty.budget;
     assert!((budget.sensor_mm - 0.01).abs() < 0.003, "{budget:?}");
     assert!(budget.manipulator_mm > 3.0 * budget.sensor_mm, "{budget:?}");
 }
@@ -217,8 +217,8 @@ fn nan_samples_are_skipped_not_fatal_and_not_counted() {
     let valid: usize = p.profiles.iter().map(Profile::valid_count).sum();
     assert_eq!(valid, 6 * (300 - 43));
     let cal = calibrate_sphere(&p, &fast()).unwrap();
-    assert_eq!(cal.points, valid);
-    assert!(cal.per_pose.iter().all(|row| row.points == 300 - 43));
-    let (dt, dr) = mount_error(&cal.flange_from_sensor);
+    assert_eq!(cal.mount.points, valid);
+    assert!(cal.mount.per_pose.iter().all(|row| row.points == 300 - 43));
+    let (dt, dr) = mount_error(&cal.mount.flange_from_sensor);
     assert!(dt < 1e-5 && dr < 1e-7, "{dt:e} mm {dr:e} rad");
 }

@@ -8,6 +8,7 @@ use std::str::FromStr;
 use swath_geom::Iso3;
 
 use crate::error::{Error, Result};
+use crate::kind::{parse_error, FileKind};
 use crate::transform::TransformToml;
 
 /// One-sigma uncertainties of a calibration.
@@ -67,7 +68,7 @@ impl Calibration {
     /// Parses a calibration file's TOML text; `source_name` names the input in errors.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
         let raw: CalibrationToml =
-            toml::from_str(text).map_err(|e| Error::Parse { message: e.to_string(), source_name: source_name.to_string() })?;
+            toml::from_str(text).map_err(|e| parse_error(text, FileKind::Calibration, e.to_string(), source_name))?;
         let calibration = Self {
             flange_from_sensor: raw.flange_from_sensor.to_iso("flange_from_sensor")?,
             time_offset_ms: raw.time_offset_ms,

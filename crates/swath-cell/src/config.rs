@@ -9,6 +9,7 @@ use swath_geom::Iso3;
 
 use crate::calibration::Calibration;
 use crate::error::{Error, Result};
+use crate::kind::{parse_error, FileKind};
 use crate::transform::TransformToml;
 
 /// A part (workpiece) placed in the cell.
@@ -119,8 +120,7 @@ impl CellConfig {
     /// Parses a cell configuration from TOML text; missing keys take the defaults of
     /// [`CellConfig::default`], unknown keys are an error. `source_name` names the input in errors.
     pub fn from_toml_str(text: &str, source_name: &str) -> Result<Self> {
-        let raw: CellToml =
-            toml::from_str(text).map_err(|e| Error::Parse { message: e.to_string(), source_name: source_name.to_string() })?;
+        let raw: CellToml = toml::from_str(text).map_err(|e| parse_error(text, FileKind::Cell, e.to_string(), source_name))?;
         let d = Self::default();
         let parts = match &raw.parts {
             None => d.parts.clone(),

@@ -14,6 +14,17 @@ pub enum Error {
         /// File path or other name of the input.
         source_name: String,
     },
+    /// The file is of the other kind (a cell configuration where a calibration file is
+    /// expected, or the reverse).
+    #[error("{source_name} is {}, not {}", .found.describe(), .expected.describe())]
+    WrongKind {
+        /// The kind expected.
+        expected: crate::kind::FileKind,
+        /// The kind the file is.
+        found: crate::kind::FileKind,
+        /// File path or other name of the input.
+        source_name: String,
+    },
     /// A transform table is not one of the accepted forms, or is not rigid.
     #[error("transform '{key}': {reason}")]
     BadTransform {

@@ -34,9 +34,11 @@ pub mod calibration;
 pub mod config;
 pub mod error;
 mod file;
+pub mod kind;
 pub mod transform;
 
 pub use calibration::{Calibration, CalibrationSigma, ResidualStats};
 pub use config::{CellConfig, Part};
 pub use error::{Error, Result};
+pub use kind::FileKind;
 pub use transform::TransformToml;

@@ -9,8 +9,8 @@ use swath::calibration_capture::{marker_passes_of_session, sweeps_of_session};
 use swath_acquire::session::read_session;
 use swath_calib::{
     calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_tcp_from_marker, calibrate_time_and_mount, residual_svg,
-    CenterSide, ConsistencyOptions, MarkerOptions, ParameterSigma, PlaneOptions, PlaneProblem, PoseResidual, SphereOptions, SphereProblem,
-    SweepData, TimeMountOptions, Uncertainty,
+    CenterSide, ConsistencyOptions, ConsistencyStats, FitVerdict, MarkerOptions, MountCalibration, ParameterSigma, PlaneOptions,
+    PlaneProblem, PoseResidual, SphereOptions, SphereProblem, SweepData, TimeMountOptions,
 };
 use swath_cell::{Calibration, CalibrationSigma, CellConfig, ResidualStats};
 use swath_cloud::Profile;
@@ -49,6 +49,8 @@ pub struct TcpArgs {
     /// `flange_from_tcp` replaced by the TCP frame found; a comment header carries σ and RMS.
     #[arg(long)]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    acceptance: Acceptance,
 }
 
 /// Arguments of `swath calibrate time|scene`.
@@ -63,6 +65,8 @@ pub struct SessionArgs {
     /// Clock offset, ms: the start value (time) or the value held fixed (scene); default: the cell's.
     #[arg(long, allow_hyphen_values = true)]
     time_offset_ms: Option<f64>,
+    #[command(flatten)]
+    acceptance: Acceptance,
 }
 
 /// Profiles and the robot poses they were taken at.
@@ -87,6 +91,17 @@ pub struct TargetInputs {
     /// Skip the leave-one-pose-out jackknife (faster; σ from the Jacobian only).
     #[arg(long)]
     no_jackknife: bool,
+    #[command(flatten)]
+    acceptance: Acceptance,
+}
+
+/// What to do with an implausible fit.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct Acceptance {
+    /// Keep a fit that fails the plausibility checks (RMS above max(1 mm, 10 × the noise), or
+    /// a jackknife shift above 5 mm / 2°): write its file and exit 0.
+    #[arg(long)]
+    accept_poor_fit: bool,
 }
 
 /// Arguments of `swath calibrate sphere`.
@@ -108,7 +123,7 @@ pub struct PlaneArgs {
     #[command(flatten)]
     inputs: TargetInputs,
     /// Starting mount, 16 numbers row-major (mm); default: the cell's mount.
-    #[arg(long, num_args = 16, allow_negative_numbers = true)]
+    #[arg(long, num_args = 16, allow_negative_numbers = true, value_name = "M")]
     initial: Option<Vec<f64>>,
     /// Cell configuration whose mount is the starting guess.
     #[arg(long)]
@@ -165,52 +180,13 @@ fn sphere(args: &SphereArgs, json: bool) -> Result<()> {
     };
     let problem = SphereProblem { profiles, base_from_flange, radius_mm: args.radius, center_side };
     let options = SphereOptions { jackknife: !args.inputs.no_jackknife, ..SphereOptions::default() };
-    let result = calibrate_sphere(&problem, &options)?;
+    let result = calibrate_sphere(&problem, &options).map_err(|e| name_input(e, &files, &args.inputs.poses))?;
     let mut t = Table::new(&["", "value"]);
-    t.row(&["RMS point-to-sphere mm".to_string(), format!("{:.4}", result.rms_mm)]);
-    t.row(&["points".to_string(), result.points.to_string()]);
+    t.row(&["RMS point-to-sphere mm".to_string(), format!("{:.4}", result.mount.rms_mm)]);
+    t.row(&["points".to_string(), result.mount.points.to_string()]);
     t.row(&[format!("radius mm{}", if result.radius_estimated { " (estimated)" } else { "" }), format!("{:.4}", result.radius_mm)]);
     t.row(&["sphere centre mm".to_string(), format_xyz(&result.sphere_center_in_base)]);
-    let fit = TargetFit {
-        mount: &result.flange_from_sensor,
-        uncertainty: &result.uncertainty,
-        per_pose: &result.per_pose,
-        notes: &result.notes,
-        rms_mm: result.rms_mm,
-        points: result.points,
-    };
-    report_target(&args.inputs, &files, &fit, serde_json::to_value(&result)?, &t, json)
-}
-
-/// What the target calibrations (sphere, plane) share in their output.
-struct TargetFit<'a> {
-    mount: &'a Iso3,
-    uncertainty: &'a Uncertainty,
-    per_pose: &'a [PoseResidual],
-    notes: &'a [String],
-    rms_mm: f64,
-    points: usize,
-}
-
-/// Writes the calibration file and SVG when asked, then prints JSON or the tables.
-fn report_target(
-    inputs: &TargetInputs,
-    files: &[PathBuf],
-    fit: &TargetFit,
-    mut value: serde_json::Value,
-    summary: &Table,
-    json: bool,
-) -> Result<()> {
-    let max_mm = fit.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
-    let stats = ResidualStats { rms_mm: fit.rms_mm, max_mm, count: fit.points };
-    finish(inputs, files, fit.mount, fit.uncertainty, stats, fit.per_pose, &mut value)?;
-    if json {
-        print_json(&value);
-    } else {
-        summary.print();
-        print_human(fit.mount, &fit.uncertainty.parameters, fit.per_pose, fit.notes);
-    }
-    Ok(())
+    report_target(&args.inputs, &files, &result.mount, serde_json::to_value(&result)?, &t, json)
 }
 
 fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
@@ -221,24 +197,81 @@ fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
     };
     let problem = PlaneProblem { profiles, base_from_flange, nominal_flange_from_sensor: nominal };
     let options = PlaneOptions { jackknife: !args.inputs.no_jackknife, ..PlaneOptions::default() };
-    let result = calibrate_plane(&problem, &options)?;
+    let result = calibrate_plane(&problem, &options).map_err(|e| name_input(e, &files, &args.inputs.poses))?;
     let mut t = Table::new(&["", "value"]);
-    t.row(&["RMS point-to-plane mm".to_string(), format!("{:.4}", result.rms_mm)]);
-    t.row(&["points".to_string(), result.points.to_string()]);
-    let observable = match result.observability.unobservable.len() {
+    t.row(&["RMS point-to-plane mm".to_string(), format!("{:.4}", result.mount.rms_mm)]);
+    t.row(&["points".to_string(), result.mount.points.to_string()]);
+    let observable = match result.mount.observability.unobservable.len() {
         0 => "all 6 mount parameters".to_string(),
         n => format!("{n} direction(s) NOT observable"),
     };
     t.row(&["observable".to_string(), observable]);
-    let fit = TargetFit {
-        mount: &result.flange_from_sensor,
-        uncertainty: &result.uncertainty,
-        per_pose: &result.per_pose,
-        notes: &result.notes,
-        rms_mm: result.rms_mm,
-        points: result.points,
-    };
-    report_target(&args.inputs, &files, &fit, serde_json::to_value(&result)?, &t, json)
+    report_target(&args.inputs, &files, &result.mount, serde_json::to_value(&result)?, &t, json)
+}
+
+/// A calibration error about one profile or pose, with the file (or pose row) named and
+/// counted from 1 as the files are.
+fn name_input(error: swath_calib::Error, files: &[PathBuf], poses: &std::path::Path) -> anyhow::Error {
+    if let Some(file) = error.profile_index().and_then(|i| files.get(i)) {
+        return anyhow::Error::new(error).context(format!("{}", file.display()));
+    }
+    if let Some(row) = error.pose_index() {
+        return anyhow::Error::new(error).context(format!("{} row {}", poses.display(), row + 1));
+    }
+    error.into()
+}
+
+/// Writes the calibration file (when the fit is plausible or accepted) and the SVG, prints
+/// JSON or the tables, then fails an implausible fit unless `--accept-poor-fit`.
+fn report_target(
+    inputs: &TargetInputs,
+    files: &[PathBuf],
+    fit: &MountCalibration,
+    mut value: serde_json::Value,
+    summary: &Table,
+    json: bool,
+) -> Result<()> {
+    if let Some(path) = &inputs.svg {
+        std::fs::write(path, residual_svg(&fit.per_pose)).with_context(|| format!("writing {}", path.display()))?;
+        value["svg"] = serde_json::json!(path.display().to_string());
+    }
+    let keep = kept(&fit.verdict, inputs.acceptance);
+    if let Some(path) = inputs.out.as_ref().filter(|_| keep) {
+        let mut source: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+        source.push(inputs.poses.display().to_string());
+        let max_mm = fit.per_pose.iter().map(|p| p.max_mm).fold(0.0, f64::max);
+        let calibration = Calibration {
+            flange_from_sensor: fit.flange_from_sensor,
+            time_offset_ms: 0.0,
+            sigma: sigma_of(&fit.uncertainty.parameters),
+            source,
+            residuals: ResidualStats { rms_mm: fit.rms_mm, max_mm, count: fit.points },
+            created: now_rfc3339(),
+        };
+        calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
+        value["calibration_file"] = serde_json::json!(path.display().to_string());
+    }
+    if json {
+        print_json(&value);
+    } else {
+        summary.print();
+        print_human(&fit.flange_from_sensor, &fit.uncertainty.parameters, &fit.per_pose, &fit.notes);
+    }
+    fail_unless_kept(&fit.verdict, inputs.acceptance, inputs.out.as_ref())
+}
+
+/// True when a fit's results may be written: plausible, or accepted with `--accept-poor-fit`.
+fn kept(verdict: &FitVerdict, acceptance: Acceptance) -> bool {
+    verdict.plausible || acceptance.accept_poor_fit
+}
+
+/// The error of an implausible fit that was not accepted (call after the output is printed).
+fn fail_unless_kept(verdict: &FitVerdict, acceptance: Acceptance, out: Option<&PathBuf>) -> Result<()> {
+    if kept(verdict, acceptance) {
+        return Ok(());
+    }
+    let unwritten = out.map_or(String::new(), |p| format!(" {} was not written;", p.display()));
+    bail!("{}{unwritten} --accept-poor-fit keeps the fit anyway.", verdict.message())
 }
 
 /// The sweeps of every session, the first session's cell, and the profiles that fell outside
@@ -266,44 +299,86 @@ fn load_sweeps(paths: &[PathBuf]) -> Result<(Vec<SweepData>, CellConfig, usize)>
     Ok((sweeps, cell, orphans))
 }
 
+/// What the two session calibrations (time, scene) share in their output.
+struct SessionFit {
+    mount: Iso3,
+    time_offset_ms: f64,
+    sigma: Vec<ParameterSigma>,
+    before: ConsistencyStats,
+    after: ConsistencyStats,
+    verdict: FitVerdict,
+    notes: Vec<String>,
+    value: serde_json::Value,
+}
+
+/// Runs the joint time + mount calibration (`with_time`) or the mount-only one at the given
+/// offset.
+fn session_fit(sweeps: &[SweepData], cell: &CellConfig, offset_ms: f64, with_time: bool) -> Result<SessionFit> {
+    Ok(if with_time {
+        let options = TimeMountOptions { initial_time_offset_ms: offset_ms, ..TimeMountOptions::default() };
+        let r = calibrate_time_and_mount(sweeps, &cell.flange_from_sensor, &options)?;
+        let value = serde_json::to_value(&r)?;
+        SessionFit {
+            mount: r.flange_from_sensor,
+            time_offset_ms: r.time_offset_ms,
+            sigma: r.sigma,
+            before: r.before,
+            after: r.after,
+            verdict: r.verdict,
+            notes: r.notes,
+            value,
+        }
+    } else {
+        let r = calibrate_scene_consistency(sweeps, &cell.flange_from_sensor, offset_ms, &ConsistencyOptions::default())?;
+        let value = serde_json::to_value(&r)?;
+        SessionFit {
+            mount: r.flange_from_sensor,
+            time_offset_ms: offset_ms,
+            sigma: r.sigma,
+            before: r.before,
+            after: r.after,
+            verdict: r.verdict,
+            notes: r.notes,
+            value,
+        }
+    })
+}
+
 fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> {
     let (sweeps, cell, orphans) = load_sweeps(&args.sessions)?;
     let offset_ms = args.time_offset_ms.unwrap_or(cell.time_offset_ms);
-    let (mount, time_offset_ms, sigma, before, after, notes, mut value) = if with_time {
-        let options = TimeMountOptions { initial_time_offset_ms: offset_ms, ..TimeMountOptions::default() };
-        let r = calibrate_time_and_mount(&sweeps, &cell.flange_from_sensor, &options)?;
-        let value = serde_json::to_value(&r)?;
-        (r.flange_from_sensor, r.time_offset_ms, r.sigma, r.before, r.after, r.notes, value)
-    } else {
-        let r = calibrate_scene_consistency(&sweeps, &cell.flange_from_sensor, offset_ms, &ConsistencyOptions::default())?;
-        let value = serde_json::to_value(&r)?;
-        (r.flange_from_sensor, offset_ms, r.sigma, r.before, r.after, r.notes, value)
-    };
+    let fit = session_fit(&sweeps, &cell, offset_ms, with_time)?;
+    let mut value = fit.value.clone();
     value["sweeps"] = serde_json::json!(sweeps.len());
     value["profiles_outside_sweeps"] = serde_json::json!(orphans);
-    value["rms_mm"] = serde_json::json!(after.rms_mm);
-    if let Some(path) = &args.out {
-        let mut cal_sigma = sigma_of(&sigma);
-        cal_sigma.time_offset_ms =
-            sigma.iter().find(|p| p.name == "dt").map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)));
+    value["rms_mm"] = serde_json::json!(fit.after.rms_mm);
+    if let Some(path) = args.out.as_ref().filter(|_| kept(&fit.verdict, args.acceptance)) {
+        let mut cal_sigma = sigma_of(&fit.sigma);
+        cal_sigma.time_offset_ms = fit.sigma.iter().find(|p| p.name == "dt").map_or(0.0, |p| p.sigma);
         let source = args.sessions.iter().map(|p| p.display().to_string()).collect();
-        let residuals = ResidualStats { rms_mm: after.rms_mm, max_mm: 0.0, count: after.pairs };
-        let calibration =
-            Calibration { flange_from_sensor: mount, time_offset_ms, sigma: cal_sigma, source, residuals, created: now_rfc3339() };
+        let residuals = ResidualStats { rms_mm: fit.after.rms_mm, max_mm: 0.0, count: fit.after.pairs };
+        let calibration = Calibration {
+            flange_from_sensor: fit.mount,
+            time_offset_ms: fit.time_offset_ms,
+            sigma: cal_sigma,
+            source,
+            residuals,
+            created: now_rfc3339(),
+        };
         calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
         value["calibration_file"] = serde_json::json!(path.display().to_string());
     }
     if json {
         print_json(&value);
-        return Ok(());
+    } else {
+        let mut t = Table::new(&["", "before", "after"]);
+        t.row(&["Δabs mm".to_string(), format!("{:.4}", fit.before.mean_abs_mm), format!("{:.4}", fit.after.mean_abs_mm)]);
+        t.row(&["Δrms mm".to_string(), format!("{:.4}", fit.before.rms_mm), format!("{:.4}", fit.after.rms_mm)]);
+        t.row(&["time offset ms".to_string(), format!("{offset_ms:.3}"), format!("{:.3}", fit.time_offset_ms)]);
+        t.print();
+        print_human(&fit.mount, &fit.sigma, &[], &fit.notes);
     }
-    let mut t = Table::new(&["", "before", "after"]);
-    t.row(&["Δabs mm".to_string(), format!("{:.4}", before.mean_abs_mm), format!("{:.4}", after.mean_abs_mm)]);
-    t.row(&["Δrms mm".to_string(), format!("{:.4}", before.rms_mm), format!("{:.4}", after.rms_mm)]);
-    t.row(&["time offset ms".to_string(), format!("{offset_ms:.3}"), format!("{time_offset_ms:.3}")]);
-    t.print();
-    print_human(&mount, &sigma, &[], &notes);
-    Ok(())
+    fail_unless_kept(&fit.verdict, args.acceptance, args.out.as_ref())
 }
 
 /// `swath calibrate tcp`: the session's sweeps as marker passes → the TCP in the flange.
@@ -324,7 +399,7 @@ fn tcp(args: &TcpArgs, json: bool) -> Result<()> {
     value["passes"] = serde_json::json!(passes.len());
     value["profiles_outside_sweeps"] = serde_json::json!(orphans);
     value["nominal_flange_from_sensor"] = serde_json::json!(swath_geom::matrix_rows(&cell.flange_from_sensor));
-    if let Some(out) = &args.out {
+    if let Some(out) = args.out.as_ref().filter(|_| kept(&result.verdict, args.acceptance)) {
         write_tcp_cell(out, &cell, &result, path)?;
         value["cell_file"] = serde_json::json!(out.display().to_string());
     }
@@ -333,7 +408,7 @@ fn tcp(args: &TcpArgs, json: bool) -> Result<()> {
     } else {
         print_tcp(&result);
     }
-    Ok(())
+    fail_unless_kept(&result.verdict, args.acceptance, args.out.as_ref())
 }
 
 /// Writes `cell` with `flange_from_tcp` = the TCP found, under a comment header.
@@ -352,9 +427,15 @@ fn write_tcp_cell(out: &PathBuf, cell: &CellConfig, result: &swath_calib::TcpCal
 
 fn print_tcp(result: &swath_calib::TcpCalibration) {
     let jack = |k: usize| result.jackknife_sigma_mm.map_or("—".to_string(), |s| format!("{:.4}", s[k]));
-    let mut t = Table::new(&["flange axis", "TCP mm", "σ Jacobian mm", "σ jackknife mm"]);
+    let mut t = Table::new(&["flange axis", "TCP mm", "σ mm", "σ Jacobian mm", "σ jackknife mm"]);
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-        t.row(&[axis.to_string(), format!("{:.4}", result.tcp_in_flange_mm[k]), format!("{:.4}", result.sigma_mm[k]), jack(k)]);
+        t.row(&[
+            axis.to_string(),
+            format!("{:.4}", result.tcp_in_flange_mm[k]),
+            format!("{:.4}", result.sigma_mm[k]),
+            format!("{:.4}", result.jacobian_sigma_mm[k]),
+            jack(k),
+        ]);
     }
     t.print();
     let estimated = if result.marker_estimated { " (estimated)" } else { " (given)" };
@@ -383,42 +464,10 @@ fn print_tcp(result: &swath_calib::TcpCalibration) {
     emit("\n");
 }
 
-/// Writes the calibration file and the SVG when asked, and notes their paths in `value`.
-fn finish(
-    inputs: &TargetInputs,
-    files: &[PathBuf],
-    mount: &Iso3,
-    uncertainty: &Uncertainty,
-    residuals: ResidualStats,
-    per_pose: &[PoseResidual],
-    value: &mut serde_json::Value,
-) -> Result<()> {
-    if let Some(path) = &inputs.svg {
-        std::fs::write(path, residual_svg(per_pose)).with_context(|| format!("writing {}", path.display()))?;
-        value["svg"] = serde_json::json!(path.display().to_string());
-    }
-    if let Some(path) = &inputs.out {
-        let mut source: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
-        source.push(inputs.poses.display().to_string());
-        let calibration = Calibration {
-            flange_from_sensor: *mount,
-            time_offset_ms: 0.0,
-            sigma: sigma_of(&uncertainty.parameters),
-            source,
-            residuals,
-            created: now_rfc3339(),
-        };
-        calibration.save(path).with_context(|| format!("writing {}", path.display()))?;
-        value["calibration_file"] = serde_json::json!(path.display().to_string());
-    }
-    Ok(())
-}
-
-/// The σ written to the calibration file: per parameter the larger of the Jacobian and the
-/// resampling σ (the Jacobian alone is far too optimistic on real robots).
+/// The σ written to the calibration file: each parameter's reported σ (the library's
+/// [`ParameterSigma::sigma`], the same the output shows and the coverage test checks).
 fn sigma_of(parameters: &[ParameterSigma]) -> CalibrationSigma {
-    let pick =
-        |name: &str| parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.jacobian_sigma.max(p.jackknife_sigma.unwrap_or(0.0)));
+    let pick = |name: &str| parameters.iter().find(|p| p.name == name).map_or(0.0, |p| p.sigma);
     CalibrationSigma {
         translation_mm: [pick("tx"), pick("ty"), pick("tz")],
         rotation_deg: [pick("rx"), pick("ry"), pick("rz")],
@@ -434,11 +483,12 @@ fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResi
     }
     t.print();
     emit("\n");
-    let mut t = Table::new(&["parameter", "unit", "σ Jacobian", "σ jackknife"]);
+    let mut t = Table::new(&["parameter", "unit", "σ", "σ Jacobian", "σ jackknife"]);
     for p in parameters {
         t.row(&[
             p.name.clone(),
             p.unit.to_string(),
+            format!("{:.4}", p.sigma),
             format!("{:.4}", p.jacobian_sigma),
             p.jackknife_sigma.map_or("—".to_string(), |s| format!("{s:.4}")),
         ]);
@@ -451,7 +501,7 @@ fn print_human(mount: &Iso3, parameters: &[ParameterSigma], per_pose: &[PoseResi
     }
     for p in per_pose {
         t.row(&[
-            p.index.to_string(),
+            (p.index + 1).to_string(),
             p.points.to_string(),
             format!("{:.4}", p.rms_mm),
             format!("{:+.4}", p.mean_mm),
