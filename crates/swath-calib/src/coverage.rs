@@ -3,6 +3,7 @@
 //! degrees of freedom or an optimistic σ give less).
 
 use crate::error::{Error, Result};
+use crate::report::median;
 
 /// How often the true error stayed within `k_sigma` reported σ.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -17,6 +18,11 @@ pub struct Coverage {
     pub fraction: f64,
     /// Largest |error| / σ seen.
     pub worst_ratio: f64,
+    /// Median |error| / σ: 0.674 for an honest Gaussian σ; far below it for an inflated σ,
+    /// above it for an optimistic one (the two-sided check).
+    pub median_ratio: f64,
+    /// Fraction with |error| ≤ 1 σ: 68.3 % for an honest Gaussian σ.
+    pub within_one_sigma: f64,
 }
 
 /// Coverage of `(error, sigma)` pairs (same unit per pair, e.g. mm or ms).
@@ -30,19 +36,24 @@ pub fn coverage(errors_and_sigmas: &[(f64, f64)], k_sigma: f64) -> Result<Covera
     if !(k_sigma.is_finite() && k_sigma > 0.0) {
         return Err(Error::BadOption { name: "k_sigma", value: k_sigma, expected: "finite and > 0" });
     }
-    let mut out = Coverage { k_sigma, checked: errors_and_sigmas.len(), covered: 0, fraction: 0.0, worst_ratio: 0.0 };
+    let mut ratios = Vec::with_capacity(errors_and_sigmas.len());
     for &(error, sigma) in errors_and_sigmas {
         if !(sigma.is_finite() && sigma > 0.0 && error.is_finite()) {
             return Err(Error::BadOption { name: "reported σ", value: sigma, expected: "a positive finite σ and a finite error" });
         }
-        let ratio = error.abs() / sigma;
-        out.worst_ratio = out.worst_ratio.max(ratio);
-        if ratio <= k_sigma {
-            out.covered += 1;
-        }
+        ratios.push(error.abs() / sigma);
     }
-    out.fraction = out.covered as f64 / out.checked as f64;
-    Ok(out)
+    let checked = ratios.len();
+    let covered = ratios.iter().filter(|r| **r <= k_sigma).count();
+    Ok(Coverage {
+        k_sigma,
+        checked,
+        covered,
+        fraction: covered as f64 / checked as f64,
+        worst_ratio: ratios.iter().copied().fold(0.0, f64::max),
+        median_ratio: median(&ratios),
+        within_one_sigma: ratios.iter().filter(|r| **r <= 1.0).count() as f64 / checked as f64,
+    })
 }
 
 #[cfg(test)]
@@ -54,6 +65,8 @@ mod tests {
         let c = coverage(&[(0.1, 0.1), (-0.29, 0.1), (0.31, 0.1), (0.0, 1.0)], 3.0).unwrap();
         assert_eq!((c.checked, c.covered), (4, 3));
         assert!((c.fraction - 0.75).abs() < 1e-15 && (c.worst_ratio - 3.1).abs() < 1e-12);
+        // Ratios 1, 2.9, 3.1, 0: median (1 + 2.9) / 2, two of four within 1 σ.
+        assert!((c.median_ratio - 1.95).abs() < 1e-12 && c.within_one_sigma == 0.5, "{c:?}");
         assert!(coverage(&[(0.1, f64::NAN)], 3.0).is_err());
         assert!(coverage(&[], 3.0).is_err());
     }

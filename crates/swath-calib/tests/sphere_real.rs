@@ -62,6 +62,54 @@ fn published_solution_scores_0_202_mm_with_our_metric() {
     assert!((metric.rms_mm - 0.202).abs() < 0.003, "README says 0.202 mm, got {:.4}", metric.rms_mm);
 }
 
+/// Sensor samples `(x, 0, z)` mapped into base through `base_from_flange · mount`, written
+/// out with plain matrix arithmetic (the library's mapping is not used).
+fn map_independently(profiles: &[Profile], poses: &[Iso3], mount: &Iso3) -> Vec<Vector3> {
+    let m = mount.to_homogeneous();
+    profiles
+        .iter()
+        .zip(poses)
+        .flat_map(|(profile, pose)| {
+            let bm = pose.to_homogeneous() * m;
+            profile.x_mm.iter().zip(&profile.z_mm).filter(|(x, z)| x.is_finite() && z.is_finite()).map(move |(&x, &z)| {
+                let p = bm * nalgebra::Vector4::new(f64::from(x), 0.0, f64::from(z), 1.0);
+                Vector3::new(p.x, p.y, p.z)
+            })
+        })
+        .collect()
+}
+
+/// RMS of ‖p − c‖ − R over every point for the best centre c (R fixed): a linear fit
+/// `‖p‖² = 2c·p + k` for the start, then Gauss–Newton on the centre, in plain nalgebra.
+fn independent_sphere_rms(points: &[Vector3], radius: f64) -> f64 {
+    let origin = points.iter().fold(Vector3::zeros(), |a, p| a + p) / points.len() as f64;
+    let (mut h, mut g) = (nalgebra::Matrix4::<f64>::zeros(), nalgebra::Vector4::<f64>::zeros());
+    for p in points {
+        let d = p - origin;
+        let row = nalgebra::Vector4::new(2.0 * d.x, 2.0 * d.y, 2.0 * d.z, 1.0);
+        h += row * row.transpose();
+        g += row * d.norm_squared();
+    }
+    let u = h.try_inverse().unwrap() * g;
+    let mut c = origin + Vector3::new(u[0], u[1], u[2]);
+    for _ in 0..50 {
+        let (mut jtj, mut jtr) = (Matrix3::zeros(), Vector3::zeros());
+        for p in points {
+            let d = p - c;
+            let n = d / d.norm();
+            let r = d.norm() - radius;
+            jtj += n * n.transpose();
+            jtr -= n * r;
+        }
+        let step = jtj.try_inverse().unwrap() * (-jtr);
+        c += step;
+        if step.norm() < 1e-12 {
+            break;
+        }
+    }
+    (points.iter().map(|p| ((p - c).norm() - radius).powi(2)).sum::<f64>() / points.len() as f64).sqrt()
+}
+
 #[test]
 fn real_sphere_calibration_reaches_0_125_mm_rms() {
     let Some(dir) = real_data("sphere-r40-15poses") else {
@@ -76,24 +124,38 @@ fn real_sphere_calibration_reaches_0_125_mm_rms() {
     };
     let cal = calibrate_sphere(&problem, &SphereOptions::default()).unwrap();
     eprintln!("{}", serde_json::to_string_pretty(&cal).unwrap());
-    assert!(cal.mount.rms_mm <= 0.125, "rms {:.4} mm", cal.mount.rms_mm);
-    // rms_mm is exactly the published metric applied to our mount.
-    let metric = sphere_metric(&profiles, &poses, &cal.mount.flange_from_sensor, 40.0).unwrap();
-    assert!((metric.rms_mm - cal.mount.rms_mm).abs() < 1e-6, "{} vs {}", metric.rms_mm, cal.mount.rms_mm);
-    assert_eq!(cal.mount.points, profiles.iter().map(Profile::valid_count).sum::<usize>());
+    // The RMS of our mount, recomputed here with this file's own mapping and sphere fit.
+    let points = map_independently(&profiles, &poses, &cal.mount.flange_from_sensor);
+    let rms = independent_sphere_rms(&points, 40.0);
+    eprintln!("independent RMS {rms:.5} mm, library {:.5} mm", cal.mount.rms_mm);
+    assert!((rms - cal.mount.rms_mm).abs() < 1e-6, "{rms} vs {}", cal.mount.rms_mm);
+    // Target (the published tool reaches 0.202 mm) and the pinned figure: measured 0.12156 mm
+    // (real data, a deterministic solver: no seed spread; the pin allows solver-tolerance drift).
+    assert!(rms <= 0.125, "rms {rms:.4} mm");
+    assert!((rms - 0.12156).abs() < 0.0005, "rms {rms:.5} mm moved from the measured 0.12156 mm");
+    assert_eq!(points.len(), profiles.iter().map(Profile::valid_count).sum::<usize>());
+    assert_eq!(cal.mount.points, points.len());
     // Per profile the sensor is far better than the joint fit: the robot pose error dominates.
     assert!(cal.mount.per_pose.iter().all(|p| p.circle_rms_mm < 0.03), "{:?}", cal.mount.per_pose);
     assert!(cal.mount.notes[0].contains("robot's pose error"), "{:?}", cal.mount.notes);
-    // Jacobian σ is optimistic, the jackknife over poses is not (README: up to 0.7 mm / 0.4°).
+    // Jacobian σ is optimistic, the jackknife over poses is not (measured: σ(tx) 0.0118 mm vs
+    // 0.624 mm; leave-one-out up to 0.947 mm / 0.431°); the reported σ is the larger one.
     let tx = &cal.mount.uncertainty.parameters[0];
     let jk = tx.jackknife_sigma.unwrap();
-    assert!(tx.jacobian_sigma < 0.05 && jk > 5.0 * tx.jacobian_sigma, "{tx:?}");
+    assert!(tx.jacobian_sigma < 0.05 && jk > 5.0 * tx.jacobian_sigma && tx.sigma == jk, "{tx:?}");
     let loo = cal.mount.uncertainty.leave_one_out.as_ref().unwrap();
-    assert!(loo.max_translation_mm > 0.1 && loo.max_translation_mm < 3.0, "{loo:?}");
+    assert!((loo.max_translation_mm - 0.947).abs() < 0.005 && (loo.max_rotation_deg - 0.431).abs() < 0.005, "{loo:?}");
     assert!(!cal.mount.observability.degenerate, "{:?}", cal.mount.observability);
-    // Same side of the sphere as the published solution: mounts agree to a few mm.
-    let d = (cal.mount.flange_from_sensor.translation.vector - published_mount().translation.vector).norm();
-    assert!(d < 5.0, "mount differs from the published one by {d} mm");
+    assert!(cal.mount.verdict.plausible, "{:?}", cal.mount.verdict);
+    // Against the published tool's mount (which scores 0.202 mm on the same data): the data
+    // determine the mount to the jackknife σ (|σ_t| = 1.38 mm, σ_r up to 0.61°); measured
+    // 1.71 mm and 2.43° apart, so the bounds are 2.5 mm and 3°: on the same side of the
+    // sphere and within the data's own uncertainty (a wrong side is ~2 × 40 mm away).
+    let mount = cal.mount.flange_from_sensor;
+    let d = (mount.translation.vector - published_mount().translation.vector).norm();
+    let angle = (mount.rotation.inverse() * published_mount().rotation).angle().to_degrees();
+    eprintln!("published mount is {d:.3} mm and {angle:.3}° away");
+    assert!(d < 2.5 && angle < 3.0, "mount differs from the published one by {d} mm, {angle}°");
     let svg = residual_svg(&cal.mount.per_pose);
     assert_eq!(svg.matches("<rect").count(), 45);
 }

@@ -84,7 +84,8 @@ fn a_pose_with_a_robot_error_is_flagged_by_index() {
     p.base_from_flange[7] = Iso3::translation(1.5, 0.0, 0.0) * p.base_from_flange[7];
     let cal = calibrate_sphere(&p, &fast()).unwrap();
     assert_eq!(cal.mount.outlier_poses, vec![7], "{:?}", cal.mount.per_pose);
-    assert!(cal.mount.notes.iter().any(|n| n.contains("7 (")), "{:?}", cal.mount.notes);
+    // Notes count poses from 1, as the profile files are numbered: index 7 is pose 8.
+    assert!(cal.mount.notes.iter().any(|n| n.contains(": 8 (")), "{:?}", cal.mount.notes);
 }
 
 #[test]
@@ -132,7 +133,8 @@ fn bad_inputs_are_clear_errors() {
     p.profiles[2].x_mm.iter_mut().for_each(|v| *v = f32::NAN);
     let e = calibrate_sphere(&p, &opts).unwrap_err();
     assert_eq!(e, Error::TooFewSamples { index: 2, valid: 0, needed: 3 });
-    assert!(e.to_string().contains("profile 2"));
+    // Index 2 is the third profile: messages count from 1, as the files are numbered.
+    assert!(e.to_string().contains("profile 3 has 0 valid samples"), "{e}");
     let mut p = good.clone();
     p.base_from_flange[1].translation.vector.y = f64::NAN;
     assert_eq!(calibrate_sphere(&p, &opts).unwrap_err(), Error::NonFinitePose { index: 1 });

@@ -38,21 +38,49 @@ fn noise_free_touches_give_the_tcp_within_a_tenth_of_a_mm() {
     eprintln!("noise-free TCP error {error:.4} mm, marker error {marker_error:.4} mm, rms {:.4} mm, notes {:?}", cal.rms_mm, cal.notes);
     assert!(error <= 0.1, "TCP error {error} mm");
     assert!(marker_error <= 0.1, "marker error {marker_error} mm");
+    // Pinned (noise-free, deterministic): measured 0.0261 mm TCP and 0.0218 mm marker error,
+    // the bias of the mask centroid on the sampled disc.
+    assert!((error - 0.0261).abs() < 0.002 && (marker_error - 0.0218).abs() < 0.002, "{error} / {marker_error} mm");
     assert!(cal.crossings.iter().all(|c| c.profiles >= 20), "every pass must cross the 8 mm disc");
+}
+
+/// Noisy touches with sweep seeds from `seed_base` and profiler noise seed `seed`: the TCP
+/// error vector and the calibration.
+fn noisy_tcp(seed: u64) -> (Vector3, swath_calib::TcpCalibration) {
+    let robot = RobotStreamModel { rate_hz: 250.0, pose_noise_mm: 0.02, pose_noise_deg: 0.001, ..RobotStreamModel::default() };
+    let touches = MarkerTouches { seed_base: 40 + 100 * seed, ..MarkerTouches::default() };
+    let passes = marker_passes(robot, &sensor(0.04).with_seed(seed), &touches);
+    let cal = calibrate_tcp_from_marker(&passes, &nominal_mount(), None, &MarkerOptions::default()).unwrap();
+    (Vector3::from(cal.tcp_in_flange_mm) - tcp_frame().translation.vector, cal)
 }
 
 #[test]
 fn noisy_touches_give_the_tcp_within_three_tenths_and_within_three_sigma() {
-    let robot = RobotStreamModel { rate_hz: 250.0, pose_noise_mm: 0.02, pose_noise_deg: 0.001, ..RobotStreamModel::default() };
-    let passes = passes(robot, &sensor(0.04));
-    let cal = calibrate_tcp_from_marker(&passes, &nominal_mount(), None, &MarkerOptions::default()).unwrap();
-    let error = Vector3::from(cal.tcp_in_flange_mm) - tcp_frame().translation.vector;
-    eprintln!("noisy TCP error {:.4} mm {error:?}, σ {:?} mm, rms {:.4} mm", error.norm(), cal.sigma_mm, cal.rms_mm);
-    assert!(error.norm() <= 0.3, "TCP error {} mm", error.norm());
-    for k in 0..3 {
-        assert!(error[k].abs() <= 3.0 * cal.sigma_mm[k] + 0.01, "axis {k}: error {} mm, σ {} mm", error[k], cal.sigma_mm[k]);
+    // Five noise seeds. Measured |error| per seed: see NOISY_TCP_ERROR_MM.
+    let mut norms = Vec::new();
+    for seed in 0..5 {
+        let (error, cal) = noisy_tcp(seed);
+        eprintln!("seed {seed}: noisy TCP error {:.4} mm {error:?}, σ {:?} mm, rms {:.4} mm", error.norm(), cal.sigma_mm, cal.rms_mm);
+        // The target: 0.3 mm; and the reported σ covers each axis.
+        assert!(error.norm() <= 0.3, "TCP error {} mm", error.norm());
+        for k in 0..3 {
+            assert!(error[k].abs() <= 3.0 * cal.sigma_mm[k], "axis {k}: error {} mm, σ {} mm", error[k], cal.sigma_mm[k]);
+        }
+        assert!(cal.verdict.plausible, "{:?}", cal.verdict);
+        norms.push(error.norm());
     }
+    let mean = norms.iter().sum::<f64>() / norms.len() as f64;
+    let sd = (norms.iter().map(|n| (n - mean).powi(2)).sum::<f64>() / (norms.len() - 1) as f64).sqrt();
+    eprintln!("noisy TCP error over 5 seeds: mean {mean:.4} mm, sd {sd:.4} mm");
+    // Pinned: the mean of five seeds within 3 standard errors of the measured mean.
+    let (measured_mean, measured_sd) = NOISY_TCP_ERROR_MM;
+    let tolerance = 3.0 * measured_sd / (norms.len() as f64).sqrt();
+    assert!((mean - measured_mean).abs() <= tolerance, "mean TCP error {mean:.4} mm, measured {measured_mean} ± {tolerance:.4}");
 }
+
+/// Mean and seed-to-seed standard deviation of |TCP error| over seeds 0–4, mm (measured:
+/// 0.0256, 0.0434, 0.0146, 0.0478, 0.0127 mm).
+const NOISY_TCP_ERROR_MM: (f64, f64) = (0.0288, 0.0162);
 
 #[test]
 fn the_marker_located_by_a_scan_fixes_the_point_and_agrees_with_the_touches() {

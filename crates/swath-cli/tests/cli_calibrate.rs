@@ -40,6 +40,7 @@ fn real_sphere_capture_calibrates_to_at_most_0_125_mm() {
     let result = json(&stdout);
     let rms = result["rms_mm"].as_f64().expect("rms_mm");
     assert!(rms <= 0.125, "point-to-sphere RMS {rms} mm");
+    assert!((rms - 0.12156).abs() < 0.0005, "RMS {rms} mm moved from the measured 0.12156 mm");
     let m = &result["flange_from_sensor"];
     assert_eq!(m.as_array().map(Vec::len), Some(4));
     assert_eq!(m[3], serde_json::json!([0.0, 0.0, 0.0, 1.0]));
@@ -113,28 +114,31 @@ fn bad_inputs_fail_with_clear_messages() {
     std::fs::write(&poses, "0 0 500 180 0 0\n").expect("write");
     let lines = format!("{}/line_*.yml", tmp.path().display());
     // two profiles, one pose row
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    let (ok, _, stderr) =
+        swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("2 profile files but 1 pose rows"), "{stderr}");
     // too few poses
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n").expect("write");
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    let (ok, _, stderr) =
+        swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
     assert!(stderr.contains("at least 3 poses, got 2"), "{stderr}");
-    // a NaN-only profile among good ones is named by its index
+    // a NaN-only profile among good ones is named by its file, counted from 1 as the files are
     let arc: Vec<String> = (0..20).map(|k| format!("{}., 0., {}", k, 380 + k % 3)).collect();
     std::fs::write(&a, format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
     std::fs::write(tmp.path().join("line_3.yml"), format!("%YAML:1.0\n---\nscan_line: [ {} ]\n", arc.join(", "))).expect("write");
     std::fs::write(&poses, "0 0 500 180 0 0\n1 0 500 180 0 0\n2 0 500 180 0 0\n").expect("write");
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--radius", "40"]);
+    let (ok, _, stderr) =
+        swath(&["calibrate", "sphere", "--lines", &lines, "--poses", s(&poses), "--pose-format", "fanuc", "--radius", "40"]);
     assert!(!ok);
-    assert!(stderr.contains("profile 1") && stderr.contains("NaN"), "{stderr}");
+    assert!(stderr.contains("line_2.yml: profile 2 has 0 valid samples") && stderr.contains("NaN"), "{stderr}");
     // unreadable pose file
-    let (ok, _, stderr) = swath(&["calibrate", "plane", "--lines", &lines, "--poses", "/no/such/file.txt"]);
+    let (ok, _, stderr) = swath(&["calibrate", "plane", "--lines", &lines, "--poses", "/no/such/file.txt", "--pose-format", "fanuc"]);
     assert!(!ok);
     assert!(stderr.contains("/no/such/file.txt"), "{stderr}");
     // no file matches
-    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", "/no/such/dir/*.yml", "--poses", s(&poses)]);
+    let (ok, _, stderr) = swath(&["calibrate", "sphere", "--lines", "/no/such/dir/*.yml", "--poses", s(&poses), "--pose-format", "fanuc"]);
     assert!(!ok);
     assert!(stderr.contains("no file matches"), "{stderr}");
 }

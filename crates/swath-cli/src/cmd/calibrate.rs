@@ -122,8 +122,9 @@ pub struct SphereArgs {
 pub struct PlaneArgs {
     #[command(flatten)]
     inputs: TargetInputs,
-    /// Starting mount, 16 numbers row-major (mm); default: the cell's mount.
-    #[arg(long, num_args = 16, allow_negative_numbers = true, value_name = "M")]
+    /// Starting mount: the 16 numbers of its 4×4 matrix, row-major (mm), separated by spaces
+    /// or commas; default: the cell's mount.
+    #[arg(long, num_args = 1..=16, value_delimiter = ',', allow_negative_numbers = true, value_name = "M")]
     initial: Option<Vec<f64>>,
     /// Cell configuration whose mount is the starting guess.
     #[arg(long)]
@@ -192,6 +193,7 @@ fn sphere(args: &SphereArgs, json: bool) -> Result<()> {
 fn plane(args: &PlaneArgs, json: bool) -> Result<()> {
     let (files, profiles, base_from_flange) = load_inputs(&args.inputs)?;
     let nominal = match &args.initial {
+        Some(values) if values.len() != 16 => bail!("--initial takes the 16 numbers of a 4×4 matrix, got {}", values.len()),
         Some(values) => swath_geom::pose::iso_from_values(Convention::Matrix, values).context("--initial")?,
         None => crate::cmd::cell::load_cell(args.cell.as_ref())?.flange_from_sensor,
     };
