@@ -160,20 +160,17 @@ pub struct SceneConsistencyCalibration {
 }
 
 /// Finds the six mount constants that make the sweeps agree (point-to-plane), with the clock
-/// offset held at `time_offset_ms` (the profile stamped t takes the pose at t + δ).
+/// offset held at `time_offset_nanos` (the profile stamped t takes the pose at t + δ).
 ///
 /// Needs sweeps from different directions / orientations; `initial_flange_from_sensor` within
 /// a few mm / degrees. Errors: fewer than 2 sweeps, bad streams, too few points or pairs.
 pub fn calibrate_scene_consistency(
     sweeps: &[SweepData],
     initial_flange_from_sensor: &Iso3,
-    time_offset_ms: f64,
+    time_offset_nanos: i64,
     options: &ConsistencyOptions,
 ) -> Result<SceneConsistencyCalibration> {
-    if !time_offset_ms.is_finite() {
-        return Err(Error::BadOption { name: "time_offset_ms", value: time_offset_ms, expected: "a finite offset in ms" });
-    }
-    let out = solve_consistency(sweeps, initial_flange_from_sensor, time_offset_ms, false, options)?;
+    let out = solve_consistency(sweeps, initial_flange_from_sensor, nanos_to_ms(time_offset_nanos), false, options)?;
     let mut notes = out.notes;
     notes.insert(
         0,
@@ -713,7 +710,12 @@ impl LeastSquares for PairProblem<'_> {
 }
 
 /// Names and units of the parameters, step order.
-const NAMES: [(&str, &str); 7] = [("tx", "mm"), ("ty", "mm"), ("tz", "mm"), ("rx", "deg"), ("ry", "deg"), ("rz", "deg"), ("dt", "ms")];
+const NAMES: [(&str, &str); 7] = [("tx", "mm"), ("ty", "mm"), ("tz", "mm"), ("rx", "deg"), ("ry", "deg"), ("rz", "deg"), ("dt", "ns")];
+
+/// An offset in ns as the engine's internal ms (its δ unknown is scaled in ms).
+pub(crate) fn nanos_to_ms(nanos: i64) -> f64 {
+    nanos as f64 * 1e-6
+}
 
 /// Jacobian σ (IRLS-weighted final system) and the linearised delete-a-block jackknife σ;
 /// also returns the weighted information matrix `JᵀWJ` for the observability check and the
@@ -766,12 +768,11 @@ fn uncertainty(
         .iter()
         .enumerate()
         .map(|(k, &(name, unit))| {
-            let convert = |v: f64| {
-                if unit == "deg" {
-                    v.max(0.0).sqrt().to_degrees()
-                } else {
-                    v.max(0.0).sqrt()
-                }
+            // The δ unknown is in ms inside the engine; σ are reported in ns.
+            let convert = |v: f64| match unit {
+                "deg" => v.max(0.0).sqrt().to_degrees(),
+                "ns" => v.max(0.0).sqrt() * 1e6,
+                _ => v.max(0.0).sqrt(),
             };
             ParameterSigma::new(
                 name,

@@ -48,7 +48,7 @@ use swath_cloud::Profile;
 use swath_geom::{Iso3, Vector3};
 
 use crate::error::{Error, Result};
-use crate::scene_consistency::{solve_consistency, ConsistencyOptions, ConsistencyStats, EngineOutcome};
+use crate::scene_consistency::{nanos_to_ms, solve_consistency, ConsistencyOptions, ConsistencyStats, EngineOutcome};
 use crate::uncertainty::ParameterSigma;
 
 /// One sweep of a static scene: the profiles (stamped on the profiler clock), the robot's pose
@@ -169,15 +169,15 @@ pub(crate) fn iso_is_finite(pose: &Iso3) -> bool {
 /// Settings of [`calibrate_time_and_mount`].
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct TimeMountOptions {
-    /// Start value of δ, ms.
-    pub initial_time_offset_ms: f64,
+    /// Start value of δ, ns.
+    pub initial_time_offset_nanos: i64,
     /// Correspondences, gates, solver (shared with [`crate::scene_consistency`]).
     pub consistency: ConsistencyOptions,
 }
 
 impl Default for TimeMountOptions {
     fn default() -> Self {
-        Self { initial_time_offset_ms: 0.0, consistency: ConsistencyOptions::default() }
+        Self { initial_time_offset_nanos: 0, consistency: ConsistencyOptions::default() }
     }
 }
 
@@ -187,9 +187,9 @@ pub struct TimeMountCalibration {
     /// The mount, serialised as nested 4×4 rows (mm).
     #[serde(serialize_with = "crate::report::serialize_rows")]
     pub flange_from_sensor: Iso3,
-    /// δ, ms: the profile stamped t takes the pose stamped t + δ.
-    pub time_offset_ms: f64,
-    /// σ per parameter (tx, ty, tz mm; rx, ry, rz deg; dt ms): `jacobian_sigma` from the
+    /// δ, ns: the profile stamped t takes the pose stamped t + δ.
+    pub time_offset_nanos: i64,
+    /// σ per parameter (tx, ty, tz mm; rx, ry, rz deg; dt ns): `jacobian_sigma` from the
     /// weighted final system, `jackknife_sigma` from the delete-a-block jackknife (step (6)).
     pub sigma: Vec<ParameterSigma>,
     /// RMS point-to-plane distance between the sweeps after calibration, mm (= `after.rms_mm`).
@@ -221,15 +221,8 @@ pub fn calibrate_time_and_mount(
     initial_flange_from_sensor: &Iso3,
     options: &TimeMountOptions,
 ) -> Result<TimeMountCalibration> {
-    if !options.initial_time_offset_ms.is_finite() {
-        return Err(Error::BadOption {
-            name: "initial_time_offset_ms",
-            value: options.initial_time_offset_ms,
-            expected: "a finite offset in ms",
-        });
-    }
     let out: EngineOutcome =
-        solve_consistency(sweeps, initial_flange_from_sensor, options.initial_time_offset_ms, true, &options.consistency)?;
+        solve_consistency(sweeps, initial_flange_from_sensor, nanos_to_ms(options.initial_time_offset_nanos), true, &options.consistency)?;
     let mut notes = out.notes;
     notes.insert(
         0,
@@ -240,7 +233,7 @@ pub fn calibrate_time_and_mount(
     );
     Ok(TimeMountCalibration {
         flange_from_sensor: out.flange_from_sensor,
-        time_offset_ms: out.time_offset_ms,
+        time_offset_nanos: (out.time_offset_ms * 1e6).round() as i64,
         sigma: out.sigma,
         rms_mm: out.after.rms_mm,
         before: out.before,

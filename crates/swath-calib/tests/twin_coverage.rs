@@ -91,9 +91,10 @@ fn time_and_mount_jackknife_sigma_covers_the_true_error_in_95_percent_of_40_tria
         let sweeps = simulate_plan(&calibration_plan(), &capture);
         let cal = calibrate_time_and_mount(&sweeps, &initial_guess(), &TimeMountOptions::default()).unwrap();
         let d = mount_difference(&cal.flange_from_sensor, &true_mount());
-        let errors = [d[0], d[1], d[2], d[3].to_degrees(), d[4].to_degrees(), d[5].to_degrees(), cal.time_offset_ms - 20.0];
+        let errors =
+            [d[0], d[1], d[2], d[3].to_degrees(), d[4].to_degrees(), d[5].to_degrees(), (cal.time_offset_nanos - 20_000_000) as f64];
         let trial_pairs: Vec<(f64, f64)> = errors.iter().zip(&cal.sigma).map(|(e, s)| (*e, s.sigma)).collect();
-        deltas.push(cal.time_offset_ms);
+        deltas.push(cal.time_offset_nanos as f64 * 1e-6);
         translation_errors.push(d[0].abs().max(d[1].abs()).max(d[2].abs()));
         eprintln!("trial {trial}: |e|/σ {:?}", trial_pairs.iter().map(|(e, s)| (e.abs() / s * 100.0).round() / 100.0).collect::<Vec<_>>());
         pairs.extend(trial_pairs);

@@ -31,7 +31,7 @@ fn simulate(latency_nanos: i64, seed: u64) -> Vec<SweepData> {
 #[test]
 fn four_scans_agree_to_the_noise_after_calibration_and_the_mount_is_found() {
     let sweeps = simulate(0, 11);
-    let cal = calibrate_scene_consistency(&sweeps, &initial_guess(), 0.0, &ConsistencyOptions::default()).unwrap();
+    let cal = calibrate_scene_consistency(&sweeps, &initial_guess(), 0, &ConsistencyOptions::default()).unwrap();
     let d = mount_difference(&cal.flange_from_sensor, &true_mount());
     let dt_mm = Vector3::new(d[0], d[1], d[2]).norm();
     let dr_deg = Vector3::new(d[3], d[4], d[5]).norm().to_degrees();
@@ -52,8 +52,8 @@ fn four_scans_agree_to_the_noise_after_calibration_and_the_mount_is_found() {
 #[test]
 fn a_single_scan_cannot_be_made_consistent_with_itself() {
     let sweeps = simulate(0, 11);
-    let err = calibrate_scene_consistency(&sweeps[..1], &initial_guess(), 0.0, &ConsistencyOptions::default());
+    let err = calibrate_scene_consistency(&sweeps[..1], &initial_guess(), 0, &ConsistencyOptions::default());
     assert!(err.is_err());
     let bad = ConsistencyOptions { min_gate_mm: -1.0, ..ConsistencyOptions::default() };
-    assert!(calibrate_scene_consistency(&sweeps, &initial_guess(), 0.0, &bad).is_err());
+    assert!(calibrate_scene_consistency(&sweeps, &initial_guess(), 0, &bad).is_err());
 }

@@ -8,7 +8,7 @@
 mod common;
 
 use common::{marker_passes, nominal_mount, tcp_frame, true_mount};
-use swath_calib::{calibrate_tcp_from_marker, locate_marker_in_base, MarkerOptions, MarkerPass};
+use swath_calib::{calibrate_tcp_from_marker, locate_marker_in_base, MarkerOptions, MarkerPass, MarkerWeighting};
 use swath_geom::{Iso3, Point3, Vector3};
 use swath_twin::plans::MarkerTouches;
 use swath_twin::profiler::ProfilerModel;
@@ -108,3 +108,21 @@ fn the_marker_located_by_a_scan_fixes_the_point_and_agrees_with_the_touches() {
     )
     .is_err());
 }
+
+#[test]
+fn intensity_weighted_centroids_are_biased_towards_the_brighter_side_and_the_mask_is_not() {
+    // Noise-free touches: what remains is the centroid's bias. CALIBRATION.md quotes both.
+    let passes = passes(RobotStreamModel { rate_hz: 250.0, ..RobotStreamModel::default() }, &sensor(0.0));
+    let error_with = |weighting| {
+        let options = MarkerOptions { weighting, ..MarkerOptions::default() };
+        tcp_error_mm(calibrate_tcp_from_marker(&passes, &nominal_mount(), None, &options).unwrap().tcp_in_flange_mm)
+    };
+    let (mask, intensity) = (error_with(MarkerWeighting::Mask), error_with(MarkerWeighting::Intensity));
+    eprintln!("noise-free TCP error: mask {mask:.4} mm, intensity-weighted {intensity:.4} mm");
+    // Pinned near the measured values (deterministic, noise-free).
+    assert!((intensity - INTENSITY_WEIGHTED_ERROR_MM).abs() < 0.005, "intensity-weighted {intensity} mm");
+    assert!(intensity > 2.0 * mask, "mask {mask} mm, intensity {intensity} mm");
+}
+
+/// Noise-free TCP error with intensity-weighted centroids, mm (measured 0.0816; the mask: 0.0261).
+const INTENSITY_WEIGHTED_ERROR_MM: f64 = 0.0816;

@@ -16,7 +16,12 @@ use swath_calib::{calibrate_time_and_mount, SweepData, TimeMountOptions};
 use swath_geom::{Iso3, Vector3};
 use swath_twin::plans::calibration_plan;
 
-/// The reported σ of parameter `name` (mm, deg or ms): the one the CLI prints and writes.
+/// The calibrated δ in ms (the library speaks ns).
+fn delta_ms(cal: &swath_calib::TimeMountCalibration) -> f64 {
+    cal.time_offset_nanos as f64 * 1e-6
+}
+
+/// The reported σ of parameter `name` (mm, deg or ns): the one the CLI prints and writes.
 fn reported(cal: &swath_calib::TimeMountCalibration, name: &str) -> f64 {
     cal.sigma.iter().find(|s| s.name == name).map(|s| s.sigma).unwrap()
 }
@@ -45,7 +50,7 @@ fn twenty_ms_latency_and_the_mount_are_recovered_from_opposite_sweeps() {
         eprintln!(
             "seed {seed}: simulate {simulated:?}, calibrate {:?}: δ = {:.4} ms (truth 20), mount error (tx, ty, tz mm; rx, ry, rz rad) {d:?}, rotation {dr_deg:.5}°, before {:?}, after {:?}, iterations {}",
             started.elapsed() - simulated,
-            cal.time_offset_ms,
+            delta_ms(&cal),
             cal.before,
             cal.after,
             cal.iterations
@@ -59,15 +64,15 @@ fn twenty_ms_latency_and_the_mount_are_recovered_from_opposite_sweeps() {
         assert!(cal.converged);
         assert!(cal.verdict.plausible, "{:?}", cal.verdict);
         // The brief's target: δ within ±0.5 ms; and the pin near the measured value.
-        assert!((cal.time_offset_ms - 20.0).abs() <= 0.5, "δ = {} ms", cal.time_offset_ms);
-        assert!((cal.time_offset_ms - DELTA_MS).abs() <= 4.0 * DELTA_SPREAD_MS, "δ = {} ms, measured {DELTA_MS}", cal.time_offset_ms);
+        assert!((delta_ms(&cal) - 20.0).abs() <= 0.5, "δ = {} ms", delta_ms(&cal));
+        assert!((delta_ms(&cal) - DELTA_MS).abs() <= 4.0 * DELTA_SPREAD_MS, "δ = {} ms, measured {DELTA_MS}", delta_ms(&cal));
         for (k, name) in ["tx", "ty", "tz"].iter().enumerate() {
             assert!(d[k].abs() <= MOUNT_TRANSLATION_BOUND_MM, "seed {seed}: {name} error {} mm", d[k]);
             // The reported σ covers the true error.
             assert!(d[k].abs() <= 3.0 * reported(&cal, name), "{name} error {} mm beyond 3 σ", d[k]);
         }
         assert!(dr_deg <= 0.01, "mount rotation error {dr_deg}°");
-        assert!((cal.time_offset_ms - 20.0).abs() <= 3.0 * reported(&cal, "dt") + 0.01, "δ beyond 3σ");
+        assert!((delta_ms(&cal) - 20.0).abs() <= 3.0 * reported(&cal, "dt") * 1e-6 + 0.01, "δ beyond 3σ");
         assert!(cal.after.rms_mm < 0.07 && cal.before.rms_mm > 20.0 * cal.after.rms_mm, "{:?} → {:?}", cal.before, cal.after);
     }
 }
@@ -79,6 +84,9 @@ fn no_sweeps_or_a_broken_stream_is_an_error_not_a_panic() {
     let broken =
         SweepData { profiles: Vec::new(), base_from_tcp: vec![(5, Iso3::identity()), (5, Iso3::identity())], flange_from_tcp: tool() };
     assert!(calibrate_time_and_mount(&[broken.clone(), broken], &true_mount(), &options).is_err());
-    let nan_offset = TimeMountOptions { initial_time_offset_ms: f64::NAN, ..TimeMountOptions::default() };
-    assert!(calibrate_time_and_mount(&[], &true_mount(), &nan_offset).is_err());
+    let bad_options = TimeMountOptions {
+        consistency: swath_calib::ConsistencyOptions { min_gate_mm: f64::NAN, ..Default::default() },
+        ..TimeMountOptions::default()
+    };
+    assert!(calibrate_time_and_mount(&[], &true_mount(), &bad_options).is_err());
 }

@@ -316,14 +316,22 @@ struct SessionFit {
 /// Runs the joint time + mount calibration (`with_time`) or the mount-only one at the given
 /// offset.
 fn session_fit(sweeps: &[SweepData], cell: &CellConfig, offset_ms: f64, with_time: bool) -> Result<SessionFit> {
+    if !offset_ms.is_finite() {
+        bail!("the clock offset must be a finite number of ms, got {offset_ms}");
+    }
+    let offset_nanos = (offset_ms * 1e6).round() as i64;
     Ok(if with_time {
-        let options = TimeMountOptions { initial_time_offset_ms: offset_ms, ..TimeMountOptions::default() };
+        let options = TimeMountOptions { initial_time_offset_nanos: offset_nanos, ..TimeMountOptions::default() };
         let r = calibrate_time_and_mount(sweeps, &cell.flange_from_sensor, &options)?;
-        let value = serde_json::to_value(&r)?;
+        let mut value = serde_json::to_value(&r)?;
+        let time_offset_ms = r.time_offset_nanos as f64 * 1e-6;
+        let sigma = sigmas_in_ms(r.sigma);
+        value["time_offset_ms"] = serde_json::json!(time_offset_ms);
+        value["sigma"] = serde_json::to_value(&sigma)?;
         SessionFit {
             mount: r.flange_from_sensor,
-            time_offset_ms: r.time_offset_ms,
-            sigma: r.sigma,
+            time_offset_ms,
+            sigma,
             before: r.before,
             after: r.after,
             verdict: r.verdict,
@@ -331,7 +339,7 @@ fn session_fit(sweeps: &[SweepData], cell: &CellConfig, offset_ms: f64, with_tim
             value,
         }
     } else {
-        let r = calibrate_scene_consistency(sweeps, &cell.flange_from_sensor, offset_ms, &ConsistencyOptions::default())?;
+        let r = calibrate_scene_consistency(sweeps, &cell.flange_from_sensor, offset_nanos, &ConsistencyOptions::default())?;
         let value = serde_json::to_value(&r)?;
         SessionFit {
             mount: r.flange_from_sensor,
@@ -344,6 +352,17 @@ fn session_fit(sweeps: &[SweepData], cell: &CellConfig, offset_ms: f64, with_tim
             value,
         }
     })
+}
+
+/// The library's σ with a time parameter's (ns) in ms, as the CLI and the files speak.
+fn sigmas_in_ms(sigmas: Vec<ParameterSigma>) -> Vec<ParameterSigma> {
+    sigmas
+        .into_iter()
+        .map(|p| match p.unit {
+            "ns" => ParameterSigma::new(&p.name, "ms", p.jacobian_sigma * 1e-6, p.jackknife_sigma.map(|s| s * 1e-6)),
+            _ => p,
+        })
+        .collect()
 }
 
 fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> {
