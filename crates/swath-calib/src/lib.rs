@@ -24,14 +24,13 @@
 //!   p_in_base = base_from_flange · flange_from_sensor · (x, 0, z)
 //! ```
 //!
-//! Files, one idea each: [`lm`] (Levenberg–Marquardt with robust loss), [`circle`],
+//! The solver and the primitive fits are swath-solve's ([`lm`], [`circle`], covariance, sphere
+//! and plane fits). Files, one idea each:
 //! [`mount`] (parametrisation and inputs), [`sphere`], [`plane`], [`observability`],
 //! [`uncertainty`], [`report`] (table, outliers, SVG), [`notes`].
 
-pub mod circle;
 pub mod coverage;
 pub mod error;
-pub mod lm;
 pub mod mount;
 pub mod mount_calibration;
 pub mod notes;
@@ -45,7 +44,6 @@ pub mod tcp_marker;
 pub mod time_offset;
 pub mod uncertainty;
 
-pub use circle::{fit_circle, Circle, CircleOptions};
 pub use coverage::{coverage, Coverage};
 pub use error::{Error, Result};
 pub use lm::{LmOptions, Loss};
@@ -56,6 +54,9 @@ pub use plausibility::{FailedCheck, FitCheck, FitFigures, FitVerdict, LikelyCaus
 pub use report::{residual_svg, residual_table, PoseResidual};
 pub use scene_consistency::{calibrate_scene_consistency, ConsistencyOptions, ConsistencyStats, SceneConsistencyCalibration};
 pub use sphere::{calibrate_sphere, sphere_metric, CenterSide, RobustLoss, SphereCalibration, SphereMetric, SphereOptions, SphereProblem};
+pub use swath_solve::circle;
+pub use swath_solve::circle::{Circle, CircleOptions};
+pub use swath_solve::lm;
 pub use tcp_marker::{
     calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions,
     MarkerPass, MarkerWeighting, TcpCalibration,

@@ -3,11 +3,11 @@
 
 use swath_geom::Iso3;
 
-use crate::lm::Loss;
 use crate::observability::Observability;
 use crate::plausibility::{target_fit_causes, FitFigures, FitVerdict, PlausibilityLimits};
 use crate::report::{outlier_indices, residual_stats, serialize_rows, PoseResidual};
 use crate::uncertainty::Uncertainty;
+use swath_solve::lm::Loss;
 
 /// The calibrated mount and everything known about its quality.
 #[derive(Debug, Clone, serde::Serialize)]

@@ -15,13 +15,11 @@
 //! A start is needed: [`PlaneProblem::nominal_flange_from_sensor`] (from the drawing of the
 //! bracket, or a sphere calibration); the solver refines it.
 
-use nalgebra::{Matrix3, SymmetricEigen};
 use rayon::prelude::*;
 use swath_cloud::Profile;
 use swath_geom::{Iso3, Vector3};
 
 use crate::error::{Error, Result};
-use crate::lm::{evaluate_full, minimize, normal_equations, LeastSquares, LmOptions, Loss};
 use crate::mount::{collect_points, retract_mount, PosedPoints, MOUNT_PARAMETER_NAMES};
 use crate::mount_calibration::{MountCalibration, SolvedMount, TargetKind};
 use crate::observability::{analyze, sensor_axis_candidates, Candidate, Observability};
@@ -29,6 +27,8 @@ use crate::plausibility::PlausibilityLimits;
 use crate::report::{flag_outliers, residual_stats, PoseResidual};
 use crate::sphere::{length_scale, point_budget, robust_loss, sample_centroid, RobustLoss};
 use crate::uncertainty::{jackknife_covariance, jacobian_covariance, leave_one_out, parameter_sigmas, Uncertainty};
+use swath_solve::lm::{evaluate_full, minimize, normal_equations, LeastSquares, LmOptions, Loss};
+use swath_solve::plane::fit_plane;
 
 /// Profiles of a flat plate, each with its robot pose, and a nominal mount to start from.
 #[derive(Debug, Clone)]
@@ -194,23 +194,6 @@ fn mapped(data: &PosedPoints, mount: &Iso3) -> Vec<Vector3> {
     let rotation = *mount.rotation.to_rotation_matrix().matrix();
     let t = mount.translation.vector;
     (0..data.samples.len()).into_par_iter().map(|k| data.point_in_base(k, &rotation, &t)).collect()
-}
-
-/// Least-squares plane (smallest principal axis through the centroid): normal, offset `n·p`
-/// and the signed distances of every point; `None` when the points do not span a plane.
-fn fit_plane(points: &[Vector3]) -> Option<(Vector3, f64, Vec<f64>)> {
-    let n = points.len().max(1) as f64;
-    let centroid = points.iter().fold(Vector3::zeros(), |a, p| a + p) / n;
-    let scatter = points.iter().fold(Matrix3::zeros(), |a, p| a + (p - centroid) * (p - centroid).transpose());
-    let eigen = SymmetricEigen::new(scatter);
-    let mut order = [0, 1, 2];
-    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
-    if eigen.eigenvalues[order[1]] <= 1e-12 * eigen.eigenvalues[order[2]].max(f64::MIN_POSITIVE) {
-        return None;
-    }
-    let normal = eigen.eigenvectors.column(order[0]).into_owned().normalize();
-    let offset = normal.dot(&centroid);
-    Some((normal, offset, points.iter().map(|p| normal.dot(p) - offset).collect()))
 }
 
 /// Start: plane through the points mapped with the nominal mount; returns the state and anchor.

@@ -141,7 +141,7 @@ impl FitVerdict {
         let failed: Vec<FailedCheck> = candidates
             .iter()
             .filter_map(|&(check, value, limit, unit)| {
-                value.filter(|v| !(*v <= limit)).map(|value| FailedCheck { check, value, limit, unit })
+                value.filter(|v| v.is_nan() || *v > limit).map(|value| FailedCheck { check, value, limit, unit })
             })
             .collect();
         let plausible = failed.is_empty();
@@ -191,7 +191,8 @@ impl FitVerdict {
 /// not fit their own shape (own-fit RMS above `5 ×` the nominal sensor noise, at least 0.2 mm)
 /// point at the target type; else the pose convention, then the radius when one was given.
 pub fn target_fit_causes(own_fit_mm: f64, limits: &PlausibilityLimits, radius_given: bool) -> Vec<LikelyCause> {
-    let shape_wrong = !(own_fit_mm <= (5.0 * limits.nominal_sensor_noise_mm).max(0.2));
+    let shape_limit = (5.0 * limits.nominal_sensor_noise_mm).max(0.2);
+    let shape_wrong = own_fit_mm.is_nan() || own_fit_mm > shape_limit;
     let mut causes = if shape_wrong {
         vec![LikelyCause::TargetType, LikelyCause::PoseConvention]
     } else {

@@ -23,13 +23,13 @@ use rayon::prelude::*;
 use swath_geom::{Iso3, Vector3};
 
 use crate::error::{Error, Result};
-use crate::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
 use crate::mount::{mount_difference, retract_mount};
 use crate::observability::{analyze, sensor_axis_candidates};
 use crate::plausibility::{FitFigures, FitVerdict, LikelyCause, PlausibilityLimits};
 use crate::report::median;
 use crate::time_offset::{iso_is_finite, FlangeMotion, FlangeTrajectory, SweepData};
 use crate::uncertainty::{jacobian_covariance, ParameterSigma};
+use swath_solve::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
 
 /// Settings of the scene-consistency engine (shared by [`calibrate_scene_consistency`] and
 /// [`crate::time_offset::calibrate_time_and_mount`]).
@@ -717,6 +717,9 @@ pub(crate) fn nanos_to_ms(nanos: i64) -> f64 {
     nanos as f64 * 1e-6
 }
 
+/// Largest shift a deleted jackknife block causes: (translation mm, rotation degrees).
+type BlockShift = (f64, f64);
+
 /// Jacobian σ (IRLS-weighted final system) and the linearised delete-a-block jackknife σ;
 /// also returns the weighted information matrix `JᵀWJ` for the observability check and the
 /// largest shift a deleted block causes (translation mm, rotation degrees).
@@ -726,7 +729,7 @@ fn uncertainty(
     loss: Loss,
     n: usize,
     blocks: usize,
-) -> (Vec<ParameterSigma>, Option<DMatrix<f64>>, Option<(f64, f64)>) {
+) -> (Vec<ParameterSigma>, Option<DMatrix<f64>>, Option<BlockShift>) {
     let (r, j) = evaluate_full(problem, state);
     let root_w: Vec<f64> = r.iter().map(|&v| loss.weight(v).sqrt()).collect();
     let rw: Vec<f64> = r.iter().zip(&root_w).map(|(v, w)| v * w).collect();

@@ -23,9 +23,7 @@ use rayon::prelude::*;
 use swath_cloud::Profile;
 use swath_geom::{Iso3, Vector3};
 
-use crate::circle::{fit_circle, Circle, CircleOptions};
 use crate::error::{Error, Result};
-use crate::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
 use crate::mount::{collect_points, nearest_rotation, retract_mount, PosedPoints, MOUNT_PARAMETER_NAMES};
 use crate::mount_calibration::{MountCalibration, SolvedMount, TargetKind};
 use crate::observability::{analyze, sensor_axis_candidates, Observability};
@@ -34,6 +32,9 @@ use crate::report::{flag_outliers, median, residual_stats, PoseResidual};
 use crate::uncertainty::{
     jackknife_covariance, jacobian_covariance, leave_one_out, mount_block, parameter_sigmas, point_sigma_mm, PointBudget, Uncertainty,
 };
+use swath_solve::circle::{fit_circle, Circle, CircleOptions};
+use swath_solve::lm::{evaluate_full, minimize, LeastSquares, LmOptions, Loss};
+use swath_solve::sphere::{algebraic_sphere_center, centroid, fit_sphere_center};
 
 /// Which side of the laser plane (sensor X–Z) the sphere centre lies on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -146,7 +147,7 @@ pub fn sphere_metric(profiles: &[Profile], base_from_flange: &[Iso3], flange_fro
     let data = collect_points("sphere", profiles, base_from_flange, 1, 1)?;
     let points = mapped_points(&data, flange_from_sensor);
     let start = algebraic_sphere_center(&points).unwrap_or_else(|| centroid(&points));
-    let (center, residuals) = fit_center(&points, radius_mm, start);
+    let (center, residuals) = fit_sphere_center(&points, radius_mm, start);
     Ok(SphereMetric { center_in_base: center.into(), rms_mm: residual_stats(&residuals).0, points: points.len() })
 }
 
@@ -161,7 +162,7 @@ pub fn calibrate_sphere(problem: &SphereProblem, options: &SphereOptions) -> Res
     let fit_radius = problem.radius_mm.is_none();
     let fitted = solve(&data, start, fit_radius, options);
     let points = mapped_points(&data, &fitted.state.mount);
-    let (center, residuals) = fit_center(&points, fitted.state.radius, fitted.state.center);
+    let (center, residuals) = fit_sphere_center(&points, fitted.state.radius, fitted.state.center);
     let mut per_pose = pose_table(&data, &residuals, &circles);
     flag_outliers(&mut per_pose, options.outlier_z);
     let uncertainty = sphere_uncertainty(&data, &fitted, fit_radius, &circles, &residuals, options);
@@ -245,40 +246,6 @@ impl LeastSquares for SphereLsq<'_> {
     }
 }
 
-/// Centre-only residuals for the reported metric (radius fixed).
-struct CenterLsq<'a> {
-    points: &'a [Vector3],
-    radius: f64,
-}
-
-impl LeastSquares for CenterLsq<'_> {
-    type State = Vector3;
-
-    fn parameter_count(&self) -> usize {
-        3
-    }
-
-    fn residual_count(&self) -> usize {
-        self.points.len()
-    }
-
-    fn evaluate(&self, c: &Vector3, residuals: &mut [f64], jacobian: Option<&mut [f64]>) {
-        let mut jac = jacobian;
-        for (k, p) in self.points.iter().enumerate() {
-            let d = p - c;
-            let dist = d.norm().max(1e-300);
-            residuals[k] = dist - self.radius;
-            if let Some(j) = jac.as_deref_mut() {
-                j[3 * k..3 * k + 3].copy_from_slice((-d / dist).as_slice());
-            }
-        }
-    }
-
-    fn retract(&self, c: &Vector3, d: &[f64]) -> Vector3 {
-        c + Vector3::new(d[0], d[1], d[2])
-    }
-}
-
 /// Result of the full-data fit.
 struct Fitted {
     state: SphereState,
@@ -289,7 +256,20 @@ struct Fitted {
 
 /// Circle fit of every profile, in parallel.
 fn fit_circles(data: &PosedPoints, options: &CircleOptions) -> Result<Vec<Circle>> {
-    data.ranges.par_iter().enumerate().map(|(i, r)| fit_circle(&data.samples[r.clone()], i, options)).collect()
+    data.ranges
+        .par_iter()
+        .enumerate()
+        .map(|(index, r)| fit_circle(&data.samples[r.clone()], options).map_err(|e| profile_error(index, e)))
+        .collect()
+}
+
+/// A circle-fit error of profile `index` as the calibration's error.
+fn profile_error(index: usize, error: swath_solve::Error) -> Error {
+    match error {
+        swath_solve::Error::TooFewPoints { got, needed } => Error::TooFewSamples { index, valid: got, needed },
+        swath_solve::Error::NoCircle { points, reason } => Error::NoCircle { index, points, reason },
+        other => Error::NoCircle { index, points: 0, reason: other.to_string() },
+    }
 }
 
 /// Sphere centres in the sensor frame, one per circle (step 2 of the module doc).
@@ -330,7 +310,7 @@ fn hand_eye(data: &PosedPoints, centers: &[Vector3]) -> Result<(Iso3, Vector3, f
             b[eq] = -pose.translation[row];
         }
     }
-    let u = crate::lm::solve_truncated(&(a.transpose() * &a), &(a.transpose() * &b), 1e-12);
+    let u = swath_solve::lm::solve_truncated(&(a.transpose() * &a), &(a.transpose() * &b), 1e-12);
     let m = Matrix3::from_row_slice(&u.as_slice()[..9]);
     let rotation = nearest_rotation(&m)
         .ok_or_else(|| Error::Singular { stage: "sphere hand-eye start", detail: "no rotation fits the circle centres".into() })?;
@@ -347,7 +327,7 @@ fn hand_eye(data: &PosedPoints, centers: &[Vector3]) -> Result<(Iso3, Vector3, f
             b2[3 * i + row] = rhs[row];
         }
     }
-    let v = crate::lm::solve_truncated(&(a2.transpose() * &a2), &(a2.transpose() * &b2), 1e-12);
+    let v = swath_solve::lm::solve_truncated(&(a2.transpose() * &a2), &(a2.transpose() * &b2), 1e-12);
     let residual = (&a2 * &v - &b2).norm() / ((3 * n) as f64).sqrt();
     let mount = Iso3::from_parts(Vector3::new(v[0], v[1], v[2]).into(), nalgebra::UnitQuaternion::from_rotation_matrix(&rotation));
     Ok((mount, Vector3::new(v[3], v[4], v[5]), residual))
@@ -402,36 +382,6 @@ fn mapped_points(data: &PosedPoints, flange_from_sensor: &Iso3) -> Vec<Vector3> 
     let rotation = *flange_from_sensor.rotation.to_rotation_matrix().matrix();
     let t = flange_from_sensor.translation.vector;
     (0..data.samples.len()).into_par_iter().map(|k| data.point_in_base(k, &rotation, &t)).collect()
-}
-
-/// Plain least-squares centre of a sphere of fixed `radius` through `points`, and the signed
-/// residuals ‖p − c‖ − R of every point.
-fn fit_center(points: &[Vector3], radius: f64, start: Vector3) -> (Vector3, Vec<f64>) {
-    let problem = CenterLsq { points, radius };
-    let center = minimize(&problem, start, Loss::Squared, &LmOptions::default()).state;
-    let residuals = points.iter().map(|p| (p - center).norm() - radius).collect();
-    (center, residuals)
-}
-
-/// Linear (algebraic) sphere fit `|p|² = 2 c·p + k`: a start for [`fit_center`].
-fn algebraic_sphere_center(points: &[Vector3]) -> Option<Vector3> {
-    let origin = centroid(points);
-    let mut h = nalgebra::Matrix4::<f64>::zeros();
-    let mut g = nalgebra::Vector4::<f64>::zeros();
-    for p in points {
-        let d = p - origin;
-        let row = nalgebra::Vector4::new(2.0 * d.x, 2.0 * d.y, 2.0 * d.z, 1.0);
-        h += row * row.transpose();
-        g += row * d.norm_squared();
-    }
-    let u = h.try_inverse()? * g;
-    let c = Vector3::new(u[0], u[1], u[2]) + origin;
-    c.iter().all(|v| v.is_finite()).then_some(c)
-}
-
-/// Mean of the points (origin when empty).
-fn centroid(points: &[Vector3]) -> Vector3 {
-    points.iter().fold(Vector3::zeros(), |a, p| a + p) / (points.len().max(1) as f64)
 }
 
 /// One row per pose from the signed residuals (profile order) and the circle fits.
@@ -529,7 +479,7 @@ pub(crate) fn point_budget(
 fn sphere_observability(data: &PosedPoints, state: &SphereState, fit_radius: bool, threshold: f64) -> Observability {
     let problem = SphereLsq { data, fit_radius };
     let (r, j) = evaluate_full(&problem, state);
-    let (h, _) = crate::lm::normal_equations(&r, &j, problem.parameter_count(), Loss::Squared);
+    let (h, _) = swath_solve::lm::normal_equations(&r, &j, problem.parameter_count(), Loss::Squared);
     let axes = state.mount.rotation.to_rotation_matrix().into_inner();
     let columns = [0, 1, 2].map(|k| [axes[(0, k)], axes[(1, k)], axes[(2, k)]]);
     let names = ["X", "Y", "Z"];

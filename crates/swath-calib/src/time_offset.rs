@@ -166,19 +166,13 @@ pub(crate) fn iso_is_finite(pose: &Iso3) -> bool {
     pose.translation.vector.iter().chain(q.iter()).all(|v| v.is_finite()) && (q.norm() - 1.0).abs() < 1e-6
 }
 
-/// Settings of [`calibrate_time_and_mount`].
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+/// Settings of [`calibrate_time_and_mount`] (default: δ starts at 0).
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 pub struct TimeMountOptions {
     /// Start value of δ, ns.
     pub initial_time_offset_nanos: i64,
     /// Correspondences, gates, solver (shared with [`crate::scene_consistency`]).
     pub consistency: ConsistencyOptions,
-}
-
-impl Default for TimeMountOptions {
-    fn default() -> Self {
-        Self { initial_time_offset_nanos: 0, consistency: ConsistencyOptions::default() }
-    }
 }
 
 /// The mount and the clock offset found from sweep-to-sweep consistency.

@@ -101,26 +101,14 @@ pub struct Uncertainty {
     pub budget: PointBudget,
 }
 
-/// `(JᵀJ)⁻¹ · s²` from row-major `jacobian` (m × n) and the residuals; `None` when singular.
-pub fn jacobian_covariance(residuals: &[f64], jacobian: &[f64], n: usize) -> Option<DMatrix<f64>> {
-    let m = residuals.len();
-    if m <= n {
-        return None;
-    }
-    let (h, _) = crate::lm::normal_equations(residuals, jacobian, n, crate::lm::Loss::Squared);
-    let s2 = residuals.iter().map(|r| r * r).sum::<f64>() / (m - n) as f64;
-    let inverse = h.try_inverse()?;
-    inverse.iter().all(|v| v.is_finite()).then(|| inverse * s2)
-}
+pub use swath_solve::covariance::jacobian_covariance;
 
 /// Jackknife covariance `(n−1)/n · Σ (θᵢ − θ̄)(θᵢ − θ̄)ᵀ` of the leave-one-out mounts, in step
-/// units (mm, rad), relative to `full`.
+/// units (mm, rad), relative to `full` (zero with fewer than two).
 pub fn jackknife_covariance(full: &Iso3, left_out: &[Iso3]) -> Matrix6<f64> {
-    let n = left_out.len() as f64;
-    let thetas: Vec<nalgebra::Vector6<f64>> = left_out.iter().map(|m| nalgebra::Vector6::from(mount_difference(m, full))).collect();
-    let mean = thetas.iter().fold(nalgebra::Vector6::zeros(), |a, t| a + t) / n.max(1.0);
-    let scatter = thetas.iter().fold(Matrix6::zeros(), |a, t| a + (t - mean) * (t - mean).transpose());
-    scatter * ((n - 1.0) / n.max(1.0))
+    let thetas: Vec<nalgebra::DVector<f64>> =
+        left_out.iter().map(|m| nalgebra::DVector::from_column_slice(&mount_difference(m, full))).collect();
+    swath_solve::covariance::jackknife_covariance(&thetas).map_or_else(Matrix6::zeros, |c| Matrix6::from_fn(|r, k| c[(r, k)]))
 }
 
 /// Largest mount shifts when one pose is left out (mm, degrees), with every shift listed.
@@ -215,13 +203,5 @@ mod tests {
         assert_eq!(ParameterSigma::new("cx", "mm", 0.3, None).sigma, 0.3);
         assert_eq!(ParameterSigma::new("tx", "mm", f64::NAN, Some(0.2)).sigma, 0.2);
         assert!(ParameterSigma::new("tx", "mm", f64::NAN, None).sigma.is_nan());
-    }
-
-    #[test]
-    fn jacobian_covariance_of_a_mean_is_variance_over_n() {
-        // r_i = θ − y_i for y = [1, 2, 3, 4]: at θ = 2.5, s² = 5/3, (JᵀJ)⁻¹ = 1/4.
-        let r: Vec<f64> = [1.0, 2.0, 3.0, 4.0].iter().map(|y| 2.5 - y).collect();
-        let cov = jacobian_covariance(&r, &[1.0; 4], 1).unwrap();
-        assert!((cov[(0, 0)] - 5.0 / 12.0).abs() < 1e-15);
     }
 }

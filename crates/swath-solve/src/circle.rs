@@ -42,16 +42,13 @@ pub struct Circle {
     pub points: usize,
 }
 
-/// Fits a circle to `points` (x, z in mm) of profile `profile_index` (used in errors).
-pub fn fit_circle(points: &[[f64; 2]], profile_index: usize, options: &CircleOptions) -> Result<Circle> {
+/// Fits a circle to `points` (x, z in mm).
+pub fn fit_circle(points: &[[f64; 2]], options: &CircleOptions) -> Result<Circle> {
     if points.len() < 3 {
-        return Err(Error::TooFewSamples { index: profile_index, valid: points.len(), needed: 3 });
+        return Err(Error::TooFewPoints { got: points.len(), needed: 3 });
     }
-    let start = ransac(points, options).ok_or_else(|| Error::NoCircle {
-        index: profile_index,
-        points: points.len(),
-        reason: "every sampled triple is collinear".to_string(),
-    })?;
+    let start = ransac(points, options)
+        .ok_or_else(|| Error::NoCircle { points: points.len(), reason: "every sampled triple is collinear".to_string() })?;
     let problem = CircleProblem { points };
     let refined = minimize(&problem, start, Loss::Cauchy { scale: options.inlier_mm }, &LmOptions::default()).state;
     let [cx, cz, r] = refined;
@@ -63,7 +60,7 @@ pub fn fit_circle(points: &[[f64; 2]], profile_index: usize, options: &CircleOpt
     }
     let rms_mm = (sum_sq / points.len() as f64).sqrt();
     if !(rms_mm.is_finite() && r > 0.0) {
-        return Err(Error::NoCircle { index: profile_index, points: points.len(), reason: format!("refinement gave radius {r} mm") });
+        return Err(Error::NoCircle { points: points.len(), reason: format!("refinement gave radius {r} mm") });
     }
     Ok(Circle { center_x_mm: cx, center_z_mm: cz, radius_mm: r, rms_mm, inliers, points: points.len() })
 }
@@ -181,7 +178,7 @@ mod tests {
     #[test]
     fn exact_arc_gives_its_circle() {
         let pts = arc(12.0, -30.0, 25.0, 0.3, 2.2, 200);
-        let c = fit_circle(&pts, 0, &CircleOptions::default()).unwrap();
+        let c = fit_circle(&pts, &CircleOptions::default()).unwrap();
         assert!((c.center_x_mm - 12.0).abs() < 1e-8, "{c:?}"); // mm
         assert!((c.center_z_mm + 30.0).abs() < 1e-8, "{c:?}");
         assert!((c.radius_mm - 25.0).abs() < 1e-8, "{c:?}");
@@ -194,7 +191,7 @@ mod tests {
         for p in pts.iter_mut().step_by(10) {
             p[0] += 3.0; // 10 gross outliers, 3 mm off
         }
-        let c = fit_circle(&pts, 0, &CircleOptions::default()).unwrap();
+        let c = fit_circle(&pts, &CircleOptions::default()).unwrap();
         assert!((c.radius_mm - 10.0).abs() < 0.05, "{c:?}");
         assert!(c.center_x_mm.abs() < 0.05, "{c:?}");
         assert_eq!(c.inliers, 90);
@@ -202,10 +199,10 @@ mod tests {
     }
 
     #[test]
-    fn collinear_and_tiny_inputs_are_errors_naming_the_profile() {
+    fn collinear_and_tiny_inputs_are_errors() {
         let line: Vec<[f64; 2]> = (0..10).map(|i| [i as f64, 2.0 * i as f64]).collect();
-        assert!(matches!(fit_circle(&line, 4, &CircleOptions::default()), Err(Error::NoCircle { index: 4, .. })));
-        assert!(matches!(fit_circle(&line[..2], 7, &CircleOptions::default()), Err(Error::TooFewSamples { index: 7, valid: 2, .. })));
+        assert!(matches!(fit_circle(&line, &CircleOptions::default()), Err(Error::NoCircle { points: 10, .. })));
+        assert!(matches!(fit_circle(&line[..2], &CircleOptions::default()), Err(Error::TooFewPoints { got: 2, needed: 3 })));
     }
 
     #[test]
