@@ -10,7 +10,8 @@
 //! * [`scene_consistency`] — any static scene scanned from several directions: the mount that
 //!   makes the scans agree point-to-plane (kiddo k-d trees, PCA normals, robust LM);
 //! * [`time_offset`] — the same with the clock offset δ between profiles and robot poses as a
-//!   seventh unknown, from sweeps in opposite directions;
+//!   seventh unknown, from sweeps in opposite directions (both thin front ends of the
+//!   [`consistency`] engine, over the sweeps and flange trajectories of [`sweep`]);
 //! * [`tcp_marker`] — the TCP (laser-line middle at the reference distance) from touches of a
 //!   reflective marker found by its intensity; [`mod@coverage`] checks reported σ against truth.
 //!
@@ -29,6 +30,7 @@
 //! [`mount`] (parametrisation and inputs), [`sphere`], [`plane`], [`observability`],
 //! [`uncertainty`], [`report`] (table, outliers, SVG), [`notes`].
 
+pub mod consistency;
 pub mod coverage;
 pub mod error;
 pub mod mount;
@@ -40,10 +42,12 @@ pub mod plausibility;
 pub mod report;
 pub mod scene_consistency;
 pub mod sphere;
+pub mod sweep;
 pub mod tcp_marker;
 pub mod time_offset;
 pub mod uncertainty;
 
+pub use consistency::{ConsistencyOptions, ConsistencyStats};
 pub use coverage::{coverage, Coverage};
 pub use error::{Error, Result};
 pub use lm::{LmOptions, Loss};
@@ -52,14 +56,15 @@ pub use observability::{Observability, UnobservableDirection};
 pub use plane::{calibrate_plane, PlaneCalibration, PlaneOptions, PlaneProblem};
 pub use plausibility::{FailedCheck, FitCheck, FitFigures, FitVerdict, LikelyCause, PlausibilityLimits};
 pub use report::{residual_svg, residual_table, PoseResidual};
-pub use scene_consistency::{calibrate_scene_consistency, ConsistencyOptions, ConsistencyStats, SceneConsistencyCalibration};
+pub use scene_consistency::{calibrate_scene_consistency, SceneConsistencyCalibration};
 pub use sphere::{calibrate_sphere, sphere_metric, CenterSide, RobustLoss, SphereCalibration, SphereMetric, SphereOptions, SphereProblem};
 pub use swath_solve::circle;
 pub use swath_solve::circle::{Circle, CircleOptions};
 pub use swath_solve::lm;
+pub use sweep::{FlangeTrajectory, SweepData};
 pub use tcp_marker::{
     calibrate_tcp_from_marker, locate_marker_in_base, marker_chord, marker_crossing, MarkerChord, MarkerCrossing, MarkerOptions,
     MarkerPass, MarkerWeighting, TcpCalibration,
 };
-pub use time_offset::{calibrate_time_and_mount, FlangeTrajectory, SweepData, TimeMountCalibration, TimeMountOptions};
+pub use time_offset::{calibrate_time_and_mount, TimeMountCalibration, TimeMountOptions};
 pub use uncertainty::{LeaveOneOut, ParameterSigma, PointBudget, Uncertainty};
