@@ -32,6 +32,12 @@ fn six_marker_touches_give_the_twins_tcp_within_three_tenths_of_a_mm() {
     assert!(ok, "{stderr}");
     let result = json(&stdout);
     assert_tcp_within(&result, 0.3);
+    // Pinned near the measured 0.0349 mm: within 3 × the seed-to-seed σ of the TCP error
+    // (0.016 mm over five seeds, swath-calib's twin_tcp test).
+    let m = &result["flange_from_tcp"];
+    let error: f64 = (0..3).map(|r| (m[r][3].as_f64().expect("number") - TRUE_TCP_MM[r]).powi(2)).sum::<f64>().sqrt();
+    assert!((error - 0.0349).abs() <= 3.0 * 0.016, "TCP error {error} mm, measured 0.0349 mm");
+    assert_eq!(result["verdict"]["plausible"], true);
     assert_eq!(result["passes"], 6);
     assert_eq!(result["residuals_mm"].as_array().expect("residuals").len(), 6);
     assert_eq!(result["marker_estimated"], true);
