@@ -292,7 +292,7 @@ pub(crate) fn solve_consistency(
         jackknife_translation_mm: shift.map(|s| s.0),
         jackknife_rotation_deg: shift.map(|s| s.1),
     };
-    let causes = vec![LikelyCause::PoseConvention, LikelyCause::InitialGuess, LikelyCause::TargetType];
+    let causes = vec![LikelyCause::InitialGuess, LikelyCause::TargetType, LikelyCause::PoseConvention];
     let verdict = FitVerdict::judge(&figures, &options.plausibility, causes);
     if !verdict.plausible {
         notes.insert(0, verdict.message());

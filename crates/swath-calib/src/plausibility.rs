@@ -87,7 +87,7 @@ impl LikelyCause {
             Self::PoseConvention => "wrong pose convention (check --pose-format against the robot's)",
             Self::TargetType => "wrong target type (the profiles do not have the target's shape)",
             Self::Radius => "wrong radius (check --radius against the sphere's)",
-            Self::InitialGuess => "a starting mount or clock offset too far from the truth",
+            Self::InitialGuess => "a starting mount or clock offset too far from the truth (check --time-offset-ms and the cell's mount)",
         }
     }
 }

@@ -27,6 +27,7 @@ fn a_20_ms_latency_is_found_and_the_calibrated_cloud_fits_the_truth() {
         }
     }
     assert!(result["after"]["rms_mm"].as_f64().expect("after") < 0.1);
+    assert_eq!(result["verdict"]["plausible"], true, "{}", result["verdict"]);
 
     let (ok, stdout, stderr) = swath(&["build", &p("cal.mcap"), "--out", &p("raw.ply"), "--json"]);
     assert!(ok, "{stderr}");
@@ -42,6 +43,16 @@ fn a_20_ms_latency_is_found_and_the_calibrated_cloud_fits_the_truth() {
     let scene = json(&stdout);
     assert!(scene["after"]["rms_mm"].as_f64().expect("after") < 0.1);
     assert!((scene["flange_from_sensor"][2][3].as_f64().expect("tz") - 100.0).abs() < 0.15);
+    assert_eq!(scene["verdict"]["plausible"], true, "{}", scene["verdict"]);
+
+    // Held at a clock offset 80 ms from the truth, the scans cannot agree: an implausible fit
+    // (measured Δrms 4.85 mm), no file written, the clock offset named first.
+    let (ok, _, stderr) = swath(&["calibrate", "scene", &p("cal.mcap"), "--time-offset-ms", "-60", "--out", &p("bad.toml")]);
+    assert!(!ok);
+    let rms = stderr.split("implausible fit: RMS ").nth(1).and_then(|t| t.split(' ').next()).and_then(|v| v.parse::<f64>().ok());
+    assert!(rms.is_some_and(|r| (r - 4.85).abs() < 0.3), "{stderr}");
+    assert!(stderr.contains("likely cause: a starting mount or clock offset too far from the truth"), "{stderr}");
+    assert!(!dir.path().join("bad.toml").exists());
 }
 
 #[test]
