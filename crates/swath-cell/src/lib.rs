@@ -35,10 +35,12 @@ pub mod config;
 pub mod error;
 mod file;
 mod frames;
+pub mod kind;
 pub mod transform;
 
 pub use calibration::{Calibration, CalibrationSigma, ResidualStats};
 pub use config::{CellConfig, Part};
 pub use error::{Error, Result};
 pub use frames::base_from_flange;
+pub use kind::FileKind;
 pub use transform::TransformToml;

@@ -52,8 +52,14 @@ pub fn calibrate_session(session: &Session) -> Result<(CellConfig, TimeMountCali
             sweeps.len()
         )));
     }
-    let options = TimeMountOptions { initial_time_offset_ms: recorded.time_offset_ms, ..TimeMountOptions::default() };
+    let options = TimeMountOptions { initial_time_offset_nanos: ms_to_nanos(recorded.time_offset_ms), ..TimeMountOptions::default() };
     let result = calibrate_time_and_mount(&sweeps, &recorded.flange_from_sensor, &options)?;
-    let cell = CellConfig { flange_from_sensor: result.flange_from_sensor, time_offset_ms: result.time_offset_ms, ..recorded };
+    let cell =
+        CellConfig { flange_from_sensor: result.flange_from_sensor, time_offset_ms: result.time_offset_nanos as f64 * 1e-6, ..recorded };
     Ok((cell, result, sweeps.len(), orphans))
+}
+
+/// A cell file's time offset (ms, the file's unit) in the library's nanoseconds.
+fn ms_to_nanos(ms: f64) -> i64 {
+    (ms * 1e6).round() as i64
 }
