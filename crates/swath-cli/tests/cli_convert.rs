@@ -125,5 +125,7 @@ fn os_errors_are_printed_once() {
     let out = dir.path().join("no/such/dir/out.ply");
     let (ok, _, stderr) = swath(&["convert", s(&xyz), s(&out)]);
     assert!(!ok);
-    assert_eq!(stderr.trim(), format!("error: cannot create {}: No such file or directory (os error 2)", out.display()));
+    // The output is checked before any work (preflight), so the missing folder is named once.
+    let folder = dir.path().join("no/such/dir");
+    assert_eq!(stderr.trim(), format!("error: OUTPUT {}: the folder {} does not exist", out.display(), folder.display()));
 }

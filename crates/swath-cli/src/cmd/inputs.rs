@@ -159,9 +159,11 @@ pub fn parse_xyz(text: &str, flag: &str) -> Result<Point3> {
 
 /// Reads any supported cloud or mesh file with a progress bar on stderr.
 pub fn read_with_progress(path: &Path, json: bool) -> Result<Loaded> {
-    let total = std::fs::metadata(path).map(|m| m.len()).with_context(|| format!("cannot read {}", path.display()))?;
-    let bar = bytes_bar(total, "reading", json);
-    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, _total| bar.set_position(done));
+    let bar = bytes_bar(0, "reading", json);
+    let loaded = swath_io::read_any_file_with_progress(path, &mut |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    });
     bar.finish_and_clear();
     Ok(loaded?)
 }
