@@ -147,3 +147,29 @@ fn cell_show_prints_every_frame_as_nested_rows() {
     assert!(!ok);
     assert!(stderr.contains("no_such_key"), "{stderr}");
 }
+
+/// The README's latency example, its three commands exactly as printed there: the figures the
+/// README quotes (RMS to truth 0.5408 mm uncorrected, 0.0151 mm with the 20 ms offset) are
+/// pinned near their measured values (the capture is seeded, so they repeat to 1e-4 mm).
+#[test]
+fn the_readme_latency_example_prints_the_figures_the_readme_quotes() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let late = dir.path().join("late.mcap");
+    let args = ["simulate", "--out", s(&late), "--sweeps", "1", "--latency-ms", "20", "--record-offset-ms", "0", "--json"];
+    let (ok, _, stderr) = swath(&args);
+    assert!(ok, "{stderr}");
+    let rms_of = |extra: &[&str]| {
+        let out = dir.path().join("cloud.ply");
+        let mut args = vec!["build", s(&late), "--out", s(&out), "--json"];
+        args.extend_from_slice(extra);
+        let (ok, stdout, stderr) = swath(&args);
+        assert!(ok, "{stderr}");
+        json(&stdout)["accuracy"]["rms_mm"].as_f64().expect("rms_mm")
+    };
+    let uncorrected = rms_of(&[]);
+    let corrected = rms_of(&["--time-offset-ms", "20"]);
+    assert!((uncorrected - 0.5408).abs() < 0.002, "uncorrected RMS {uncorrected} mm, README says 0.5408");
+    assert!((corrected - 0.0151).abs() < 0.0005, "corrected RMS {corrected} mm, README says 0.0151");
+    // Target: the offset brings the cloud to the profiler's noise level.
+    assert!(corrected < 0.03 && uncorrected > 10.0 * corrected);
+}
