@@ -4,7 +4,7 @@
 
 use nalgebra::Matrix3;
 use swath_cloud::Profile;
-use swath_geom::{Iso3, Vector3};
+use swath_geom::{Iso3, PoseBuffer, PoseBufferConfig, Segment, Vector3};
 
 use crate::error::{Error, Result};
 
@@ -33,11 +33,14 @@ pub struct FlangeMotion {
     pub angular_rad_per_ms: Vector3,
 }
 
-/// A robot pose stream converted to `base_from_flange`, interpolated linearly + SLERP.
+/// A robot pose stream converted to `base_from_flange`, held in swath-geom's [`PoseBuffer`] and
+/// interpolated by it (linear + SLERP), extrapolating without limit from the end segments.
 #[derive(Debug, Clone)]
 pub struct FlangeTrajectory {
-    stamps_nanos: Vec<i64>,
-    base_from_flange: Vec<Iso3>,
+    base_from_flange: PoseBuffer,
+    /// The first segment: what a query falls back to should the buffer refuse one, which
+    /// [`FlangeTrajectory::new`] rules out (two or more poses, no gap or extrapolation limit).
+    first: Segment,
 }
 
 impl FlangeTrajectory {
@@ -48,10 +51,10 @@ impl FlangeTrajectory {
         if base_from_tcp.len() < 2 {
             return Err(Error::TooFewPoses { method: "pose-stream interpolation", needed: 2, got: base_from_tcp.len() });
         }
-        let mut stamps_nanos = Vec::with_capacity(base_from_tcp.len());
-        let mut base_from_flange = Vec::with_capacity(base_from_tcp.len());
+        let config = PoseBufferConfig { max_gap_nanos: i64::MAX, max_extrapolation_nanos: i64::MAX, capacity: base_from_tcp.len() };
+        let mut base_from_flange = PoseBuffer::new(config);
         for (index, (stamp, pose)) in base_from_tcp.iter().enumerate() {
-            if stamps_nanos.last().is_some_and(|last| stamp <= last) {
+            if base_from_flange.last_stamp().is_some_and(|last| *stamp <= last) {
                 return Err(Error::BadOption {
                     name: "pose stream stamp (ns)",
                     value: *stamp as f64,
@@ -61,15 +64,21 @@ impl FlangeTrajectory {
             if !swath_geom::pose_is_finite(pose) {
                 return Err(Error::NonFinitePose { index });
             }
-            stamps_nanos.push(*stamp);
-            base_from_flange.push(swath_cell::base_from_flange(pose, flange_from_tcp));
+            base_from_flange.insert(*stamp, swath_cell::base_from_flange(pose, flange_from_tcp));
         }
-        Ok(Self { stamps_nanos, base_from_flange })
+        let first = base_from_flange.segment(base_from_tcp[0].0).map_err(|_| Error::TooFewPoses {
+            method: "pose-stream interpolation",
+            needed: 2,
+            got: base_from_flange.len(),
+        })?;
+        Ok(Self { base_from_flange, first })
     }
 
     /// First and last stamp of the stream, ns (robot clock).
     pub fn span_nanos(&self) -> (i64, i64) {
-        (self.stamps_nanos[0], self.stamps_nanos[self.stamps_nanos.len() - 1])
+        let first = self.base_from_flange.first_stamp().unwrap_or(self.first.start.0);
+        let last = self.base_from_flange.last_stamp().unwrap_or(self.first.end.0);
+        (first, last)
     }
 
     /// True when `stamp_nanos + offset_nanos` lies within the stream.
@@ -79,30 +88,28 @@ impl FlangeTrajectory {
         at >= first as f64 && at <= last as f64
     }
 
-    /// Index `k` of the segment `[k, k+1]` holding `at` and the fraction within it (clamped to
-    /// the first / last segment outside the stream: extrapolation).
-    fn segment(&self, stamp_nanos: i64, offset_nanos: f64) -> (usize, f64) {
+    /// The buffer's segment for `stamp_nanos + offset_nanos`, and the fraction along it with the
+    /// sub-nanosecond part of the offset kept (the clock-offset fit moves δ continuously).
+    fn segment(&self, stamp_nanos: i64, offset_nanos: f64) -> (Segment, f64) {
         let whole = offset_nanos.floor();
         let target = stamp_nanos.saturating_add(whole as i64);
-        let rest = offset_nanos - whole;
-        let upper = self.stamps_nanos.partition_point(|&s| s <= target);
-        let k = upper.saturating_sub(1).min(self.stamps_nanos.len() - 2);
-        let (s0, s1) = (self.stamps_nanos[k], self.stamps_nanos[k + 1]);
-        (k, ((target - s0) as f64 + rest) / (s1 - s0) as f64)
+        let segment = self.base_from_flange.segment(target).unwrap_or(self.first);
+        let (s0, s1) = (segment.start.0, segment.end.0);
+        (segment, ((target - s0) as f64 + (offset_nanos - whole)) / (s1 - s0) as f64)
     }
 
     /// `base_from_flange` at robot-clock time `stamp_nanos + offset_nanos` (mm).
     pub fn base_from_flange_at(&self, stamp_nanos: i64, offset_nanos: f64) -> Iso3 {
-        let (k, f) = self.segment(stamp_nanos, offset_nanos);
-        swath_geom::interpolate::interpolate(&self.base_from_flange[k], &self.base_from_flange[k + 1], f)
+        let (segment, f) = self.segment(stamp_nanos, offset_nanos);
+        swath_geom::interpolate::interpolate(&segment.start.1, &segment.end.1, f)
     }
 
     /// Pose and rate of change at `stamp_nanos + offset_nanos` (equation (2) of [`crate::consistency`]).
     pub fn motion_at(&self, stamp_nanos: i64, offset_nanos: f64) -> FlangeMotion {
-        let (k, f) = self.segment(stamp_nanos, offset_nanos);
-        let (a, b) = (&self.base_from_flange[k], &self.base_from_flange[k + 1]);
+        let (segment, f) = self.segment(stamp_nanos, offset_nanos);
+        let (a, b) = (&segment.start.1, &segment.end.1);
         let pose = swath_geom::interpolate::interpolate(a, b, f);
-        let dt_ms = (self.stamps_nanos[k + 1] - self.stamps_nanos[k]) as f64 * 1e-6;
+        let dt_ms = (segment.end.0 - segment.start.0) as f64 * 1e-6;
         let mut relative = a.rotation.inverse() * b.rotation;
         if relative.quaternion().w < 0.0 {
             relative = nalgebra::UnitQuaternion::new_unchecked(-relative.into_inner());

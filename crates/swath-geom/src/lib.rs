@@ -31,7 +31,7 @@ pub mod pose_buffer;
 pub use error::{Error, Result};
 pub use finite::pose_is_finite;
 pub use pose::Convention;
-pub use pose_buffer::{PoseBuffer, PoseBufferConfig};
+pub use pose_buffer::{PoseBuffer, PoseBufferConfig, Segment};
 
 /// A rigid transform (rotation then translation), translation in millimetres.
 pub type Iso3 = nalgebra::Isometry3<f64>;

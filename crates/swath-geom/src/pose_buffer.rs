@@ -68,6 +68,19 @@ impl Default for PoseBuffer {
 }
 
 /// Where a stamp falls relative to the held poses.
+/// Two consecutive held poses and where a queried stamp lies between them
+/// ([`PoseBuffer::segment`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// The earlier pose, `(stamp_nanos, pose)`.
+    pub start: (StampNanos, Iso3),
+    /// The later pose, `(stamp_nanos, pose)`.
+    pub end: (StampNanos, Iso3),
+    /// `(stamp − start) / (end − start)`: within [0, 1] between the poses, outside it when
+    /// extrapolating.
+    pub fraction: f64,
+}
+
 enum Bracket {
     Exact(usize),
     Between(usize, usize),
@@ -118,17 +131,32 @@ impl PoseBuffer {
     /// `max_gap_nanos` apart; [`Error::CannotExtrapolate`] when extrapolation is needed but only
     /// one pose is held.
     pub fn query(&self, stamp_nanos: StampNanos) -> Result<Iso3> {
+        if let Bracket::Exact(i) = self.locate(stamp_nanos)? {
+            return Ok(self.poses[i].1);
+        }
+        let segment = self.segment(stamp_nanos)?;
+        Ok(interpolate(&segment.start.1, &segment.end.1, segment.fraction))
+    }
+
+    /// The two consecutive held poses that [`PoseBuffer::query`] interpolates (or extrapolates)
+    /// between for `stamp_nanos`, and where the stamp lies on that segment — for callers that
+    /// also need the segment itself (a rate of change, a sub-nanosecond offset). An exact stamp
+    /// gets the segment that starts at it (the last segment for the newest pose).
+    ///
+    /// # Errors
+    /// As [`PoseBuffer::query`]; a single held pose has no segment ([`Error::CannotExtrapolate`]).
+    pub fn segment(&self, stamp_nanos: StampNanos) -> Result<Segment> {
+        let last_segment = self.poses.len().saturating_sub(2);
         let (lo, hi) = match self.locate(stamp_nanos)? {
-            Bracket::Exact(i) => return Ok(self.poses[i].1),
+            Bracket::Exact(i) => self.end_pair(stamp_nanos, i.min(last_segment))?,
             Bracket::Between(lo, hi) => (lo, hi),
             Bracket::BeforeFirst => self.end_pair(stamp_nanos, 0)?,
-            Bracket::AfterLast => self.end_pair(stamp_nanos, self.poses.len().saturating_sub(2))?,
+            Bracket::AfterLast => self.end_pair(stamp_nanos, last_segment)?,
         };
-        let (s0, p0) = self.poses[lo];
-        let (s1, p1) = self.poses[hi];
-        self.check_gap(stamp_nanos, s0, s1)?;
-        let t = nanos_between(s0, stamp_nanos) / nanos_between(s0, s1);
-        Ok(interpolate(&p0, &p1, t))
+        let (start, end) = (self.poses[lo], self.poses[hi]);
+        self.check_gap(stamp_nanos, start.0, end.0)?;
+        let fraction = nanos_between(start.0, stamp_nanos) / nanos_between(start.0, end.0);
+        Ok(Segment { start, end, fraction })
     }
 
     /// The stored pose nearest in time to `stamp_nanos` (the earlier one on a tie), with the

@@ -180,3 +180,33 @@ fn extreme_stamps_do_not_overflow() {
     // Gap is 2⁶⁴ − 1 ns > i64::MAX, still refused rather than wrapped.
     assert!(matches!(b.query(0), Err(Error::Gap { .. })));
 }
+
+#[test]
+fn segment_names_the_bracketing_poses_and_the_fraction_query_interpolates_with() {
+    let config = PoseBufferConfig { max_extrapolation_nanos: 20 * MS, ..PoseBufferConfig::default() };
+    let mut b = buffer(config);
+    for k in 0..5 {
+        b.insert(k * 20 * MS, trajectory(k * 20 * MS));
+    }
+    // Between samples 1 and 2, a quarter of the way.
+    let s = b.segment(25 * MS).unwrap();
+    assert_eq!((s.start.0, s.end.0), (20 * MS, 40 * MS));
+    assert_relative_eq!(s.fraction, 0.25, epsilon = 1e-15);
+    let interpolated = swath_geom::interpolate::interpolate(&s.start.1, &s.end.1, s.fraction);
+    assert_eq!(interpolated, b.query(25 * MS).unwrap());
+    // An exact stamp starts its segment; the newest pose ends the last one.
+    let exact = b.segment(40 * MS).unwrap();
+    assert_eq!((exact.start.0, exact.end.0, exact.fraction), (40 * MS, 60 * MS, 0.0));
+    let newest = b.segment(80 * MS).unwrap();
+    assert_eq!((newest.start.0, newest.end.0, newest.fraction), (60 * MS, 80 * MS, 1.0));
+    // Extrapolation uses the end segments, with a fraction outside [0, 1].
+    let before = b.segment(-10 * MS).unwrap();
+    assert_eq!((before.start.0, before.end.0, before.fraction), (0, 20 * MS, -0.5));
+    let after = b.segment(90 * MS).unwrap();
+    assert_eq!((after.start.0, after.fraction), (60 * MS, 1.5));
+    // The same limits as query.
+    assert!(matches!(b.segment(101 * MS), Err(Error::OutOfRange { .. })));
+    let mut single = buffer(config);
+    single.insert(0, trajectory(0));
+    assert!(matches!(single.segment(0), Err(Error::CannotExtrapolate { .. })));
+}
