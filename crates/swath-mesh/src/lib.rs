@@ -7,6 +7,7 @@
 //! [`Raycaster`] is our own exact f64 BVH over a mesh ([`bvh`]; parry3d's f32 ray test leaves
 //! holes on shared edges): watertight ray casting and occlusion ([`raycast`]), closest points
 //! ([`closest`]) and parallel point-to-surface distances with their statistics ([`distance`]).
+//! [`topology`] counts boundary, non-manifold and misoriented edges (manifold / orientation checks).
 //! Registration to CAD, deviation, analysis, planning and the twin's simulated sensors query
 //! meshes through it. Every coordinate is in the mesh's own frame, mm.
 
@@ -19,6 +20,7 @@ pub mod raycast;
 mod split_clip;
 #[cfg(test)]
 mod test_meshes;
+pub mod topology;
 mod trimesh;
 
 pub use bvh::Raycaster;
@@ -26,4 +28,5 @@ pub use closest::Closest;
 pub use distance::{distances_to_mesh, distances_to_surface, stats, DistanceStats};
 pub use error::{Error, Result};
 pub use raycast::Hit;
+pub use topology::{topology, Topology};
 pub use trimesh::{BadTriangle, TriMesh};
