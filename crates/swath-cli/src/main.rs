@@ -48,6 +48,12 @@ enum Command {
     Calibrate(cmd::calibrate::CalibrateCommand),
     /// Draw a cloud (by height, intensity, width or scan) or a mesh (shaded) as a PNG or JPEG picture.
     Render(cmd::render::Args),
+    /// Surfaces from clouds: `grid` meshes one sweep in profile order.
+    #[command(subcommand)]
+    Mesh(cmd::mesh::MeshCommand),
+    /// Smooth a mesh: `taubin` (λ/μ, without shrinkage).
+    #[command(subcommand)]
+    Smooth(cmd::smooth::SmoothCommand),
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
@@ -87,6 +93,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Cell(command) => cmd::cell::run(&command, json),
         Command::Calibrate(command) => cmd::calibrate::run(&command, json),
         Command::Render(args) => cmd::render::run(&args, json),
+        Command::Mesh(command) => cmd::mesh::run(&command, json),
+        Command::Smooth(command) => cmd::smooth::run(&command, json),
     }
 }
 

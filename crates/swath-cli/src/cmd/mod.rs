@@ -7,6 +7,8 @@ pub mod convert;
 pub mod demo;
 pub mod info;
 pub mod inputs;
+pub mod mesh;
 pub mod pose;
 pub mod render;
 pub mod simulate;
+pub mod smooth;
