@@ -39,12 +39,15 @@ fn fixture() -> &'static Fixture {
     })
 }
 
+/// One triangle's use of an edge: its two ends and the triangle's normal.
+type EdgeUse = ([f32; 3], [f32; 3], [f32; 3]);
+
 /// The true scene's creases (edges whose faces differ by > 20°, or open edges), found on
 /// position-welded part meshes, as thin triangles a [`Raycaster`] can measure distances to.
 fn creases(scene: &Scene) -> Raycaster {
     let mut thin = TriMesh::default();
     let key = |v: &[f32; 3]| v.map(|x| (x * 1e4).round() as i64);
-    let mut edges: HashMap<([i64; 3], [i64; 3]), Vec<([f32; 3], [f32; 3], [f32; 3])>> = HashMap::new();
+    let mut edges: HashMap<([i64; 3], [i64; 3]), Vec<EdgeUse>> = HashMap::new();
     for part in &scene.parts {
         let mesh = scene.part_mesh(&part.name).expect("part mesh");
         for t in 0..mesh.triangles.len() {
