@@ -2,6 +2,8 @@
 //! surface 380 mm below the sensor, every 10th sample invalid, sensor positions per point.
 //! `cargo bench -p swath-reconstruct --bench grid -- --sample-size 10`
 
+#![allow(missing_docs)] // criterion_group! generates an undocumented public function
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use swath_cloud::{Grid, PointCloud};
 use swath_reconstruct::{mesh_grid, GridMeshOptions};
