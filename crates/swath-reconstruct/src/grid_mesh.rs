@@ -137,10 +137,21 @@ pub fn mesh_grid(cloud: &PointCloud, options: &GridMeshOptions) -> Result<GridMe
         _ => f32::NEG_INFINITY,
     };
     let keep = |t: &Candidate| t.1.is_nan() || t.1 * sign >= min_cos;
-    let triangles: Vec<[u32; 3]> = rows
-        .par_iter()
-        .flat_map_iter(|row| row.triangles.iter().filter(|t| keep(t)).map(|t| if sign < 0.0 { [t.0[0], t.0[2], t.0[1]] } else { t.0 }))
-        .collect();
+    // Kept triangles per row, then every row writes its run of the pre-sized output.
+    let kept: Vec<usize> = rows.par_iter().map(|row| row.triangles.iter().filter(|t| keep(t)).count()).collect();
+    let mut triangles = vec![[0u32; 3]; kept.iter().sum()];
+    let mut runs = Vec::with_capacity(rows.len());
+    let mut rest = triangles.as_mut_slice();
+    for &n in &kept {
+        let (run, tail) = rest.split_at_mut(n);
+        runs.push(run);
+        rest = tail;
+    }
+    runs.into_par_iter().zip(rows.par_iter()).for_each(|(run, row)| {
+        for (out, t) in run.iter_mut().zip(row.triangles.iter().filter(|t| keep(t))) {
+            *out = if sign < 0.0 { [t.0[0], t.0[2], t.0[1]] } else { t.0 };
+        }
+    });
     let candidates: usize = rows.iter().map(|r| r.triangles.len()).sum();
     let vertices: Vec<[f32; 3]> = vertex_cells.par_iter().map(|&cell| grid.positions[cell as usize]).collect();
     let vertex_source: Vec<u32> =
@@ -196,11 +207,12 @@ fn weld(grid: &Organised<'_>) -> Result<(Vec<u32>, Vec<u32>)> {
 fn row_cells(grid: &Organised<'_>, index: &[u32], sensor: Option<&[[f32; 3]]>, r: usize, max_edge_mm: f32) -> RowCells {
     let cols = grid.cols;
     let p = &grid.positions;
-    let mut out = RowCells::default();
+    let mut out = RowCells { triangles: Vec::with_capacity(2 * cols), ..RowCells::default() };
+    let max_edge2 = max_edge_mm * max_edge_mm;
     let push = |cells: [usize; 3], out: &mut RowCells| {
         let [a, b, c] = cells.map(|i| &p[i]);
         let (ab, bc, ca) = (sub(b, a), sub(c, b), sub(a, c));
-        if norm(&ab) > max_edge_mm || norm(&bc) > max_edge_mm || norm(&ca) > max_edge_mm {
+        if !(dot(&ab, &ab) <= max_edge2 && dot(&bc, &bc) <= max_edge2 && dot(&ca, &ca) <= max_edge2) {
             out.long_edge += 1;
             return;
         }
@@ -225,7 +237,8 @@ fn row_cells(grid: &Organised<'_>, index: &[u32], sensor: Option<&[[f32; 3]]>, r
         let ok = [c00, c01, c10, c11].map(|i| index[i] != u32::MAX);
         match ok {
             [true, true, true, true] => {
-                if norm(&sub(&p[c00], &p[c11])) <= norm(&sub(&p[c01], &p[c10])) {
+                let (d0, d1) = (sub(&p[c00], &p[c11]), sub(&p[c01], &p[c10]));
+                if dot(&d0, &d0) <= dot(&d1, &d1) {
                     push([c00, c01, c11], &mut out);
                     push([c00, c11, c10], &mut out);
                 } else {

@@ -6,6 +6,7 @@
 
 use std::borrow::Cow;
 
+use rayon::prelude::*;
 use swath_cloud::PointCloud;
 
 use crate::error::{Error, Result};
@@ -67,8 +68,11 @@ pub fn organised(cloud: &PointCloud) -> Result<Organised<'_>> {
     }
     let (Some(row), Some(col)) = (&cloud.row, &cloud.col) else { return Err(Error::NoGrid) };
     let valid = || (0..cloud.len()).filter(|&i| finite(&cloud.positions[i]));
-    let rows = valid().map(|i| row[i] as usize + 1).max().unwrap_or(0);
-    let cols = valid().map(|i| col[i] as usize + 1).max().unwrap_or(0);
+    let (rows, cols) = (0..cloud.len())
+        .into_par_iter()
+        .filter(|&i| finite(&cloud.positions[i]))
+        .map(|i| (row[i] as usize + 1, col[i] as usize + 1))
+        .reduce(|| (0, 0), |a, b| (a.0.max(b.0), a.1.max(b.1)));
     if rows.saturating_mul(cols) > MAX_CELLS {
         return Err(Error::BadParameter {
             what: "grid cells (rows × cols from row/col)",
@@ -85,7 +89,7 @@ pub fn organised(cloud: &PointCloud) -> Result<Organised<'_>> {
         source[cell] = i as u32;
     }
     let gather = |values: &[[f32; 3]]| -> Vec<[f32; 3]> {
-        source.iter().map(|&s| if s == EMPTY { [f32::NAN; 3] } else { values[s as usize] }).collect()
+        source.par_iter().map(|&s| if s == EMPTY { [f32::NAN; 3] } else { values[s as usize] }).collect()
     };
     let positions = gather(&cloud.positions);
     let sensor_positions = cloud.sensor_position.as_deref().map(|s| Cow::Owned(gather(s)));
