@@ -47,6 +47,19 @@ fn organised_and_row_col_sweeps_mesh_alike_and_smooth() {
     assert!(ok, "{stderr}");
     let info = json(&stdout);
     assert_eq!((info["points"].as_u64(), info["triangles"].as_u64()), (Some(12), Some(12)));
+    // STL holds no loose points: a sample no triangle uses is left out of it, kept in PLY.
+    let lonely = dir.path().join("lonely.ply");
+    let mut text = sweep_ply("obj_info organised 3 4\n", false, false);
+    text = text.replace("3 2 1 3 2 400", "3 2 9 3 2 400"); // the last sample 8 mm off the plane
+    std::fs::write(&lonely, text).expect("write");
+    for (out, vertices) in [("lonely.stl", 11), ("lonely_mesh.ply", 12)] {
+        let out = dir.path().join(out);
+        let (ok, _, stderr) = swath(&["mesh", "grid", s(&lonely), "--out", s(&out)]);
+        assert!(ok, "{stderr}");
+        let (ok, stdout, stderr) = swath(&["info", s(&out), "--json"]);
+        assert!(ok, "{stderr}");
+        assert_eq!(json(&stdout)["points"], vertices, "{out:?}");
+    }
     // An edge limit below the 1 mm pitch leaves nothing but the vertices.
     let (ok, stdout, _) = swath(&["mesh", "grid", s(&organised), "--out", s(&dir.path().join("c.ply")), "--max-edge", "0.5", "--json"]);
     assert!(ok);

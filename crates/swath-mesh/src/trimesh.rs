@@ -77,6 +77,28 @@ impl TriMesh {
         TriMesh { vertices, triangles: self.triangles.clone(), vertex_normals: None }
     }
 
+    /// The mesh without the vertices no triangle uses (order kept, triangles renumbered), and
+    /// for each kept vertex its index in `self`. Formats such as STL cannot hold loose points.
+    pub fn without_unused_vertices(&self) -> (TriMesh, Vec<u32>) {
+        let mut used = vec![false; self.vertices.len()];
+        for t in &self.triangles {
+            for &v in t {
+                if let Some(u) = used.get_mut(v as usize) {
+                    *u = true;
+                }
+            }
+        }
+        let kept: Vec<u32> = (0..self.vertices.len() as u32).filter(|&v| used[v as usize]).collect();
+        let mut new_index = vec![u32::MAX; self.vertices.len()];
+        for (new, &old) in kept.iter().enumerate() {
+            new_index[old as usize] = new as u32;
+        }
+        let triangles = self.triangles.iter().map(|t| t.map(|v| new_index.get(v as usize).copied().unwrap_or(u32::MAX))).collect();
+        let vertices = kept.iter().map(|&v| self.vertices[v as usize]).collect();
+        let vertex_normals = self.vertex_normals.as_ref().map(|n| kept.iter().map(|&v| n[v as usize]).collect());
+        (TriMesh { vertices, triangles, vertex_normals }, kept)
+    }
+
     /// Axis-aligned bounds (min, max) of the vertices, or `None` for an empty mesh.
     pub fn bounds(&self) -> Option<([f32; 3], [f32; 3])> {
         let first = *self.vertices.first()?;
@@ -102,6 +124,15 @@ mod tests {
     fn bad_index_is_reported() {
         let m = TriMesh { vertices: vec![[0.0; 3]; 3], triangles: vec![[0, 1, 2], [0, 1, 5]], vertex_normals: None };
         assert_eq!(m.validate(), Err(BadTriangle { triangle: 1, vertex: 5, vertices: 3 }));
+    }
+
+    #[test]
+    fn unused_vertices_are_dropped_and_triangles_renumbered() {
+        let m = TriMesh { vertices: (0..5).map(|i| [i as f32, 0.0, 0.0]).collect(), triangles: vec![[1, 3, 4]], vertex_normals: None };
+        let (compact, kept) = m.without_unused_vertices();
+        assert_eq!(kept, vec![1, 3, 4]);
+        assert_eq!(compact.triangles, vec![[0, 1, 2]]);
+        assert_eq!(compact.vertices[1], [3.0, 0.0, 0.0]);
     }
 
     #[test]

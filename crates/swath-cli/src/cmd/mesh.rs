@@ -25,7 +25,8 @@ pub enum MeshCommand {
 pub struct GridArgs {
     /// One sweep: an organised cloud, or an unorganised one with row/col attributes.
     sweep: PathBuf,
-    /// The mesh to write: .ply (binary, shared vertex indices), .stl or .obj.
+    /// The mesh to write: .ply (binary, shared vertex indices, every valid sample a vertex), .stl
+    /// (triangles only: samples no triangle uses are left out) or .obj.
     #[arg(long)]
     out: PathBuf,
     /// Longest triangle edge kept, mm (default: 4 × the sweep's larger median point spacing).
@@ -59,8 +60,16 @@ fn grid(args: &GridArgs, json: bool) -> Result<()> {
     Ok(())
 }
 
-/// Writes `mesh` with a byte progress bar.
+/// Writes `mesh` with a byte progress bar; to a format that holds triangles only (STL) without
+/// the vertices no triangle uses.
 pub fn write_mesh(path: &std::path::Path, mesh: &swath_mesh::TriMesh, ascii: bool, json: bool) -> Result<()> {
+    let compact;
+    let mesh = if swath_io::Format::from_path(path)?.holds_loose_points() {
+        mesh
+    } else {
+        compact = mesh.without_unused_vertices().0;
+        &compact
+    };
     let bar = bytes_bar(0, "writing", json);
     let mut progress = |done: u64, total: u64| {
         bar.set_length(total);
