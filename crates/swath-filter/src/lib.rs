@@ -1,0 +1,32 @@
+//! Filters and per-point features of point clouds (mm, the cloud's own frame).
+//!
+//! One idea per module:
+//! - [`crop`]: keep the points inside an oriented box;
+//! - [`voxel`]: voxel downsampling (grid anchored at the cloud's minimum corner, as Open3D does);
+//! - [`statistical`] and [`radius`]: outlier removal;
+//! - [`normals`]: PCA normals from k nearest or hybrid radius neighbourhoods, oriented toward
+//!   each point's recorded sensor position, with covariance eigenvalues and surface variation;
+//! - [`neighbours`]: the neighbourhood choice and the k-d tree (kiddo) they share;
+//! - [`keep`]: how a filter drops points (organised clouds keep their grid).
+//!
+//! NaN policy, everywhere: points with a non-finite coordinate are **skipped** (an organised
+//! cloud marks invalid samples with NaN); they never enter a tree or an average. A cloud with
+//! no finite point is an [`Error::EmptyCloud`].
+
+pub mod crop;
+pub mod error;
+pub mod keep;
+pub mod neighbours;
+pub mod normals;
+pub mod radius;
+pub mod statistical;
+pub mod voxel;
+
+pub use crop::{crop, crop_mask, OrientedBox};
+pub use error::{Error, Result};
+pub use keep::keep_mask;
+pub use neighbours::{Neighbourhood, PointTree};
+pub use normals::{estimate_normals, Features, NormalOptions, Orientation};
+pub use radius::{radius_outlier_mask, remove_radius_outliers, RadiusOptions};
+pub use statistical::{remove_statistical_outliers, statistical_outlier_mask, StatisticalOptions};
+pub use voxel::voxel_downsample;

@@ -1,0 +1,99 @@
+//! Neighbourhoods and the k-d tree (kiddo `ImmutableKdTree<f32, 3>`) the filters share.
+
+use std::num::NonZeroUsize;
+
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use swath_cloud::PointCloud;
+
+use crate::error::{positive, Error, Result};
+
+/// Which neighbours of a point its features are computed from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Neighbourhood {
+    /// The `k` nearest points (the point itself included), `k ≥ 3`.
+    Nearest {
+        /// Number of neighbours.
+        k: usize,
+    },
+    /// At most `max_nn` nearest points within `radius_mm` (Open3D's hybrid search), `max_nn ≥ 3`.
+    Hybrid {
+        /// Search radius, mm, > 0.
+        radius_mm: f64,
+        /// Largest number of neighbours.
+        max_nn: usize,
+    },
+}
+
+impl Neighbourhood {
+    /// Checks `k` / `max_nn ≥ 3` and `radius_mm > 0`.
+    pub fn validate(&self) -> Result<()> {
+        let (name, k) = match *self {
+            Self::Nearest { k } => ("k", k),
+            Self::Hybrid { radius_mm, max_nn } => {
+                positive("radius", radius_mm)?;
+                ("max_nn", max_nn)
+            }
+        };
+        if k < 3 {
+            return Err(Error::InvalidParameter { name, value: k.to_string(), rule: "must be at least 3 (a plane needs three points)" });
+        }
+        Ok(())
+    }
+}
+
+/// A k-d tree over the finite points of a cloud; queries answer with cloud indices.
+pub struct PointTree {
+    tree: ImmutableKdTree<f32, 3>,
+    /// Cloud index of each tree entry.
+    index: Vec<u32>,
+}
+
+impl PointTree {
+    /// Builds the tree over the finite points of `cloud` (NaN points are skipped).
+    /// Errors when there is none, or when the cloud has more than 2³² points.
+    pub fn new(cloud: &PointCloud, stage: &'static str) -> Result<Self> {
+        if u32::try_from(cloud.len()).is_err() {
+            return Err(Error::InvalidParameter { name: "points", value: cloud.len().to_string(), rule: "at most 2^32 points" });
+        }
+        let index: Vec<u32> = (0..cloud.len()).filter(|&i| cloud.is_valid(i)).map(|i| i as u32).collect();
+        if index.is_empty() {
+            return Err(Error::EmptyCloud { stage, total: cloud.len() });
+        }
+        let points: Vec<[f32; 3]> = index.iter().map(|&i| cloud.positions[i as usize]).collect();
+        let tree = ImmutableKdTree::new_from_slice(&points).map_err(|e| Error::Tree(format!("{e:?}")))?;
+        Ok(Self { tree, index })
+    }
+
+    /// Number of finite points in the tree.
+    pub fn len(&self) -> usize {
+        self.index.len()
+    }
+
+    /// True when the tree holds no point (never, for a tree `new` returned).
+    pub fn is_empty(&self) -> bool {
+        self.index.is_empty()
+    }
+
+    /// Cloud indices of the finite points, in tree order.
+    pub fn indices(&self) -> &[u32] {
+        &self.index
+    }
+
+    /// Calls `visit(cloud_index, squared_distance_mm²)` for the neighbours of `p` (nearest first).
+    pub fn for_each_neighbour(&self, p: &[f32; 3], hood: Neighbourhood, mut visit: impl FnMut(usize, f32)) {
+        let found = match hood {
+            Neighbourhood::Nearest { k } => {
+                let k = NonZeroUsize::new(k.min(self.len())).unwrap_or(NonZeroUsize::MIN);
+                self.tree.query(p).nearest_n::<SquaredEuclidean<f32>>(k).execute()
+            }
+            Neighbourhood::Hybrid { radius_mm, max_nn } => {
+                let k = NonZeroUsize::new(max_nn.min(self.len())).unwrap_or(NonZeroUsize::MIN);
+                let r2 = (radius_mm * radius_mm) as f32;
+                self.tree.query(p).nearest_n::<SquaredEuclidean<f32>>(k).within(r2).execute()
+            }
+        };
+        for hit in found {
+            visit(self.index[hit.item as usize] as usize, hit.distance);
+        }
+    }
+}

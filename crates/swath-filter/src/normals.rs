@@ -1,0 +1,161 @@
+//! PCA normals, oriented toward each point's recorded sensor position, with the covariance
+//! eigenvalues and surface variation of every point's neighbourhood.
+//!
+//! For each finite point: its neighbours ([`Neighbourhood`], the point itself included), their
+//! covariance (f64, about their centroid), its eigenvalues `λ0 ≤ λ1 ≤ λ2` (mm²) and the
+//! eigenvector of `λ0` as the normal, flipped so that it points toward the sensor position the
+//! point was measured from. On merged multi-sweep data this is what keeps every normal on its
+//! own sweep's side; orienting toward one camera location (Open3D's
+//! `orient_normals_towards_camera_location`) turns those of the other sweeps the wrong way.
+//! Surface variation is `λ0 / (λ0 + λ1 + λ2)` (0 on a plane, 1/3 for isotropic scatter).
+//!
+//! NaN points are skipped: they get NaN features, and are no one's neighbour. A point with
+//! fewer than three neighbours (possible with a hybrid radius) also gets NaN features;
+//! [`Features::undetermined`] counts both.
+
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+use rayon::prelude::*;
+use swath_cloud::{PointCloud, Scalar};
+
+use crate::error::{Error, Result};
+use crate::neighbours::{Neighbourhood, PointTree};
+
+/// Which way a normal is turned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Orientation {
+    /// Toward each point's `sensor_position`; an error when the cloud has none.
+    Sensor,
+    /// Toward each point's `sensor_position` when the cloud has them, else toward this viewpoint
+    /// (mm, the cloud's frame).
+    SensorOr([f64; 3]),
+    /// Toward this viewpoint for every point (mm, the cloud's frame), whatever the cloud holds.
+    Viewpoint([f64; 3]),
+}
+
+/// Options of [`estimate_normals`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NormalOptions {
+    /// The neighbours of each point.
+    pub neighbourhood: Neighbourhood,
+    /// Which way normals point.
+    pub orientation: Orientation,
+}
+
+/// Per-point features, one entry per point of the cloud (NaN where undetermined).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Features {
+    /// Unit normals, oriented (see the module doc).
+    pub normals: Vec<[f32; 3]>,
+    /// Covariance eigenvalues `[λ0, λ1, λ2]`, ascending, mm².
+    pub eigenvalues: Vec<[f32; 3]>,
+    /// `λ0 / (λ0 + λ1 + λ2)`.
+    pub surface_variation: Vec<f32>,
+    /// Points without features: NaN positions or fewer than three neighbours.
+    pub undetermined: usize,
+}
+
+impl Features {
+    /// Names of the scalars [`Features::attach`] adds with `with_eigenvalues`.
+    pub const SCALAR_NAMES: [&'static str; 4] = ["lambda0", "lambda1", "lambda2", "surface_variation"];
+
+    /// Stores the normals in `cloud.normals`, and with `with_eigenvalues` the eigenvalues and
+    /// surface variation as the scalars [`Features::SCALAR_NAMES`] (replacing same-named ones).
+    pub fn attach(self, cloud: &mut PointCloud, with_eigenvalues: bool) {
+        if with_eigenvalues {
+            cloud.scalars.retain(|s| !Self::SCALAR_NAMES.contains(&s.name.as_str()));
+            for k in 0..3 {
+                let values = self.eigenvalues.iter().map(|e| e[k]).collect();
+                cloud.scalars.push(Scalar { name: Self::SCALAR_NAMES[k].to_string(), values });
+            }
+            cloud.scalars.push(Scalar { name: Self::SCALAR_NAMES[3].to_string(), values: self.surface_variation });
+        }
+        cloud.normals = Some(self.normals);
+    }
+}
+
+/// Normals, eigenvalues and surface variation of every point of `cloud` (see the module doc).
+/// Errors: bad neighbourhood (k < 3, radius ≤ 0), no finite point, [`Orientation::Sensor`] on a
+/// cloud without sensor positions, a non-finite viewpoint, columns of the wrong length.
+pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<Features> {
+    options.neighbourhood.validate()?;
+    cloud.validate()?;
+    let sensors = cloud.sensor_position.as_deref();
+    let viewpoint = match options.orientation {
+        Orientation::Sensor if sensors.is_none() => {
+            return Err(Error::MissingAttribute {
+                stage: "normals",
+                attribute: "sensor positions (sensor_x/y/z)",
+                hint: "give a viewpoint to orient the normals toward instead",
+            })
+        }
+        Orientation::Sensor => None,
+        Orientation::SensorOr(v) => sensors.is_none().then_some(v),
+        Orientation::Viewpoint(v) => Some(v),
+    };
+    if let Some(v) = viewpoint.filter(|v| !v.iter().all(|x| x.is_finite())) {
+        return Err(Error::InvalidParameter { name: "viewpoint", value: format!("{v:?}"), rule: "must be finite" });
+    }
+    let tree = PointTree::new(cloud, "normals")?;
+    let hood = options.neighbourhood;
+    let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
+        .into_par_iter()
+        .map(|i| {
+            let p = cloud.positions[i];
+            if !p.iter().all(|v| v.is_finite()) {
+                return None;
+            }
+            let toward = match (viewpoint, sensors) {
+                (Some(v), _) => v,
+                (None, Some(s)) => s[i].map(f64::from),
+                (None, None) => return None,
+            };
+            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood)?;
+            let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
+            let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
+            Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
+        })
+        .collect();
+    let undetermined = per_point.iter().filter(|f| f.is_none()).count();
+    let nan = [f32::NAN; 3];
+    Ok(Features {
+        normals: per_point.par_iter().map(|f| f.map_or(nan, |f| f.0)).collect(),
+        eigenvalues: per_point.par_iter().map(|f| f.map_or(nan, |f| f.1)).collect(),
+        surface_variation: per_point
+            .par_iter()
+            .map(|f| f.map_or(f32::NAN, |(_, e)| {
+                let sum = e[0] + e[1] + e[2];
+                if sum > 0.0 {
+                    e[0] / sum
+                } else {
+                    0.0
+                }
+            }))
+            .collect(),
+        undetermined,
+    })
+}
+
+/// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
+/// `p`'s neighbours; `None` with fewer than three neighbours.
+fn pca(cloud: &PointCloud, tree: &PointTree, p: &[f32; 3], hood: Neighbourhood) -> Option<(Vector3<f64>, [f32; 3])> {
+    // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
+    let origin = Vector3::from(p.map(f64::from));
+    let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
+    tree.for_each_neighbour(p, hood, |j, _| {
+        let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
+        n += 1;
+        sum += d;
+        outer += d * d.transpose();
+    });
+    if n < 3 {
+        return None;
+    }
+    let mean = sum / n as f64;
+    let covariance = outer / n as f64 - mean * mean.transpose();
+    let eigen = SymmetricEigen::new(covariance);
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+    let normal = eigen.eigenvectors.column(order[0]).normalize();
+    let values = order.map(|k| eigen.eigenvalues[k].max(0.0) as f32);
+    Some((normal, values))
+}
