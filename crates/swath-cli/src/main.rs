@@ -51,6 +51,11 @@ enum Command {
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
+    /// Filter a cloud: voxel downsampling, outlier removal, crop box.
+    #[command(subcommand)]
+    Filter(cmd::filter::FilterCommand),
+    /// Estimate normals (PCA), oriented toward each point's sensor position.
+    Normals(cmd::normals::Args),
 }
 
 fn main() -> ExitCode {
@@ -87,6 +92,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Cell(command) => cmd::cell::run(&command, json),
         Command::Calibrate(command) => cmd::calibrate::run(&command, json),
         Command::Render(args) => cmd::render::run(&args, json),
+        Command::Filter(command) => cmd::filter::run(&command, json),
+        Command::Normals(args) => cmd::normals::run(&args, json),
     }
 }
 
