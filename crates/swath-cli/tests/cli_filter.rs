@@ -23,8 +23,7 @@ fn write_ply(path: &Path, points: &[([f32; 3], [f32; 3], u16)]) {
 
 /// A 20 × 20 grid in z = 0, spacing 0.1 mm, seen from 300 mm above; plus `extra` points.
 fn grid_with(dir: &Path, extra: &[[f32; 3]]) -> PathBuf {
-    let mut points: Vec<_> =
-        (0..400).map(|i| ([(i % 20) as f32 * 0.1, (i / 20) as f32 * 0.1, 0.0], [1.0, 1.0, 300.0], 0)).collect();
+    let mut points: Vec<_> = (0..400).map(|i| ([(i % 20) as f32 * 0.1, (i / 20) as f32 * 0.1, 0.0], [1.0, 1.0, 300.0], 0)).collect();
     points.extend(extra.iter().map(|p| (*p, [1.0, 1.0, 300.0], 1)));
     let path = dir.join("grid.ply");
     write_ply(&path, &points);
@@ -95,7 +94,17 @@ fn crop_keeps_the_inside_of_a_rotated_box() {
     let unrotated = 9 * 5; // x in [0.53, 1.47], y in [0.77, 1.23]
     assert!(inside != unrotated && inside > 20, "{inside}");
     let r = run_json(&[
-        "filter", "crop", s(&input), "--center", "1,1,0", "--half-extents", "0.47,0.23,1", "--rpy-deg", "0,0,30", "--out", s(&out),
+        "filter",
+        "crop",
+        s(&input),
+        "--center",
+        "1,1,0",
+        "--half-extents",
+        "0.47,0.23,1",
+        "--rpy-deg",
+        "0,0,30",
+        "--out",
+        s(&out),
     ]);
     assert_eq!(r["points_out"].as_u64(), Some(inside as u64), "{r}");
     let r = run_json(&["filter", "crop", s(&input), "--center", "1,1,0", "--half-extents", "0.47,0.23,1", "--out", s(&out)]);
@@ -120,7 +129,8 @@ fn normals_face_the_recorded_sensor_and_keep_the_sensor_positions() {
     assert!(is_binary_le(&out));
     assert_eq!(r["attributes"], serde_json::json!(["normal", "scan_id", "sensor_position"]));
     let ascii = dir.path().join("n_ascii.ply");
-    let (ok, _, stderr) = swath(&["normals", s(&input), "--radius", "1.5", "--max-nn", "30", "--eigenvalues", "--ascii", "--out", s(&ascii)]);
+    let (ok, _, stderr) =
+        swath(&["normals", s(&input), "--radius", "1.5", "--max-nn", "30", "--eigenvalues", "--ascii", "--out", s(&ascii)]);
     assert!(ok, "{stderr}");
     let text = std::fs::read_to_string(&ascii).expect("read");
     let header_end = text.find("end_header\n").expect("header") + "end_header\n".len();

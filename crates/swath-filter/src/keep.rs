@@ -21,4 +21,3 @@ pub fn keep_mask(cloud: &PointCloud, mask: &[bool]) -> PointCloud {
         cloud.select(&indices)
     }
 }
-

@@ -122,14 +122,16 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
         eigenvalues: per_point.par_iter().map(|f| f.map_or(nan, |f| f.1)).collect(),
         surface_variation: per_point
             .par_iter()
-            .map(|f| f.map_or(f32::NAN, |(_, e)| {
-                let sum = e[0] + e[1] + e[2];
-                if sum > 0.0 {
-                    e[0] / sum
-                } else {
-                    0.0
-                }
-            }))
+            .map(|f| {
+                f.map_or(f32::NAN, |(_, e)| {
+                    let sum = e[0] + e[1] + e[2];
+                    if sum > 0.0 {
+                        e[0] / sum
+                    } else {
+                        0.0
+                    }
+                })
+            })
             .collect(),
         undetermined,
     })

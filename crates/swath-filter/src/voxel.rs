@@ -55,7 +55,7 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
     let extent_mm = [0, 1, 2].map(|k| f64::from(bounds.max[k]) - min[k]);
     let dims = extent_mm.map(|e| (e / size_mm).floor() + 1.0);
     // 2^63 cells at most (f64 rounding keeps us clear of u64::MAX).
-    if !(dims.iter().product::<f64>() < 9.2e18) {
+    if dims.iter().product::<f64>() >= 9.2e18 {
         return Err(Error::GridTooLarge { size: size_mm, extent_mm });
     }
     let [nx, ny, nz] = dims.map(|d| d as u64);

@@ -7,7 +7,8 @@ use swath_geom::Iso3;
 
 /// A box of half extents (10, 5, 2) mm at (100, 50, 0), turned 30° about z.
 fn turned_box() -> OrientedBox {
-    let cloud_from_box = Iso3::from_parts(Translation3::new(100.0, 50.0, 0.0), UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 30f64.to_radians()));
+    let cloud_from_box =
+        Iso3::from_parts(Translation3::new(100.0, 50.0, 0.0), UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 30f64.to_radians()));
     OrientedBox { cloud_from_box, half_extents_mm: [10.0, 5.0, 2.0] }
 }
 
@@ -46,7 +47,8 @@ fn a_rotated_box_keeps_exactly_the_points_inside() {
 #[test]
 fn an_organised_cloud_keeps_its_grid() {
     let positions = vec![place(0.0, 0.0, 0.0), place(20.0, 0.0, 0.0), place(1.0, 1.0, 1.0), place(0.0, 6.0, 0.0)];
-    let cloud = PointCloud { grid: Some(Grid { rows: 2, cols: 2 }), intensity: Some(vec![1, 2, 3, 4]), ..PointCloud::from_positions(positions) };
+    let cloud =
+        PointCloud { grid: Some(Grid { rows: 2, cols: 2 }), intensity: Some(vec![1, 2, 3, 4]), ..PointCloud::from_positions(positions) };
     let out = crop(&cloud, &turned_box()).expect("crop");
     assert_eq!((out.grid, out.valid_count(), out.intensity.clone()), (cloud.grid, 2, cloud.intensity.clone()));
     assert!(out.is_valid(0) && !out.is_valid(1) && out.is_valid(2) && !out.is_valid(3));

@@ -125,9 +125,8 @@ fn two_sided_merged_cloud_points_every_normal_to_its_own_sensor() {
     }
     let cloud = PointCloud { sensor_position: Some(sensors), ..PointCloud::from_positions(positions) };
     let f = estimate_normals(&cloud, &hybrid()).expect("normals");
-    let wrong = |normals: &[[f32; 3]]| {
-        normals.iter().enumerate().filter(|(i, n)| if i % 2 == 0 { n[2] < 0.999 } else { n[2] > -0.999 }).count()
-    };
+    let wrong =
+        |normals: &[[f32; 3]]| normals.iter().enumerate().filter(|(i, n)| if i % 2 == 0 { n[2] < 0.999 } else { n[2] > -0.999 }).count();
     assert_eq!(wrong(&f.normals), 0);
     let camera = NormalOptions { orientation: Orientation::Viewpoint([6.0, 6.0, 300.0]), ..hybrid() };
     let one_camera = estimate_normals(&cloud, &camera).expect("normals");

@@ -68,5 +68,8 @@ fn bad_parameters_and_empty_clouds_are_refused() {
     }
     let nan = PointCloud::from_positions(vec![[f32::NAN; 3]; 3]);
     assert!(matches!(statistical_outlier_mask(&nan, &StatisticalOptions { k: 5, std_ratio: 2.0 }), Err(Error::EmptyCloud { .. })));
-    assert!(matches!(radius_outlier_mask(&PointCloud::default(), &RadiusOptions { radius_mm: 1.0, min_neighbours: 1 }), Err(Error::EmptyCloud { .. })));
+    assert!(matches!(
+        radius_outlier_mask(&PointCloud::default(), &RadiusOptions { radius_mm: 1.0, min_neighbours: 1 }),
+        Err(Error::EmptyCloud { .. })
+    ));
 }

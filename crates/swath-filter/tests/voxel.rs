@@ -9,14 +9,7 @@ fn close(a: [f32; 3], b: [f32; 3]) -> bool {
 
 /// Two voxels of edge 1 mm anchored at (0, 0, 0), one NaN point.
 fn hand_made() -> PointCloud {
-    let positions = vec![
-        [0.0, 0.0, 0.0],
-        [0.5, 0.5, 0.5],
-        [1.2, 0.1, 0.1],
-        [1.4, 0.3, 0.1],
-        [f32::NAN, 0.0, 0.0],
-        [1.6, 0.2, 0.4],
-    ];
+    let positions = vec![[0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [1.2, 0.1, 0.1], [1.4, 0.3, 0.1], [f32::NAN, 0.0, 0.0], [1.6, 0.2, 0.4]];
     PointCloud {
         intensity: Some(vec![100, 200, 10, 20, 999, 40]),
         width: Some(vec![1, 2, 3, 3, 9, 4]),

@@ -51,10 +51,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     };
     let mut cloud = read_with_progress(&args.input, json)?.cloud;
     if cloud.sensor_position.is_none() && args.viewpoint.is_none() {
-        bail!(
-            "{} has no sensor positions (sensor_x/y/z) to orient the normals toward; pass --viewpoint X,Y,Z",
-            args.input.display()
-        );
+        bail!("{} has no sensor positions (sensor_x/y/z) to orient the normals toward; pass --viewpoint X,Y,Z", args.input.display());
     }
     let bar = count_bar(0, "normals", json);
     let features = swath_filter::estimate_normals(&cloud, &NormalOptions { neighbourhood, orientation })?;
