@@ -54,16 +54,17 @@ fn voxel_counts_cells_and_keeps_every_attribute_in_binary_ply() {
     let dir = tempfile::tempdir().expect("tempdir");
     let input = grid_with(dir.path(), &[]);
     let out = dir.path().join("v.ply");
-    // The grid spans 0 … 1.9 mm; 0.5 mm voxels from the minimum: 4 × 4 cells.
+    // The grid spans 0 … 1.9 mm; 0.5 mm voxels from 0.25 mm below the minimum (Open3D's
+    // origin): cells start at −0.25, 0.25, 0.75, 1.25, 1.75 → 5 × 5.
     let r = run_json(&["filter", "voxel", s(&input), "--size", "0.5", "--out", s(&out)]);
-    assert_eq!((r["points_in"].as_u64(), r["points_out"].as_u64()), (Some(400), Some(16)));
+    assert_eq!((r["points_in"].as_u64(), r["points_out"].as_u64()), (Some(400), Some(25)));
     assert!(r["seconds"].as_f64().is_some());
     assert!(is_binary_le(&out));
     let (ok, info, _) = swath(&["info", s(&out), "--json"]);
     assert!(ok);
     assert_eq!(json(&info)["attributes"], serde_json::json!(["scan_id", "sensor_position"]));
     let (ok, table, _) = swath(&["filter", "voxel", s(&input), "--size", "0.5", "--out", s(&out)]);
-    assert!(ok && table.contains("points out") && table.contains("16"), "{table}");
+    assert!(ok && table.contains("points out") && table.contains("25"), "{table}");
 }
 
 #[test]

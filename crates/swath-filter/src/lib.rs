@@ -2,7 +2,8 @@
 //!
 //! One idea per module:
 //! - [`crop`]: keep the points inside an oriented box;
-//! - [`voxel`]: voxel downsampling (grid anchored at the cloud's minimum corner, as Open3D does);
+//! - [`voxel`]: voxel downsampling (grid anchored half a voxel below the cloud's minimum
+//!   corner, exactly as Open3D does);
 //! - [`statistical`] and [`radius`]: outlier removal;
 //! - [`normals`]: PCA normals from k nearest or hybrid radius neighbourhoods, oriented toward
 //!   each point's recorded sensor position, with covariance eigenvalues and surface variation;

@@ -1,10 +1,13 @@
 //! Voxel downsampling: one point per occupied voxel.
 //!
-//! The grid is **anchored at the cloud's minimum corner** (the smallest x, y, z of its finite
-//! points), as Open3D's `voxel_down_sample` does: voxel `(i, j, k)` covers
-//! `min + [i, j, k]·size … min + [i+1, j+1, k+1]·size`. The origin matters: on the twin's demo,
-//! whose faces lie on multiples of 0.5 mm, a grid anchored at the frame origin cuts every face
-//! in two layers and gives nearly twice as many points.
+//! The grid is anchored **half a voxel below the cloud's minimum corner**, exactly as Open3D
+//! 0.20's `voxel_down_sample` does (`voxel_min_bound = min_bound − size / 2`): voxel
+//! `(i, j, k)` covers `origin + [i, j, k]·size … origin + [i+1, j+1, k+1]·size` with
+//! `origin = min − size/2`, so the same cloud gives the same voxels (and count) as Open3D.
+//! The origin matters: the twin's demo faces lie on multiples of 0.5 mm, and the cloud's
+//! minimum lies on such a face; a grid with a boundary on a face (anchored at the frame origin,
+//! or at the minimum itself) cuts its noisy points into two layers of voxels — 208 k instead of
+//! Open3D's 161 k points on the demo's `cloud.ply` at 0.5 mm.
 //!
 //! Per voxel: the centroid of the positions; the mean of the sensor positions, intensity,
 //! width, every named scalar, and the normals (re-normalised; NaN when they cancel); the most
@@ -51,9 +54,9 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
         return Err(Error::InvalidParameter { name: "points", value: cloud.len().to_string(), rule: "at most 2^32 points" });
     }
     let bounds = cloud.bounds().ok_or(Error::EmptyCloud { stage: "voxel downsampling", total: cloud.len() })?;
-    let min = bounds.min.map(f64::from);
-    let extent_mm = [0, 1, 2].map(|k| f64::from(bounds.max[k]) - min[k]);
-    let dims = extent_mm.map(|e| (e / size_mm).floor() + 1.0);
+    let min = bounds.min.map(|v| f64::from(v) - size_mm / 2.0);
+    let extent_mm = [0, 1, 2].map(|k| f64::from(bounds.max[k]) - f64::from(bounds.min[k]));
+    let dims = extent_mm.map(|e| (e / size_mm).floor() + 2.0);
     // 2^63 cells at most (f64 rounding keeps us clear of u64::MAX).
     if dims.iter().product::<f64>() >= 9.2e18 {
         return Err(Error::GridTooLarge { size: size_mm, extent_mm });

@@ -7,9 +7,9 @@ fn close(a: [f32; 3], b: [f32; 3]) -> bool {
     (0..3).all(|k| (a[k] - b[k]).abs() < 1e-5)
 }
 
-/// Two voxels of edge 1 mm anchored at (0, 0, 0), one NaN point.
+/// Two voxels of edge 1 mm (grid origin (−0.5, −0.5, −0.5): half a voxel below the minimum), one NaN point.
 fn hand_made() -> PointCloud {
-    let positions = vec![[0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [1.2, 0.1, 0.1], [1.4, 0.3, 0.1], [f32::NAN, 0.0, 0.0], [1.6, 0.2, 0.4]];
+    let positions = vec![[0.0, 0.0, 0.0], [0.4, 0.4, 0.4], [1.0, 0.1, 0.1], [1.2, 0.3, 0.1], [f32::NAN, 0.0, 0.0], [1.4, 0.2, 0.4]];
     PointCloud {
         intensity: Some(vec![100, 200, 10, 20, 999, 40]),
         width: Some(vec![1, 2, 3, 3, 9, 4]),
@@ -34,29 +34,30 @@ fn hand_made_cloud_gives_the_centroids_means_mode_and_nearest_point() {
     assert_eq!(out.len(), 2);
     assert!(out.grid.is_none());
     // Voxel (0,0,0) first (x fastest), then (1,0,0).
-    assert!(close(out.positions[0], [0.25, 0.25, 0.25]), "{:?}", out.positions);
-    assert!(close(out.positions[1], [1.4, 0.2, 0.2]), "{:?}", out.positions);
+    assert!(close(out.positions[0], [0.2, 0.2, 0.2]), "{:?}", out.positions);
+    assert!(close(out.positions[1], [1.2, 0.2, 0.2]), "{:?}", out.positions);
     let sensors = out.sensor_position.as_ref().expect("sensors kept");
     assert!(close(sensors[0], [0.0, 1.0, 300.0]) && close(sensors[1], [6.0, 1.0, 300.0]), "{sensors:?}");
     // (10 + 20 + 40) / 3 = 23.3 → 23; (3 + 3 + 4) / 3 = 3.3 → 3; scans 2, 1, 2 → 2.
     assert_eq!(out.intensity, Some(vec![150, 23]));
     assert_eq!(out.width, Some(vec![2, 3]));
     assert_eq!(out.scan_id, Some(vec![7, 2]));
-    // Nearest to (1.4, 0.2, 0.2): (1.4, 0.3, 0.1) at √0.02 (the others at √0.06, √0.08).
+    // Nearest to (1.2, 0.2, 0.2): (1.2, 0.3, 0.1) at √0.02 (the others at √0.06, √0.08).
     // Voxel 0: both points equally near; the smaller index wins (same scan).
     assert_eq!(out.row, Some(vec![0, 3]));
     assert_eq!(out.col, Some(vec![10, 13]));
 }
 
 #[test]
-fn the_grid_is_anchored_at_the_minimum_corner() {
-    // 0.3 and 0.7 share the voxel [0.3, 0.8) of a grid anchored at the minimum; a grid anchored
-    // at the origin would split them at 0.5.
-    let cloud = PointCloud::from_positions(vec![[0.3, 0.3, 0.3], [0.7, 0.7, 0.7], [0.9, 0.3, 0.3]]);
+fn the_grid_is_anchored_half_a_voxel_below_the_minimum_as_open3d() {
+    // x = 0.3, 0.5, 0.75 with 0.5 mm voxels. Open3D's origin 0.3 − 0.25 = 0.05 groups
+    // {0.3, 0.5} {0.75}; a grid anchored at the minimum 0.3 would give one voxel, one anchored at
+    // the frame origin {0.3} {0.5, 0.75}.
+    let cloud = PointCloud::from_positions(vec![[0.3, 0.0, 0.0], [0.5, 0.0, 0.0], [0.75, 0.0, 0.0]]);
     let out = voxel_downsample(&cloud, 0.5).expect("voxel");
     assert_eq!(out.len(), 2);
-    assert!(close(out.positions[0], [0.5, 0.5, 0.5]), "{:?}", out.positions);
-    assert!(close(out.positions[1], [0.9, 0.3, 0.3]), "{:?}", out.positions);
+    assert!(close(out.positions[0], [0.4, 0.0, 0.0]), "{:?}", out.positions);
+    assert!(close(out.positions[1], [0.75, 0.0, 0.0]), "{:?}", out.positions);
 }
 
 #[test]

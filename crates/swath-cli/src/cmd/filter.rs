@@ -16,7 +16,7 @@ use crate::output::{bytes_bar, count_bar, print_json, Table};
 /// The filters.
 #[derive(Debug, clap::Subcommand)]
 pub enum FilterCommand {
-    /// Voxel downsampling: one point per occupied voxel (grid anchored at the cloud's minimum corner).
+    /// Voxel downsampling: one point per occupied voxel (grid from half a voxel below the cloud's minimum, as Open3D).
     Voxel(VoxelArgs),
     /// Statistical outlier removal: drop points whose mean distance to their neighbours is unusual.
     Sor(SorArgs),
@@ -105,6 +105,7 @@ pub fn run(command: &FilterCommand, json: bool) -> Result<()> {
         _ => None,
     };
     let cloud = read_with_progress(&io.input, json)?.cloud;
+    let read_s = started.elapsed().as_secs_f64();
     let bar = count_bar(0, name, json);
     let out = match (command, bounds) {
         (FilterCommand::Voxel(a), _) => swath_filter::voxel_downsample(&cloud, a.size)?,
@@ -118,8 +119,10 @@ pub fn run(command: &FilterCommand, json: bool) -> Result<()> {
         (FilterCommand::Crop(_), None) => bail!("crop: no box"),
     };
     bar.finish_and_clear();
+    let op_s = started.elapsed().as_secs_f64() - read_s;
     write_cloud(&io.out, &out, io.ascii, json)?;
-    report(name, &io.input, &io.out, &cloud, &out, started.elapsed().as_secs_f64(), json);
+    let times = Times { read_s, op_s, seconds: started.elapsed().as_secs_f64() };
+    report(name, &io.input, &io.out, &cloud, &out, &times, json);
     Ok(())
 }
 
@@ -156,7 +159,17 @@ pub fn valid_points(cloud: &PointCloud) -> usize {
     cloud.valid_count()
 }
 
-fn report(name: &str, input: &Path, output: &Path, before: &PointCloud, after: &PointCloud, seconds: f64, json: bool) {
+/// Where a command's time went, s: reading, the operation, and all (start to written file).
+pub struct Times {
+    /// Reading the input.
+    pub read_s: f64,
+    /// The operation itself.
+    pub op_s: f64,
+    /// Everything, writing included.
+    pub seconds: f64,
+}
+
+fn report(name: &str, input: &Path, output: &Path, before: &PointCloud, after: &PointCloud, times: &Times, json: bool) {
     let (n_in, n_out) = (valid_points(before), valid_points(after));
     if json {
         print_json(&serde_json::json!({
@@ -167,7 +180,9 @@ fn report(name: &str, input: &Path, output: &Path, before: &PointCloud, after: &
             "points_out": n_out,
             "organised": after.grid.is_some(),
             "attributes": after.attribute_names(),
-            "seconds": seconds,
+            "read_s": times.read_s,
+            "op_s": times.op_s,
+            "seconds": times.seconds,
         }));
     } else {
         let mut t = Table::new(&["", "value"]);
@@ -176,7 +191,7 @@ fn report(name: &str, input: &Path, output: &Path, before: &PointCloud, after: &
         t.row(&["output".to_string(), output.display().to_string()]);
         t.row(&["points in".to_string(), n_in.to_string()]);
         t.row(&["points out".to_string(), n_out.to_string()]);
-        t.row(&["seconds".to_string(), format!("{seconds:.3}")]);
+        t.row(&["seconds (read, operation)".to_string(), format!("{:.3} ({:.3}, {:.3})", times.seconds, times.read_s, times.op_s)]);
         t.print();
     }
 }

@@ -53,9 +53,11 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     if cloud.sensor_position.is_none() && args.viewpoint.is_none() {
         bail!("{} has no sensor positions (sensor_x/y/z) to orient the normals toward; pass --viewpoint X,Y,Z", args.input.display());
     }
+    let read_s = started.elapsed().as_secs_f64();
     let bar = count_bar(0, "normals", json);
     let features = swath_filter::estimate_normals(&cloud, &NormalOptions { neighbourhood, orientation })?;
     bar.finish_and_clear();
+    let op_s = started.elapsed().as_secs_f64() - read_s;
     let undetermined = features.undetermined;
     let nan_positions = cloud.len() - valid_points(&cloud);
     features.attach(&mut cloud, args.eigenvalues);
@@ -73,6 +75,8 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
             "oriented_toward": if cloud.sensor_position.is_some() { "sensor_position" } else { "viewpoint" },
             "attributes": cloud.attribute_names(),
             "scalars_added": if args.eigenvalues { Features::SCALAR_NAMES.to_vec() } else { Vec::new() },
+            "read_s": read_s,
+            "op_s": op_s,
             "seconds": seconds,
         }));
     } else {
@@ -81,7 +85,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         t.row(&["output".to_string(), args.out.display().to_string()]);
         t.row(&["points".to_string(), points.to_string()]);
         t.row(&["without normal (< 3 neighbours)".to_string(), lacking.to_string()]);
-        t.row(&["seconds".to_string(), format!("{seconds:.3}")]);
+        t.row(&["seconds (read, operation)".to_string(), format!("{seconds:.3} ({read_s:.3}, {op_s:.3})")]);
         t.print();
     }
     Ok(())
