@@ -16,8 +16,9 @@
 //! columns, or from its grid when it is organised without them. NaN points are skipped.
 //! The output is unorganised, ordered by voxel (x fastest, then y, then z).
 //!
-//! Speed: one key per point computed in parallel, one parallel sort of `(key, scan, index)`,
-//! one parallel pass over the runs of equal keys; no per-point or per-voxel allocation.
+//! Speed: one key per point computed in parallel, one parallel sort of `(key, scan, index)`
+//! (packed in one `u64` when the three fit in 63 bits, as on the demo's clouds), one parallel
+//! pass over the runs of equal keys; no per-point or per-voxel allocation.
 
 use rayon::prelude::*;
 use swath_cloud::{PointCloud, Scalar};
@@ -66,18 +67,59 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
         let cell = |k: usize, n: u64| (((f64::from(p[k]) - min[k]) / size_mm).floor() as u64).min(n - 1);
         cell(0, nx) + nx * (cell(1, ny) + ny * cell(2, nz))
     };
+    let key_bits = bits_for(nx * ny * nz - 1);
+    let entries = sorted_entries(cloud, key_bits, &key_of);
+    let runs = run_starts(&entries);
+    let voxels: Vec<Voxel> = runs.par_windows(2).map(|w| aggregate(cloud, &entries[w[0]..w[1]])).collect();
+    Ok(assemble(cloud, &entries, &runs, &voxels))
+}
+
+/// Number of bits needed to hold `max`.
+fn bits_for(max: u64) -> u32 {
+    u64::BITS - max.leading_zeros()
+}
+
+/// The finite points as entries sorted by (key, scan, index). When key, scan and index fit in
+/// 63 bits they are sorted packed in one `u64` (half the memory traffic of the entries; NaN
+/// points get `u64::MAX` and are cut off the end), otherwise as entries.
+fn sorted_entries(cloud: &PointCloud, key_bits: u32, key_of: &(dyn Fn(&[f32; 3]) -> u64 + Sync)) -> Vec<Entry> {
     let scans = cloud.scan_id.as_deref();
+    let scan_bits = bits_for(scans.map_or(0, |s| s.par_iter().copied().max().map_or(0, u64::from)));
+    let index_bits = bits_for(cloud.len().saturating_sub(1) as u64);
+    let finite = |p: &[f32; 3]| p.iter().all(|v| v.is_finite());
+    if key_bits + scan_bits + index_bits <= 63 {
+        let (scan_shift, key_shift) = (index_bits, index_bits + scan_bits);
+        let mut packed: Vec<u64> =
+            cloud
+                .positions
+                .par_iter()
+                .enumerate()
+                .map(|(i, p)| {
+                    if finite(p) {
+                        key_of(p) << key_shift | u64::from(scans.map_or(0, |s| s[i])) << scan_shift | i as u64
+                    } else {
+                        u64::MAX
+                    }
+                })
+                .collect();
+        packed.par_sort_unstable();
+        let valid = packed.partition_point(|&e| e != u64::MAX);
+        let index_mask = (1u64 << index_bits) - 1;
+        let scan_mask = (1u64 << scan_bits) - 1;
+        return packed[..valid]
+            .par_iter()
+            .map(|&e| Entry { key: e >> key_shift, scan: ((e >> scan_shift) & scan_mask) as u16, index: (e & index_mask) as u32 })
+            .collect();
+    }
     let mut entries: Vec<Entry> = cloud
         .positions
         .par_iter()
         .enumerate()
-        .filter(|(_, p)| p.iter().all(|v| v.is_finite()))
+        .filter(|(_, p)| finite(p))
         .map(|(i, p)| Entry { key: key_of(p), scan: scans.map_or(0, |s| s[i]), index: i as u32 })
         .collect();
     entries.par_sort_unstable();
-    let runs = run_starts(&entries);
-    let voxels: Vec<Voxel> = runs.par_windows(2).map(|w| aggregate(cloud, &entries[w[0]..w[1]])).collect();
-    Ok(assemble(cloud, &entries, &runs, &voxels))
+    entries
 }
 
 /// Start of each run of equal keys, followed by `entries.len()`.

@@ -100,3 +100,17 @@ fn bad_input_is_refused_clearly() {
     ragged.intensity = Some(vec![1]);
     assert!(matches!(voxel_downsample(&ragged, 1.0), Err(Error::Cloud(_))));
 }
+
+#[test]
+fn wide_keys_take_the_unpacked_sort_and_give_the_same_voxels() {
+    // 10⁷ × 10⁷ cells (47 bits) + 16-bit scan ids + index bits do not fit in 63 bits: the
+    // unpacked sort. With small scan ids (3 bits) the packed one. Same voxels either way.
+    let positions = vec![[0.0, 0.0, 0.0], [1e5, 1e5, 0.0], [1e5, 1e5, 0.001], [0.001, 0.0, 0.0]];
+    let wide = PointCloud { scan_id: Some(vec![65_535, 1, 1, 65_535]), ..PointCloud::from_positions(positions.clone()) };
+    let narrow = PointCloud { scan_id: Some(vec![4, 1, 1, 4]), ..PointCloud::from_positions(positions) };
+    let (a, b) = (voxel_downsample(&wide, 0.01).expect("wide"), voxel_downsample(&narrow, 0.01).expect("narrow"));
+    assert_eq!(a.positions, b.positions);
+    assert_eq!(a.len(), 2);
+    assert!(close(a.positions[0], [0.0005, 0.0, 0.0]) && close(a.positions[1], [1e5, 1e5, 0.0005]), "{:?}", a.positions);
+    assert_eq!((a.scan_id, b.scan_id), (Some(vec![65_535, 1]), Some(vec![4, 1])));
+}
