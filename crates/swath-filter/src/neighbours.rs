@@ -79,21 +79,30 @@ impl PointTree {
         &self.index
     }
 
-    /// Calls `visit(cloud_index, squared_distance_mm²)` for the neighbours of `p` (nearest first).
-    pub fn for_each_neighbour(&self, p: &[f32; 3], hood: Neighbourhood, mut visit: impl FnMut(usize, f32)) {
-        let found = match hood {
+    /// Fills `found` with `(squared distance mm², cloud index)` of the neighbours of `p`: for
+    /// [`Neighbourhood::Nearest`] nearest first; for [`Neighbourhood::Hybrid`] in no particular
+    /// order (the points within the radius streamed into `found`, cut to the `max_nn` nearest).
+    /// Reusing one `found` per worker keeps the hybrid search free of allocation.
+    pub fn neighbours(&self, p: &[f32; 3], hood: Neighbourhood, found: &mut Vec<(f32, usize)>) {
+        found.clear();
+        match hood {
             Neighbourhood::Nearest { k } => {
                 let k = NonZeroUsize::new(k.min(self.len())).unwrap_or(NonZeroUsize::MIN);
-                self.tree.query(p).nearest_n::<SquaredEuclidean<f32>>(k).execute()
+                let hits = self.tree.query(p).nearest_n::<SquaredEuclidean<f32>>(k).execute();
+                found.extend(hits.iter().map(|h| (h.distance, self.index[h.item as usize] as usize)));
             }
             Neighbourhood::Hybrid { radius_mm, max_nn } => {
-                let k = NonZeroUsize::new(max_nn.min(self.len())).unwrap_or(NonZeroUsize::MIN);
                 let r2 = (radius_mm * radius_mm) as f32;
-                self.tree.query(p).nearest_n::<SquaredEuclidean<f32>>(k).within(r2).execute()
+                self.tree
+                    .query(p)
+                    .within::<SquaredEuclidean<f32>>(r2)
+                    .unsorted()
+                    .visit(|h| found.push((h.distance, self.index[h.item as usize] as usize)));
+                if found.len() > max_nn {
+                    found.select_nth_unstable_by(max_nn - 1, |a, b| a.0.total_cmp(&b.0));
+                    found.truncate(max_nn);
+                }
             }
-        };
-        for hit in found {
-            visit(self.index[hit.item as usize] as usize, hit.distance);
         }
     }
 }

@@ -99,7 +99,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     let hood = options.neighbourhood;
     let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
         .into_par_iter()
-        .map(|i| {
+        .map_init(Vec::new, |found, i| {
             let p = cloud.positions[i];
             if !p.iter().all(|v| v.is_finite()) {
                 return None;
@@ -109,7 +109,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
                 (None, Some(s)) => s[i].map(f64::from),
                 (None, None) => return None,
             };
-            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood)?;
+            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, found)?;
             let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
             let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
             Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
@@ -139,16 +139,23 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
 
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
 /// `p`'s neighbours; `None` with fewer than three neighbours.
-fn pca(cloud: &PointCloud, tree: &PointTree, p: &[f32; 3], hood: Neighbourhood) -> Option<(Vector3<f64>, [f32; 3])> {
+fn pca(
+    cloud: &PointCloud,
+    tree: &PointTree,
+    p: &[f32; 3],
+    hood: Neighbourhood,
+    found: &mut Vec<(f32, usize)>,
+) -> Option<(Vector3<f64>, [f32; 3])> {
     // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
     let origin = Vector3::from(p.map(f64::from));
     let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
-    tree.for_each_neighbour(p, hood, |j, _| {
+    tree.neighbours(p, hood, found);
+    for &(_, j) in found.iter() {
         let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
         n += 1;
         sum += d;
         outer += d * d.transpose();
-    });
+    }
     if n < 3 {
         return None;
     }

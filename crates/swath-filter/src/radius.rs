@@ -31,10 +31,9 @@ pub fn radius_outlier_mask(cloud: &PointCloud, options: &RadiusOptions) -> Resul
     let keep: Vec<bool> = tree
         .indices()
         .par_iter()
-        .map(|&i| {
-            let mut found = 0usize;
-            tree.for_each_neighbour(&cloud.positions[i as usize], hood, |_, _| found += 1);
-            found > options.min_neighbours
+        .map_init(Vec::new, |found, &i| {
+            tree.neighbours(&cloud.positions[i as usize], hood, found);
+            found.len() > options.min_neighbours
         })
         .collect();
     let mut mask = vec![false; cloud.len()];

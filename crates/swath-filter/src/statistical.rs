@@ -31,16 +31,17 @@ pub fn statistical_outlier_mask(cloud: &PointCloud, options: &StatisticalOptions
     let mean_distance: Vec<f64> = tree
         .indices()
         .par_iter()
-        .map(|&i| {
+        .map_init(Vec::new, |found, &i| {
             let (mut sum, mut n, mut self_seen) = (0.0_f64, 0usize, false);
-            tree.for_each_neighbour(&cloud.positions[i as usize], hood, |j, d2| {
+            tree.neighbours(&cloud.positions[i as usize], hood, found);
+            for &(d2, j) in found.iter() {
                 if j == i as usize && !self_seen {
                     self_seen = true;
                 } else if n < options.k {
                     sum += f64::from(d2).sqrt();
                     n += 1;
                 }
-            });
+            }
             if n == 0 {
                 f64::INFINITY
             } else {
