@@ -10,8 +10,8 @@
 //! Surface variation is `λ0 / (λ0 + λ1 + λ2)` (0 on a plane, 1/3 for isotropic scatter).
 //!
 //! NaN points are skipped: they get NaN features, and are no one's neighbour. A point with
-//! fewer than three neighbours (possible with a hybrid radius) also gets NaN features;
-//! [`Features::undetermined`] counts both.
+//! fewer than three neighbours (possible with a hybrid radius), or whose sensor position is not
+//! finite, also gets NaN features; [`Features::undetermined`] counts them all.
 
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use rayon::prelude::*;
@@ -109,6 +109,9 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
                 (None, Some(s)) => s[i].map(f64::from),
                 (None, None) => return None,
             };
+            if !toward.iter().all(|v| v.is_finite()) {
+                return None;
+            }
             let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, found)?;
             let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
             let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };

@@ -159,7 +159,14 @@ fn bad_input_is_refused_clearly() {
     // NaN points are skipped: NaN features, counted, the others unaffected.
     let mut with_nan = plane;
     with_nan[5] = [f32::NAN; 3];
-    let f = estimate_normals(&PointCloud::from_positions(with_nan), &fallback).expect("NaN skipped");
+    let f = estimate_normals(&PointCloud::from_positions(with_nan.clone()), &fallback).expect("NaN skipped");
     assert_eq!(f.undetermined, 1);
     assert!(f.normals[5][0].is_nan() && f.normals[6][2] > 0.999);
+    // A NaN sensor position cannot orient its point's normal: NaN features, counted.
+    let mut sensors = vec![[0.0, 0.0, 10.0]; with_nan.len()];
+    sensors[9] = [f32::NAN; 3];
+    let cloud = PointCloud { sensor_position: Some(sensors), ..PointCloud::from_positions(with_nan) };
+    let f = estimate_normals(&cloud, &hybrid()).expect("NaN sensor skipped");
+    assert_eq!(f.undetermined, 2);
+    assert!(f.normals[9][0].is_nan() && f.normals[8][2] > 0.999);
 }
