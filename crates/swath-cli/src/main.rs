@@ -57,6 +57,11 @@ enum Command {
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
+    /// Filter a cloud: voxel downsampling, outlier removal, crop box.
+    #[command(subcommand)]
+    Filter(cmd::filter::FilterCommand),
+    /// Estimate normals (PCA), oriented toward each point's sensor position.
+    Normals(cmd::normals::Args),
 }
 
 fn main() -> ExitCode {
@@ -95,6 +100,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Render(args) => cmd::render::run(&args, json),
         Command::Mesh(command) => cmd::mesh::run(&command, json),
         Command::Smooth(command) => cmd::smooth::run(&command, json),
+        Command::Filter(command) => cmd::filter::run(&command, json),
+        Command::Normals(args) => cmd::normals::run(&args, json),
     }
 }
 
