@@ -3,8 +3,6 @@
 //! closer to the truth and neither its radius nor its volume shrinks — while plain Laplacian
 //! smoothing with as many steps shrinks it. Bad λ/μ and iteration counts are refused.
 
-use std::collections::HashMap;
-
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
@@ -13,70 +11,11 @@ use swath_reconstruct::{laplacian_smooth, taubin_smooth, Error, TaubinOptions};
 
 const R: f64 = 50.0;
 
-/// Icosahedron subdivided `levels` times, vertices on the sphere of radius [`R`], outward.
-fn icosphere(levels: usize) -> TriMesh {
-    let t = (1.0 + 5f64.sqrt()) / 2.0;
-    let mut v: Vec<[f64; 3]> = vec![
-        [-1.0, t, 0.0],
-        [1.0, t, 0.0],
-        [-1.0, -t, 0.0],
-        [1.0, -t, 0.0],
-        [0.0, -1.0, t],
-        [0.0, 1.0, t],
-        [0.0, -1.0, -t],
-        [0.0, 1.0, -t],
-        [t, 0.0, -1.0],
-        [t, 0.0, 1.0],
-        [-t, 0.0, -1.0],
-        [-t, 0.0, 1.0],
-    ];
-    let mut f: Vec<[u32; 3]> = vec![
-        [0, 11, 5],
-        [0, 5, 1],
-        [0, 1, 7],
-        [0, 7, 10],
-        [0, 10, 11],
-        [1, 5, 9],
-        [5, 11, 4],
-        [11, 10, 2],
-        [10, 7, 6],
-        [7, 1, 8],
-        [3, 9, 4],
-        [3, 4, 2],
-        [3, 2, 6],
-        [3, 6, 8],
-        [3, 8, 9],
-        [4, 9, 5],
-        [2, 4, 11],
-        [6, 2, 10],
-        [8, 6, 7],
-        [9, 8, 1],
-    ];
-    for _ in 0..levels {
-        let mut mid: HashMap<(u32, u32), u32> = HashMap::new();
-        let mut next = Vec::with_capacity(f.len() * 4);
-        for tri in &f {
-            let mut m = [0u32; 3];
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                m[k] = *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
-                    let (p, q) = (v[a as usize], v[b as usize]);
-                    v.push([(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, (p[2] + q[2]) / 2.0]);
-                    (v.len() - 1) as u32
-                });
-            }
-            next.extend([[tri[0], m[0], m[2]], [tri[1], m[1], m[0]], [tri[2], m[2], m[1]], m]);
-        }
-        f = next;
-    }
-    let vertices = v
-        .iter()
-        .map(|p| {
-            let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-            p.map(|x| (x / n * R) as f32)
-        })
-        .collect();
-    TriMesh { vertices, triangles: f, vertex_normals: None }
+/// The twin's icosphere of radius [`R`] (vertices on the sphere, outward), fine enough for a
+/// chordal error of `max_chordal_error_mm`: 0.15 mm gives 4 subdivisions (2562 vertices, 5120
+/// triangles, ≈ 2.4 mm edges), 20 mm none (the icosahedron).
+fn icosphere(max_chordal_error_mm: f64) -> TriMesh {
+    swath_twin::primitives::sphere(R, max_chordal_error_mm).expect("icosphere")
 }
 
 fn radius(p: &[f32; 3]) -> f64 {
@@ -102,7 +41,8 @@ fn volume(m: &TriMesh) -> f64 {
 }
 
 fn noisy_sphere() -> TriMesh {
-    let mut m = icosphere(4); // 2562 vertices, 5120 triangles, ≈ 2.4 mm edges
+    let mut m = icosphere(0.15);
+    assert_eq!((m.vertices.len(), m.triangles.len()), (2562, 5120));
     let noise = Normal::new(0.0, 0.3).expect("normal");
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     for p in &mut m.vertices {
@@ -114,7 +54,7 @@ fn noisy_sphere() -> TriMesh {
 
 #[test]
 fn taubin_denoises_a_sphere_without_shrinking_it_and_laplacian_shrinks() {
-    let clean = icosphere(4);
+    let clean = icosphere(0.15);
     let noisy = noisy_sphere();
     assert!(topology(&noisy).is_closed() && topology(&noisy).is_consistently_oriented());
     let true_volume = 4.0 / 3.0 * std::f64::consts::PI * R.powi(3);
@@ -148,7 +88,7 @@ fn taubin_denoises_a_sphere_without_shrinking_it_and_laplacian_shrinks() {
 
 #[test]
 fn bad_parameters_are_refused() {
-    let m = icosphere(0);
+    let m = icosphere(20.0);
     for bad in [
         TaubinOptions { lambda: 0.0, ..TaubinOptions::default() },
         TaubinOptions { lambda: 1.5, ..TaubinOptions::default() },
