@@ -65,7 +65,7 @@ pub fn draw(cloud: &PointCloud, by: ColourBy, view: &View) -> Result<Image> {
     if cloud.valid_count() == 0 {
         bail!("the cloud has no valid points to draw");
     }
-    Ok(render(cloud, &Colouring { values: values.as_deref(), label }, view))
+    Ok(render(cloud, &Colouring { values: values.as_deref(), label, range: None }, view))
 }
 
 /// Writes an RGB image as PNG or JPEG, by `path`'s extension.

@@ -24,6 +24,9 @@ pub enum Ramp {
     Rainbow,
     /// Black → white.
     Grey,
+    /// For deviations against a tolerance: green over the lower half of the range (set the
+    /// range to `[0, 2 × tolerance]` and green means within tolerance), then yellow, then red.
+    Traffic,
 }
 
 /// How to look at the cloud.
@@ -67,6 +70,14 @@ pub struct Colouring<'a> {
     pub values: Option<&'a [f32]>,
     /// The colour bar's title with its unit, e.g. `z mm`.
     pub label: &'a str,
+    /// A fixed colour-bar range in the values' units; `None`: the 1st–99th percentile of what
+    /// is visible.
+    pub range: Option<[f32; 2]>,
+}
+
+impl<'a> Colouring<'a> {
+    /// Colours by height (base Z, mm) over the visible 1st–99th percentile.
+    pub const HEIGHT: Colouring<'static> = Colouring { values: None, label: "z mm", range: None };
 }
 
 /// Renders the valid points of `cloud`, shaded from their normals when the cloud has them,
@@ -83,12 +94,18 @@ pub fn render(cloud: &PointCloud, colouring: &Colouring, view: &View) -> Image {
         let shade = cloud.normals.as_ref().map_or(f32::NAN, |n| lambert(eye.look(n[i])));
         canvas.splat(frame.place(seen[k]), size, value, shade);
     }
-    finish(canvas, &frame, colouring.label, view.ramp)
+    finish(canvas, &frame, colouring, view.ramp)
 }
 
 /// Renders the triangles of `mesh` filled, coloured by height (base Z, mm) and lit by their
 /// face normals.
 pub fn render_mesh(mesh: &TriMesh, view: &View) -> Image {
+    render_mesh_coloured(mesh, &Colouring::HEIGHT, view)
+}
+
+/// Renders the triangles of `mesh` filled and lit by their face normals, coloured by
+/// `colouring` (values one per vertex, interpolated across each triangle).
+pub fn render_mesh_coloured(mesh: &TriMesh, colouring: &Colouring, view: &View) -> Image {
     let eye = Eye::new(view);
     let seen: Vec<[f32; 3]> = mesh.vertices.iter().map(|&p| eye.look(p)).collect();
     let Some(frame) = Frame::fit(&seen, view.width_px) else { return blank(view.width_px) };
@@ -100,9 +117,10 @@ pub fn render_mesh(mesh: &TriMesh, view: &View) -> Image {
         }
         let normal = cross(sub(seen[b], seen[a]), sub(seen[c], seen[a]));
         let corners = [a, b, c].map(|k| frame.place(seen[k]));
-        canvas.triangle(corners, [a, b, c].map(|k| mesh.vertices[k][2]), lambert(normal));
+        let values = [a, b, c].map(|k| colouring.values.map_or(mesh.vertices[k][2], |v| v.get(k).copied().unwrap_or(f32::NAN)));
+        canvas.triangle(corners, values, lambert(normal));
     }
-    finish(canvas, &frame, "z mm", view.ramp)
+    finish(canvas, &frame, colouring, view.ramp)
 }
 
 /// The viewing rotation: base coordinates → (right, up, towards the viewer), mm.
@@ -163,10 +181,10 @@ impl Frame {
 }
 
 /// Colours and lights the canvas, and adds the colour bar.
-fn finish(mut canvas: Canvas, frame: &Frame, label: &str, ramp: Ramp) -> Image {
+fn finish(mut canvas: Canvas, frame: &Frame, colouring: &Colouring, ramp: Ramp) -> Image {
     let mut shade = std::mem::take(&mut canvas.shade);
     shade_from_depth(&canvas.depth, canvas.width, 1.0 / frame.scale, &mut shade);
-    let [lo, hi] = robust_range(&canvas);
+    let [lo, hi] = colouring.range.unwrap_or_else(|| robust_range(&canvas));
     let width = canvas.width + LEGEND_WIDTH;
     let mut image = Image { width, height: canvas.height, rgb: vec![255; 3 * width * canvas.height], value_range: [lo, hi] };
     for i in (0..canvas.depth.len()).filter(|&i| canvas.covered(i)) {
@@ -175,7 +193,7 @@ fn finish(mut canvas: Canvas, frame: &Frame, label: &str, ramp: Ramp) -> Image {
         let at = 3 * ((i / canvas.width) * width + i % canvas.width);
         image.rgb[at..at + 3].copy_from_slice(&lit);
     }
-    draw_legend(&mut image, canvas.width, [lo, hi], label, ramp);
+    draw_legend(&mut image, canvas.width, [lo, hi], colouring.label, ramp);
     image
 }
 
@@ -222,6 +240,17 @@ pub fn colour(t: f32, ramp: Ramp) -> [u8; 3] {
             };
             [(255.0 * r) as u8, (255.0 * g) as u8, (255.0 * b) as u8]
         }
+        Ramp::Traffic => {
+            // green up to t = 0.5, green → yellow up to 0.75, yellow → red up to 1
+            let (r, g) = if t <= 0.5 {
+                (0.0, 0.8)
+            } else if t <= 0.75 {
+                (4.0 * (t - 0.5), 0.8 + 0.8 * (t - 0.5))
+            } else {
+                (1.0, 4.0 * (1.0 - t))
+            };
+            [(255.0 * r) as u8, (255.0 * g) as u8, 0]
+        }
     }
 }
 
@@ -231,7 +260,7 @@ mod tests {
 
     const FROM_ABOVE: View =
         View { width_px: 64 + LEGEND_WIDTH, yaw_rad: 0.0, pitch_rad: std::f64::consts::FRAC_PI_2, ramp: Ramp::Rainbow };
-    const HEIGHT: Colouring = Colouring { values: None, label: "z mm" };
+    const HEIGHT: Colouring = Colouring::HEIGHT;
 
     #[test]
     fn ramp_ends_are_blue_and_red() {
@@ -308,5 +337,36 @@ mod tests {
         let plot = image.width - LEGEND_WIDTH;
         // Same height (same grey) at a quarter and three quarters across: only the light differs.
         assert!(luminance(plot / 4) > 1.2 * luminance(3 * plot / 4), "{} vs {}", luminance(plot / 4), luminance(3 * plot / 4));
+    }
+
+    #[test]
+    fn traffic_ramp_is_green_to_the_tolerance_then_yellow_then_red() {
+        assert_eq!(colour(0.0, Ramp::Traffic), colour(0.5, Ramp::Traffic));
+        assert_eq!(colour(0.5, Ramp::Traffic), [0, 204, 0]);
+        assert_eq!(colour(0.75, Ramp::Traffic), [255, 255, 0]);
+        assert_eq!(colour(1.0, Ramp::Traffic), [255, 0, 0]);
+    }
+
+    #[test]
+    fn a_mesh_coloured_by_vertex_values_uses_them_and_the_fixed_range() {
+        // The left edge's vertices carry 0, the right edge's 2: with the range fixed at 0…4 the
+        // bar is 0…4 whatever is visible, and the left of the picture is greener than the right.
+        let mesh = TriMesh {
+            vertices: vec![[0.0, 0.0, 0.0], [100.0, 0.0, 0.0], [100.0, 100.0, 0.0], [0.0, 100.0, 0.0]],
+            triangles: vec![[0, 1, 2], [0, 2, 3]],
+            vertex_normals: None,
+        };
+        let values = [0.0, 4.0, 4.0, 0.0];
+        let colouring = Colouring { values: Some(&values), label: "|d| mm", range: Some([0.0, 4.0]) };
+        let view = View { ramp: Ramp::Traffic, ..FROM_ABOVE };
+        let image = render_mesh_coloured(&mesh, &colouring, &view);
+        assert_eq!(image.value_range, [0.0, 4.0]);
+        let pixel = |x: usize| {
+            let at = 3 * ((image.height / 2) * image.width + x);
+            [image.rgb[at], image.rgb[at + 1], image.rgb[at + 2]]
+        };
+        let plot = image.width - LEGEND_WIDTH;
+        let (left, right) = (pixel(8), pixel(plot - 9));
+        assert!(left[1] > left[0] && right[0] > right[1], "left {left:?} green, right {right:?} red");
     }
 }
