@@ -21,6 +21,77 @@ pub enum Error {
         /// The allowed range.
         why: String,
     },
+    /// Too small a share of the source found a target point within the correspondence
+    /// distance, although those that did fit well: the clouds overlap too little (or not at all).
+    #[error(
+        "too little overlap: {:.1} % of the source's points matched within {max_correspondence_mm} mm, {:.1} % required \
+         (RMS {rms_mm:.4} mm after {iterations} iterations); check that the clouds show the same part, or lower the required share",
+        100.0 * inlier_share, 100.0 * required
+    )]
+    TooLittleOverlap {
+        /// Share of the source's finite points with an inlier correspondence, 0 … 1.
+        inlier_share: f64,
+        /// The share asked for (`IcpOptions::min_inlier_share`).
+        required: f64,
+        /// RMS of the inlier residuals, mm.
+        rms_mm: f64,
+        /// Correspondence distance, mm.
+        max_correspondence_mm: f64,
+        /// Iterations run.
+        iterations: usize,
+    },
+    /// The residuals of the matched points are spread over the whole correspondence distance
+    /// instead of settling near the noise: the initial pose was too far from the truth.
+    #[error(
+        "the start is too far off (RMS {rms_mm:.3} mm after {iterations} iterations, above {limit_mm:.3} mm; {:.1} % of the points \
+         matched within {max_correspondence_mm} mm); give a closer initial pose (--init) or raise the correspondence distance (--max-dist)",
+        100.0 * inlier_share
+    )]
+    StartTooFarOff {
+        /// RMS of the inlier residuals, mm.
+        rms_mm: f64,
+        /// The largest RMS accepted (`IcpOptions::max_rms_share` × the distance), mm.
+        limit_mm: f64,
+        /// Share of the source's finite points with an inlier correspondence, 0 … 1.
+        inlier_share: f64,
+        /// Correspondence distance, mm.
+        max_correspondence_mm: f64,
+        /// Iterations run.
+        iterations: usize,
+    },
+    /// The last step was still larger than the convergence thresholds when the iterations ran out.
+    #[error(
+        "not converged after {iterations} iterations: the last step moved {last_step_mm:.4} mm / {:.5}° \
+         (thresholds {:.4} mm / {:.5}°); RMS {rms_mm:.4} mm, {:.1} % matched; allow more iterations or start closer",
+        last_step_rad.to_degrees(), threshold_mm, threshold_rad.to_degrees(), 100.0 * inlier_share
+    )]
+    NotConverged {
+        /// Iterations run.
+        iterations: usize,
+        /// Translation of the last step at the target's centroid, mm.
+        last_step_mm: f64,
+        /// Rotation of the last step, rad.
+        last_step_rad: f64,
+        /// Convergence threshold on translation, mm.
+        threshold_mm: f64,
+        /// Convergence threshold on rotation, rad.
+        threshold_rad: f64,
+        /// RMS of the inlier residuals, mm.
+        rms_mm: f64,
+        /// Share of the source's finite points with an inlier correspondence.
+        inlier_share: f64,
+    },
+    /// The matched points do not constrain every direction of the pose (e.g. they lie on one
+    /// plane, or on one cylinder).
+    #[error(
+        "degenerate geometry: the overlap does not constrain {free}; scan more of the part's shape (edges, other faces) into the overlap"
+    )]
+    Degenerate {
+        /// The free directions, in words ("translation along (0.00, 1.00, 0.00), rotation about …").
+        free: String,
+        /// Number of free directions.
+        count: usize,
+    },
     /// Normals or features of a cloud could not be computed.
     #[error(transparent)]
     Filter(#[from] swath_filter::Error),

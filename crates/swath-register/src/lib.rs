@@ -3,11 +3,25 @@
 //! Every result names its frames: [`Registration::target_from_source`] maps source coordinates
 //! (mm) into the target's frame. Positions are f32 mm as the clouds hold them; transforms,
 //! residuals and information matrices are f64.
+//!
+//! Pairwise: [`icp`] (point-to-point, point-to-plane, [`gicp`]; robust [`Kernel`]s; failures
+//! refused with their figures), [`PreparedTarget`] + [`icp_prepared`] to reuse a target, and
+//! [`information_matrix`] for pose graphs.
 
+pub mod degenerate;
 pub mod error;
+pub mod gicp;
+pub mod icp;
+pub mod information;
+pub mod kernel;
 pub mod registration;
 pub mod step;
+pub mod target;
 
 pub use error::{Error, Result};
+pub use icp::{icp, icp_prepared, Convergence, IcpOptions, Method};
+pub use information::{information_matrix, information_matrix_prepared};
+pub use kernel::Kernel;
 pub use registration::Registration;
 pub use step::{isometry_from_twist, NormalEquations};
+pub use target::PreparedTarget;

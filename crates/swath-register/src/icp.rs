@@ -1,0 +1,349 @@
+//! Pairwise rigid registration: point-to-point and point-to-plane ICP and GICP, with robust
+//! kernels and failure detection.
+//!
+//! Each iteration matches every finite source point, moved by the current pose, to its nearest
+//! target point (one kiddo tree per target, rayon over source points, no allocation per point),
+//! keeps pairs within `max_correspondence_mm`, and takes one Gauss–Newton step with the kernel's
+//! weights. The sums are taken about the target's centroid (well conditioned, and the
+//! convergence thresholds then mean motion at the part). After the last step one more matching
+//! pass measures the result: RMS, inlier share and the information matrix.
+//!
+//! The result is refused, with the figures, when it cannot be trusted: too little of the source
+//! matched ([`Error::TooLittleOverlap`]), the matched residuals spread over the whole distance
+//! ([`Error::StartTooFarOff`]), steps still large at the end ([`Error::NotConverged`]), or
+//! directions no pair constrains ([`Error::Degenerate`]).
+
+use nalgebra::{Isometry3, Matrix6, Point3, Translation3, Vector3};
+use rayon::prelude::*;
+use swath_cloud::PointCloud;
+use swath_filter::{estimate_normals, Neighbourhood, NormalOptions, Orientation};
+
+use crate::degenerate::free_directions;
+use crate::error::{Error, Result};
+use crate::gicp::{equivalent_residual, mahalanobis};
+use crate::kernel::Kernel;
+use crate::registration::Registration;
+use crate::step::NormalEquations;
+use crate::target::PreparedTarget;
+
+/// The residual ICP minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Distance between matched points (Besl & McKay).
+    PointToPoint,
+    /// Distance along the target's normal (Chen & Medioni); needs target normals.
+    PointToPlane,
+    /// Plane-to-plane Mahalanobis distance ([`crate::gicp`]); needs normals of both clouds.
+    Gicp,
+}
+
+impl Method {
+    /// True when the target needs normals.
+    pub fn needs_target_normals(self) -> bool {
+        !matches!(self, Self::PointToPoint)
+    }
+}
+
+/// When iterating stops: both parts of a step below these.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Convergence {
+    /// Translation of a step at the target's centroid, mm.
+    pub translation_mm: f64,
+    /// Rotation angle of a step, rad.
+    pub rotation_rad: f64,
+}
+
+/// Options of [`icp`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IcpOptions {
+    /// The residual minimised.
+    pub method: Method,
+    /// The robust kernel (residuals in mm).
+    pub kernel: Kernel,
+    /// Pairs farther apart than this are not matched, mm (> 0).
+    pub max_correspondence_mm: f64,
+    /// Largest number of Gauss–Newton steps (≥ 1).
+    pub max_iterations: usize,
+    /// When to stop.
+    pub convergence: Convergence,
+    /// Smallest share of the source's finite points that must match at the end, 0 … 1.
+    pub min_inlier_share: f64,
+    /// Largest final RMS accepted, as a share of `max_correspondence_mm` (0 … 1]: residuals of a
+    /// right pose sit near the sensor noise, those of a wrong one spread over the whole distance.
+    pub max_rms_share: f64,
+    /// Neighbours of the normals estimated for clouds that have none.
+    pub normals: Neighbourhood,
+}
+
+impl Default for IcpOptions {
+    /// Point-to-plane, Huber 0.1 mm, 1.0 mm correspondences, 50 iterations, convergence 1e-4 mm /
+    /// 1e-6 rad, 10 % overlap, RMS ≤ 30 % of the distance, normals from the 30 nearest within 1.5 mm.
+    fn default() -> Self {
+        Self {
+            method: Method::PointToPlane,
+            kernel: Kernel::Huber(0.1),
+            max_correspondence_mm: 1.0,
+            max_iterations: 50,
+            convergence: Convergence { translation_mm: 1e-4, rotation_rad: 1e-6 },
+            min_inlier_share: 0.1,
+            max_rms_share: 0.3,
+            normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
+        }
+    }
+}
+
+impl IcpOptions {
+    /// Checks every parameter's range.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |what, value: f64, why: &str| Err(Error::BadParameter { what, value, why: why.into() });
+        if !(self.max_correspondence_mm.is_finite() && self.max_correspondence_mm > 0.0) {
+            return bad("max correspondence distance (mm)", self.max_correspondence_mm, "must be finite and > 0");
+        }
+        if self.max_iterations == 0 {
+            return bad("max iterations", 0.0, "must be at least 1");
+        }
+        let c = self.convergence;
+        if !(c.translation_mm.is_finite() && c.translation_mm > 0.0) {
+            return bad("convergence translation (mm)", c.translation_mm, "must be finite and > 0");
+        }
+        if !(c.rotation_rad.is_finite() && c.rotation_rad > 0.0) {
+            return bad("convergence rotation (rad)", c.rotation_rad, "must be finite and > 0");
+        }
+        if !(0.0..=1.0).contains(&self.min_inlier_share) {
+            return bad("min inlier share", self.min_inlier_share, "must be within 0 … 1");
+        }
+        if !(self.max_rms_share > 0.0 && self.max_rms_share <= 1.0) {
+            return bad("max RMS share", self.max_rms_share, "must be within (0, 1]");
+        }
+        self.kernel.validate()?;
+        self.normals.validate()?;
+        Ok(())
+    }
+}
+
+/// Registers `source` onto `target` from `initial_target_from_source` (see the module doc).
+/// Computes target normals (and source normals for GICP) when the clouds have none.
+pub fn icp(
+    source: &PointCloud,
+    target: &PointCloud,
+    initial_target_from_source: &Isometry3<f64>,
+    options: &IcpOptions,
+) -> Result<Registration> {
+    options.validate()?;
+    let prepared = PreparedTarget::new(target, options.method.needs_target_normals(), options.normals)?;
+    icp_prepared(source, &prepared, initial_target_from_source, options)
+}
+
+/// [`icp`] onto a target prepared once ([`PreparedTarget::new`] with normals for point-to-plane
+/// and GICP), so that many sources can share it.
+pub fn icp_prepared(
+    source: &PointCloud,
+    target: &PreparedTarget,
+    initial_target_from_source: &Isometry3<f64>,
+    options: &IcpOptions,
+) -> Result<Registration> {
+    options.validate()?;
+    if options.method.needs_target_normals() && !target.has_normals() {
+        return Err(Error::BadParameter {
+            what: "target normals",
+            value: 0.0,
+            why: "point-to-plane and GICP need a target prepared with normals".into(),
+        });
+    }
+    let initial = initial_target_from_source;
+    let finite_pose = initial.translation.vector.iter().chain(initial.rotation.coords.iter()).all(|v| v.is_finite());
+    if !finite_pose {
+        return Err(Error::BadParameter { what: "initial pose", value: f64::NAN, why: "must be finite".into() });
+    }
+    let points = SourcePoints::new(source, options)?;
+    let c = target.centroid();
+    let around = Translation3::from(c);
+    // Jacobian rotations at the part are scaled by its size when naming free directions.
+    let length = {
+        let sum: f64 = points.positions.iter().map(|p| (initial * Point3::from(p.map(f64::from)).coords - c).norm_squared()).sum();
+        (sum / points.positions.len() as f64).sqrt()
+    };
+    let mut pose = *initial;
+    let mut iterations = 0;
+    let mut last = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..options.max_iterations {
+        let sums = accumulate(&points, target, &pose, &c, options);
+        if sums.count < 6 {
+            break; // the final pass reports the missing overlap
+        }
+        let free = free_directions(&sums.hessian, length);
+        if !free.is_empty() {
+            return Err(Error::Degenerate { count: free.len(), free: free.join(", ") });
+        }
+        let Some(step) = sums.increment() else {
+            return Err(Error::Degenerate { count: 6, free: "some direction (the normal equations are singular)".into() });
+        };
+        pose = around * step * around.inverse() * pose;
+        iterations += 1;
+        last = (step.translation.vector.norm(), step.rotation.angle());
+        if last.0 < options.convergence.translation_mm && last.1 < options.convergence.rotation_rad {
+            break;
+        }
+    }
+    let fit = evaluate(&points, target, &pose, options);
+    let inlier_share = fit.count as f64 / points.finite as f64;
+    let rms_mm = if fit.count > 0 { (fit.squares / fit.count as f64).sqrt() } else { f64::NAN };
+    let max_dist = options.max_correspondence_mm;
+    let limit_mm = options.max_rms_share * max_dist;
+    if fit.count > 0 && rms_mm > limit_mm {
+        return Err(Error::StartTooFarOff { rms_mm, limit_mm, inlier_share, max_correspondence_mm: max_dist, iterations });
+    }
+    if fit.count < 6 || inlier_share < options.min_inlier_share {
+        return Err(Error::TooLittleOverlap {
+            inlier_share,
+            required: options.min_inlier_share,
+            rms_mm,
+            max_correspondence_mm: max_dist,
+            iterations,
+        });
+    }
+    let converged = last.0 < options.convergence.translation_mm && last.1 < options.convergence.rotation_rad;
+    if !converged {
+        return Err(Error::NotConverged {
+            iterations,
+            last_step_mm: last.0,
+            last_step_rad: last.1,
+            threshold_mm: options.convergence.translation_mm,
+            threshold_rad: options.convergence.rotation_rad,
+            rms_mm,
+            inlier_share,
+        });
+    }
+    Ok(Registration {
+        target_from_source: pose,
+        rms_mm,
+        inlier_share,
+        correspondences: fit.count,
+        information: fit.information,
+        iterations,
+    })
+}
+
+/// The finite source points (with a finite normal for GICP), mm, source frame.
+struct SourcePoints {
+    positions: Vec<[f32; 3]>,
+    /// Unit normals, GICP only.
+    normals: Option<Vec<[f32; 3]>>,
+    /// Finite points of the source (the denominator of the inlier share).
+    finite: usize,
+}
+
+impl SourcePoints {
+    fn new(source: &PointCloud, options: &IcpOptions) -> Result<Self> {
+        let finite = source.valid_count();
+        if finite == 0 {
+            return Err(Error::EmptyCloud { which: "source".into() });
+        }
+        let normals = if options.method != Method::Gicp {
+            None
+        } else if let Some(n) = source.normals.as_ref().filter(|n| n.len() == source.len()) {
+            Some(n.clone())
+        } else {
+            let normal_options = NormalOptions { neighbourhood: options.normals, orientation: Orientation::SensorOr([0.0; 3]) };
+            Some(estimate_normals(source, &normal_options)?.normals)
+        };
+        let ok = |i: usize| source.is_valid(i) && normals.as_ref().is_none_or(|n| n[i].iter().all(|v| v.is_finite()));
+        let keep: Vec<usize> = (0..source.len()).filter(|&i| ok(i)).collect();
+        let positions = keep.iter().map(|&i| source.positions[i]).collect();
+        let normals = normals.map(|n| keep.iter().map(|&i| n[i]).collect());
+        Ok(Self { positions, normals, finite })
+    }
+}
+
+/// The source point `i` moved by `pose`, f64 and f32 (for the tree), target frame.
+fn moved(points: &SourcePoints, i: usize, pose: &Isometry3<f64>) -> (Vector3<f64>, [f32; 3]) {
+    let s = (pose * Point3::from(points.positions[i].map(f64::from))).coords;
+    (s, [s.x as f32, s.y as f32, s.z as f32])
+}
+
+fn f64v(v: [f32; 3]) -> Vector3<f64> {
+    Vector3::from(v.map(f64::from))
+}
+
+/// The normal equations of one iteration, about the target centroid `c`.
+fn accumulate(
+    points: &SourcePoints,
+    target: &PreparedTarget,
+    pose: &Isometry3<f64>,
+    c: &Vector3<f64>,
+    options: &IcpOptions,
+) -> NormalEquations {
+    let max2 = (options.max_correspondence_mm * options.max_correspondence_mm) as f32;
+    let kernel = options.kernel;
+    (0..points.positions.len())
+        .into_par_iter()
+        .fold(NormalEquations::zero, |mut sums, i| {
+            let (s, s32) = moved(points, i, pose);
+            let (j, d2) = target.nearest(&s32);
+            if d2 > max2 {
+                return sums;
+            }
+            let (s, q) = (s - c, f64v(target.position(j)) - c);
+            match options.method {
+                Method::PointToPoint => {
+                    let w = kernel.weight((s - q).norm());
+                    sums.add_point_to_point(&s, &q, w);
+                }
+                Method::PointToPlane => {
+                    let Some(n) = target.normal(j).map(f64v).filter(|n| n.iter().all(|v| v.is_finite())) else { return sums };
+                    let w = kernel.weight(n.dot(&(s - q)));
+                    sums.add_point_to_plane(&s, &q, &n, w);
+                }
+                Method::Gicp => {
+                    let (Some(nq), Some(np)) = (target.normal(j).map(f64v), points.normals.as_ref().map(|n| f64v(n[i]))) else {
+                        return sums;
+                    };
+                    let Some(m) = mahalanobis(&nq, &(pose.rotation * np)) else { return sums };
+                    let w = kernel.weight(equivalent_residual(&(s - q), &m));
+                    sums.add_gicp(&s, &q, &m, w);
+                }
+            }
+            sums
+        })
+        .reduce(NormalEquations::zero, NormalEquations::merge)
+}
+
+/// What the final matching pass measured.
+struct Fit {
+    count: usize,
+    /// Σ r² of the report residual (point-to-point distance for point-to-point ICP, else the
+    /// distance along the target normal), mm².
+    squares: f64,
+    /// Σ JᵀJ of point-to-point pairs at the target points, about the target origin.
+    information: Matrix6<f64>,
+}
+
+/// The final pass: inliers, their residuals and the information matrix.
+fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64>, options: &IcpOptions) -> Fit {
+    let max2 = (options.max_correspondence_mm * options.max_correspondence_mm) as f32;
+    let zero = || (NormalEquations::zero(), 0.0_f64);
+    let (info, squares) = (0..points.positions.len())
+        .into_par_iter()
+        .fold(zero, |(mut info, mut squares), i| {
+            let (s, s32) = moved(points, i, pose);
+            let (j, d2) = target.nearest(&s32);
+            if d2 > max2 {
+                return (info, squares);
+            }
+            let q = f64v(target.position(j));
+            let r2 = match target.normal(j).map(f64v) {
+                Some(n) if options.method != Method::PointToPoint => {
+                    if !n.iter().all(|v| v.is_finite()) {
+                        return (info, squares);
+                    }
+                    n.dot(&(s - q)).powi(2)
+                }
+                _ => (s - q).norm_squared(),
+            };
+            squares += r2;
+            info.add_point_to_point(&q, &q, 1.0);
+            (info, squares)
+        })
+        .reduce(zero, |a, b| (a.0.merge(b.0), a.1 + b.1));
+    Fit { count: info.count, squares, information: info.hessian }
+}

@@ -1,0 +1,105 @@
+//! A target cloud prepared once for many registrations: its k-d tree, unit normals and the
+//! centroid the solver linearises about.
+
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use nalgebra::Vector3;
+use swath_cloud::PointCloud;
+use swath_filter::{estimate_normals, Neighbourhood, NormalOptions, Orientation};
+
+use crate::error::{Error, Result};
+
+/// The target's finite points (those with a finite normal when normals are needed) in a kiddo
+/// tree, with their normals. Build it once with [`PreparedTarget::new`] and register any number
+/// of sources onto it with [`crate::icp_prepared`]. Target frame, mm.
+pub struct PreparedTarget {
+    tree: ImmutableKdTree<f32, 3>,
+    positions: Vec<[f32; 3]>,
+    normals: Option<Vec<[f32; 3]>>,
+    centroid: Vector3<f64>,
+}
+
+impl PreparedTarget {
+    /// Prepares `target`; with `with_normals` also its unit normals: the cloud's own when it has
+    /// them, else estimated from `neighbourhood` (oriented toward the sensor positions when the
+    /// cloud has them; ICP and GICP do not need an orientation). Points without a finite
+    /// position (or normal, when asked for) are left out.
+    pub fn new(target: &PointCloud, with_normals: bool, neighbourhood: Neighbourhood) -> Result<Self> {
+        if u32::try_from(target.len()).is_err() {
+            return Err(Error::BadParameter { what: "target points", value: target.len() as f64, why: "at most 2^32 points".into() });
+        }
+        let empty = || Error::EmptyCloud { which: "target".into() };
+        if target.valid_count() == 0 {
+            return Err(empty());
+        }
+        let normals = if !with_normals {
+            None
+        } else if let Some(n) = target.normals.as_ref().filter(|n| n.len() == target.len()) {
+            Some(n.clone())
+        } else {
+            let options = NormalOptions { neighbourhood, orientation: Orientation::SensorOr([0.0; 3]) };
+            Some(estimate_normals(target, &options)?.normals)
+        };
+        let finite = |v: &[f32; 3]| v.iter().all(|c| c.is_finite());
+        let keep: Vec<usize> =
+            (0..target.len()).filter(|&i| target.is_valid(i) && normals.as_ref().is_none_or(|n| finite(&n[i]))).collect();
+        if keep.is_empty() {
+            return Err(empty());
+        }
+        let positions: Vec<[f32; 3]> = keep.iter().map(|&i| target.positions[i]).collect();
+        let normals = normals.map(|n| keep.iter().map(|&i| unit(n[i])).collect());
+        let tree = ImmutableKdTree::new_from_slice(&positions).map_err(|e| Error::BadParameter {
+            what: "target points",
+            value: positions.len() as f64,
+            why: format!("k-d tree: {e:?}"),
+        })?;
+        let sum = positions.iter().fold(Vector3::zeros(), |s, p| s + Vector3::from(p.map(f64::from)));
+        let centroid = sum / positions.len() as f64;
+        Ok(Self { tree, positions, normals, centroid })
+    }
+
+    /// Number of points held.
+    pub fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Never true for a prepared target (it refuses empty clouds).
+    pub fn is_empty(&self) -> bool {
+        self.positions.is_empty()
+    }
+
+    /// True when normals were prepared (needed by point-to-plane ICP and GICP).
+    pub fn has_normals(&self) -> bool {
+        self.normals.is_some()
+    }
+
+    /// Centroid of the held points, target frame, mm.
+    pub fn centroid(&self) -> Vector3<f64> {
+        self.centroid
+    }
+
+    /// The nearest held point to `p` (target frame, mm) as `(index, squared distance mm²)`.
+    pub fn nearest(&self, p: &[f32; 3]) -> (usize, f32) {
+        let hit = self.tree.query(p).nearest_one::<SquaredEuclidean<f32>>().execute();
+        (hit.item as usize, hit.distance)
+    }
+
+    /// Position of held point `i`, mm.
+    pub fn position(&self, i: usize) -> [f32; 3] {
+        self.positions[i]
+    }
+
+    /// Unit normal of held point `i`, when normals were prepared.
+    pub fn normal(&self, i: usize) -> Option<[f32; 3]> {
+        self.normals.as_ref().map(|n| n[i])
+    }
+}
+
+/// `v` scaled to unit length (normals read from files may not be).
+fn unit(v: [f32; 3]) -> [f32; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if n > 0.0 {
+        [v[0] / n, v[1] / n, v[2] / n]
+    } else {
+        [f32::NAN; 3]
+    }
+}
