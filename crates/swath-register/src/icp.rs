@@ -166,17 +166,18 @@ pub fn icp_prepared(
     let mut pose = *initial;
     let mut iterations = 0;
     let mut last = (f64::INFINITY, f64::INFINITY);
+    let mut degenerate = None;
     for _ in 0..options.max_iterations {
         let sums = accumulate(&points, target, &pose, &c, options);
         if sums.count < 6 {
             break; // the final pass reports the missing overlap
         }
-        let free = free_directions(&sums.hessian, length);
-        if !free.is_empty() {
-            return Err(Error::Degenerate { count: free.len(), free: free.join(", ") });
-        }
+        // Free directions are judged on the final, unweighted pass (a kernel may weigh a
+        // direction down for a while), after the overlap checks: a start far off or a small
+        // overlap also leaves directions free, and is the better explanation then.
         let Some(step) = sums.increment() else {
-            return Err(Error::Degenerate { count: 6, free: "some direction (the normal equations are singular)".into() });
+            degenerate = Some(Error::Degenerate { count: 6, free: "some direction (the normal equations are singular)".into() });
+            break;
         };
         pose = around * step * around.inverse() * pose;
         iterations += 1;
@@ -185,7 +186,7 @@ pub fn icp_prepared(
             break;
         }
     }
-    let fit = evaluate(&points, target, &pose, options);
+    let fit = evaluate(&points, target, &pose, &c, options);
     let inlier_share = fit.count as f64 / points.finite as f64;
     let rms_mm = if fit.count > 0 { (fit.squares / fit.count as f64).sqrt() } else { f64::NAN };
     let max_dist = options.max_correspondence_mm;
@@ -201,6 +202,13 @@ pub fn icp_prepared(
             max_correspondence_mm: max_dist,
             iterations,
         });
+    }
+    let free = free_directions(&fit.geometry, length);
+    if !free.is_empty() {
+        return Err(Error::Degenerate { count: free.len(), free: free.join(", ") });
+    }
+    if let Some(err) = degenerate {
+        return Err(err);
     }
     let converged = last.0 < options.convergence.translation_mm && last.1 < options.convergence.rotation_rad;
     if !converged {
@@ -316,34 +324,36 @@ struct Fit {
     squares: f64,
     /// Σ JᵀJ of point-to-point pairs at the target points, about the target origin.
     information: Matrix6<f64>,
+    /// Σ JᵀJ of the report residuals, unweighted, about the target centroid (what the
+    /// geometry constrains).
+    geometry: Matrix6<f64>,
 }
 
 /// The final pass: inliers, their residuals and the information matrix.
-fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64>, options: &IcpOptions) -> Fit {
+fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64>, c: &Vector3<f64>, options: &IcpOptions) -> Fit {
     let max2 = (options.max_correspondence_mm * options.max_correspondence_mm) as f32;
-    let zero = || (NormalEquations::zero(), 0.0_f64);
-    let (info, squares) = (0..points.positions.len())
+    let zero = || (NormalEquations::zero(), NormalEquations::zero());
+    let (info, geometry) = (0..points.positions.len())
         .into_par_iter()
-        .fold(zero, |(mut info, mut squares), i| {
+        .fold(zero, |(mut info, mut geometry), i| {
             let (s, s32) = moved(points, i, pose);
             let (j, d2) = target.nearest(&s32);
             if d2 > max2 {
-                return (info, squares);
+                return (info, geometry);
             }
             let q = f64v(target.position(j));
-            let r2 = match target.normal(j).map(f64v) {
+            match target.normal(j).map(f64v) {
                 Some(n) if options.method != Method::PointToPoint => {
                     if !n.iter().all(|v| v.is_finite()) {
-                        return (info, squares);
+                        return (info, geometry);
                     }
-                    n.dot(&(s - q)).powi(2)
+                    geometry.add_point_to_plane(&(s - c), &(q - c), &n, 1.0);
                 }
-                _ => (s - q).norm_squared(),
-            };
-            squares += r2;
+                _ => geometry.add_point_to_point(&(s - c), &(q - c), 1.0),
+            }
             info.add_point_to_point(&q, &q, 1.0);
-            (info, squares)
+            (info, geometry)
         })
-        .reduce(zero, |a, b| (a.0.merge(b.0), a.1 + b.1));
-    Fit { count: info.count, squares, information: info.hessian }
+        .reduce(zero, |a, b| (a.0.merge(b.0), a.1.merge(b.1)));
+    Fit { count: geometry.count, squares: geometry.squares, information: info.hessian, geometry: geometry.hessian }
 }

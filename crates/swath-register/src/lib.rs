@@ -17,6 +17,7 @@ pub mod kernel;
 pub mod registration;
 pub mod step;
 pub mod target;
+pub mod transform;
 
 pub use error::{Error, Result};
 pub use icp::{icp, icp_prepared, Convergence, IcpOptions, Method};
@@ -25,3 +26,4 @@ pub use kernel::Kernel;
 pub use registration::Registration;
 pub use step::{isometry_from_twist, NormalEquations};
 pub use target::PreparedTarget;
+pub use transform::transformed;

@@ -3,6 +3,8 @@
 
 #![allow(dead_code)]
 
+use std::sync::OnceLock;
+
 use nalgebra::{Isometry3, Point3, Vector3};
 use swath_cloud::PointCloud;
 use swath_twin::motion::{steel_node_sweeps, Path};
@@ -78,4 +80,15 @@ pub fn offset_about(center: &Vector3<f64>, mm: f64, deg: f64) -> Isometry3<f64> 
 pub fn error_at(estimated: &Isometry3<f64>, center: &Vector3<f64>) -> (f64, f64) {
     let p = estimated * Point3::from(*center);
     ((p.coords - center).norm(), estimated.rotation.angle().to_degrees())
+}
+
+/// Sweeps 0 (target) and 1 (source) of the steel-node job: 0.3 mm profile spacing, 700
+/// samples per profile, voxelled 0.5 mm; simulated once per test binary.
+pub fn steel_node_pair() -> &'static (PointCloud, PointCloud) {
+    static PAIR: OnceLock<(PointCloud, PointCloud)> = OnceLock::new();
+    PAIR.get_or_init(|| {
+        let mut clouds = steel_node_sweeps_voxelled(&[0, 1], 0.3, 700, 0.5);
+        let source = clouds.pop().unwrap();
+        (clouds.pop().unwrap(), source)
+    })
 }
