@@ -62,6 +62,9 @@ enum Command {
     Filter(cmd::filter::FilterCommand),
     /// Estimate normals (PCA), oriented toward each point's sensor position.
     Normals(cmd::normals::Args),
+    /// Register clouds: `icp` aligns one cloud onto another.
+    #[command(subcommand)]
+    Register(cmd::register::RegisterCommand),
 }
 
 fn main() -> ExitCode {
@@ -102,6 +105,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Smooth(command) => cmd::smooth::run(&command, json),
         Command::Filter(command) => cmd::filter::run(&command, json),
         Command::Normals(args) => cmd::normals::run(&args, json),
+        Command::Register(command) => cmd::register::run(&command, json),
     }
 }
 

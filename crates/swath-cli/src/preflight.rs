@@ -15,7 +15,7 @@ use clap::ArgMatches;
 const OUTPUT_FILES: [&str; 4] = ["out", "svg", "cloud_out", "output"];
 
 /// Commands whose `--out` is a folder.
-const OUTPUT_FOLDERS: [&str; 1] = ["demo"];
+const OUTPUT_FOLDERS: [&str; 2] = ["demo", "icp"];
 
 /// Checks every output of the (sub)command in `matches`, innermost subcommand first.
 pub fn check_outputs(matches: &ArgMatches) -> Result<()> {

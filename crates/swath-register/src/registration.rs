@@ -8,7 +8,8 @@ pub struct Registration {
     /// Maps source coordinates (mm) into the target's frame.
     pub target_from_source: Isometry3<f64>,
     /// Root mean square of the inlier residuals after the last iteration, mm (point-to-plane
-    /// distance for point-to-plane ICP, point-to-point distance for point-to-point ICP).
+    /// distance for point-to-plane ICP and GICP, point-to-point distance for point-to-point ICP),
+    /// measured in one more matching pass at the final pose.
     pub rms_mm: f64,
     /// Share of the source's finite points that found an inlier correspondence, 0 … 1.
     pub inlier_share: f64,

@@ -73,7 +73,13 @@ fn a_single_plane_names_its_free_directions() {
     match &err {
         Error::Degenerate { count, free } => {
             assert_eq!(*count, 3, "{free}");
-            assert!(free.contains("rotation about (0.00, 0.00, 1.00)") || free.contains("rotation about (-0.00, -0.00, 1.00)") || free.contains("rotation about (0.00, 0.00, -1.00)") || free.contains("rotation about (-0.00, -0.00, -1.00)"), "{free}");
+            assert!(
+                free.contains("rotation about (0.00, 0.00, 1.00)")
+                    || free.contains("rotation about (-0.00, -0.00, 1.00)")
+                    || free.contains("rotation about (0.00, 0.00, -1.00)")
+                    || free.contains("rotation about (-0.00, -0.00, -1.00)"),
+                "{free}"
+            );
         }
         other => panic!("{other}"),
     }

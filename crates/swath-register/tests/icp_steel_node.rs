@@ -24,7 +24,10 @@ fn register(source_motion: (f64, f64), options: &IcpOptions, outliers: bool) -> 
     }
     let r = icp(&source, target, &Isometry3::identity(), options).unwrap();
     let (e, a) = error_at(&(r.target_from_source * offset), &c);
-    println!("{source_motion:?} {:?} {:?}: {e:.5} mm {a:.5}° RMS {:.4} mm, {:.3} matched, {} iterations", options.method, options.kernel, r.rms_mm, r.inlier_share, r.iterations);
+    println!(
+        "{source_motion:?} {:?} {:?}: {e:.5} mm {a:.5}° RMS {:.4} mm, {:.3} matched, {} iterations",
+        options.method, options.kernel, r.rms_mm, r.inlier_share, r.iterations
+    );
     (e, a, r.rms_mm, r.inlier_share)
 }
 
@@ -78,6 +81,10 @@ fn kernels_resist_five_percent_ghosts_plain_least_squares_does_not() {
     let none = register(start, &IcpOptions { kernel: Kernel::None, ..IcpOptions::default() }, true);
     let huber = register(start, &IcpOptions { kernel: Kernel::Huber(0.1), ..IcpOptions::default() }, true);
     let tukey = register(start, &IcpOptions { kernel: Kernel::Tukey(0.3), ..IcpOptions::default() }, true);
+    // Measured: none 0.0242 mm / 0.0091° (outside the target), Huber 0.0089 mm / 0.0018°,
+    // Tukey 0.0056 mm / 0.0007°.
+    assert!(none.0 > TARGET_MM || none.1 > TARGET_DEG, "{none:?}");
+    assert!(huber.0 < 0.012 && tukey.0 < 0.008, "huber {huber:?} tukey {tukey:?}");
     for (e, a, _, _) in [huber, tukey] {
         assert!(e < TARGET_MM && a < TARGET_DEG, "{e} mm {a}°");
     }

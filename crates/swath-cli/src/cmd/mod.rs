@@ -11,6 +11,7 @@ pub mod inputs;
 pub mod mesh;
 pub mod normals;
 pub mod pose;
+pub mod register;
 pub mod render;
 pub mod simulate;
 pub mod smooth;
