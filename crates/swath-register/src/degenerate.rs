@@ -22,7 +22,7 @@ pub fn free_directions(hessian: &Matrix6<f64>, length_mm: f64) -> Vec<String> {
     }
     let eigen = SymmetricEigen::new(scaled);
     let largest = eigen.eigenvalues.iter().cloned().fold(0.0_f64, f64::max);
-    if !(largest > 0.0) {
+    if largest <= 0.0 || largest.is_nan() {
         return vec!["any direction (no correspondence)".to_string()];
     }
     (0..6)

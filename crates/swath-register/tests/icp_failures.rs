@@ -1,6 +1,8 @@
 //! Bad input and untrustworthy results: clear errors carrying their figures, never a panic or
 //! a wrong pose. Synthetic clouds (independent geometry), so these run in milliseconds.
 
+#![allow(clippy::unwrap_used)] // a test (and its simulation helpers) reports failure by panicking
+
 use nalgebra::Isometry3;
 use swath_cloud::PointCloud;
 use swath_register::{icp, information_matrix, Error, IcpOptions, Kernel, Method};

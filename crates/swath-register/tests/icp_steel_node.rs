@@ -3,6 +3,8 @@
 //! `target_from_source · offset` must come back as the identity. Errors are measured at the
 //! target's centroid (the part). Issue 8's target: within 0.02 mm / 0.005°.
 
+#![allow(clippy::unwrap_used)] // a test (and its simulation helpers) reports failure by panicking
+
 mod support;
 
 use nalgebra::{Isometry3, Point3};
