@@ -25,8 +25,8 @@ pub enum Error {
     /// distance, although those that did fit well: the clouds overlap too little (or not at all).
     #[error(
         "too little overlap: {:.1} % of the source's points matched within {max_correspondence_mm} mm, {:.1} % required \
-         (RMS {rms_mm:.4} mm after {iterations} iterations); check that the clouds show the same part, or lower the required share",
-        100.0 * inlier_share, 100.0 * required
+         ({} after {iterations} iterations); check that the clouds show the same part, or lower the required share",
+        100.0 * inlier_share, 100.0 * required, rms_text(rms_mm)
     )]
     TooLittleOverlap {
         /// Share of the source's finite points with an inlier correspondence, 0 … 1.
@@ -99,3 +99,12 @@ pub enum Error {
 
 /// Result with the registration [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// "RMS 0.0123 mm", or "no pair matched" when there is no RMS.
+fn rms_text(rms_mm: &f64) -> String {
+    if rms_mm.is_finite() {
+        format!("RMS {rms_mm:.4} mm")
+    } else {
+        "no pair matched".to_string()
+    }
+}
