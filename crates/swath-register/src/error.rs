@@ -25,7 +25,7 @@ pub enum Error {
     /// distance, although those that did fit well: the clouds overlap too little (or not at all).
     #[error(
         "too little overlap: {:.1} % of the source's points matched within {max_correspondence_mm} mm, {:.1} % required \
-         ({} after {iterations} iterations); check that the clouds show the same part, or lower the required share",
+         ({} after {iterations} iterations); check that the clouds show the same part, give a closer initial pose (--init) or a larger correspondence distance (--max-dist), or lower the required share",
         100.0 * inlier_share, 100.0 * required, rms_text(rms_mm)
     )]
     TooLittleOverlap {
