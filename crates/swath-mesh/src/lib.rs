@@ -8,11 +8,13 @@
 //! holes on shared edges): watertight ray casting and occlusion ([`raycast`]), closest points
 //! ([`closest`]) and parallel point-to-surface distances with their statistics ([`distance`]).
 //! [`topology`] counts boundary, non-manifold and misoriented edges (manifold / orientation checks).
+//! [`creases`] finds the crease and boundary edges and measures the distance of points to them.
 //! Registration to CAD, deviation, analysis, planning and the twin's simulated sensors query
 //! meshes through it. Every coordinate is in the mesh's own frame, mm.
 
 pub mod bvh;
 pub mod closest;
+pub mod creases;
 pub mod distance;
 pub mod error;
 mod primitives;
@@ -25,6 +27,7 @@ mod trimesh;
 
 pub use bvh::Raycaster;
 pub use closest::Closest;
+pub use creases::{crease_edges, Creases};
 pub use distance::{distances_to_mesh, distances_to_surface, stats, DistanceStats};
 pub use error::{Error, Result};
 pub use raycast::Hit;

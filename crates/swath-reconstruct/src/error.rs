@@ -31,6 +31,15 @@ pub enum Error {
         /// Index of the second point there.
         second: usize,
     },
+    /// A cloud has no sensor positions, so its rays are unknown.
+    #[error(
+        "cloud {cloud} has no sensor positions (sensor_x/y/z), so its rays are unknown: \
+         give a viewpoint (X,Y,Z mm) for its points, or use the sweep as the profiler wrote it"
+    )]
+    NoSensorPositions {
+        /// Index of the cloud among the inputs.
+        cloud: usize,
+    },
     /// A parameter is outside its range.
     #[error("{what} = {value}: {why}")]
     BadParameter {
