@@ -134,7 +134,11 @@ mod tests {
 
     #[test]
     fn open_square_has_boundary_creases_only() {
-        let m = TriMesh { vertices: vec![[0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]], triangles: vec![[0, 1, 2], [0, 2, 3]], vertex_normals: None };
+        let m = TriMesh {
+            vertices: vec![[0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
+            triangles: vec![[0, 1, 2], [0, 2, 3]],
+            vertex_normals: None,
+        };
         assert_eq!(crease_edges(&m, 20.0).len(), 4);
         assert!(Creases::from_segments(vec![]).expect("empty").distances(&[[0.0; 3]])[0].is_infinite());
     }

@@ -88,9 +88,7 @@ pub(crate) fn integrate(volume: &mut SparseVolume, cloud: &PointCloud, viewpoint
         .flat_map_iter(|(i, r)| {
             let (lo, hi) = lattice_box(r, o);
             let (blo, bhi) = (lo.map(|x| x.div_euclid(BLOCK)), hi.map(|x| x.div_euclid(BLOCK)));
-            (blo[2]..=bhi[2]).flat_map(move |z| {
-                (blo[1]..=bhi[1]).flat_map(move |y| (blo[0]..=bhi[0]).map(move |x| ([x, y, z], i as u32)))
-            })
+            (blo[2]..=bhi[2]).flat_map(move |z| (blo[1]..=bhi[1]).flat_map(move |y| (blo[0]..=bhi[0]).map(move |x| ([x, y, z], i as u32))))
         })
         .collect();
     pairs.par_sort_unstable();

@@ -23,14 +23,7 @@ pub struct TsdfOptions {
 
 impl Default for TsdfOptions {
     fn default() -> Self {
-        Self {
-            voxel_mm: 0.5,
-            truncation_mm: None,
-            ray_radius_mm: None,
-            min_weight: 0.5,
-            min_fragment_triangles: 200,
-            viewpoint: None,
-        }
+        Self { voxel_mm: 0.5, truncation_mm: None, ray_radius_mm: None, min_weight: 0.5, min_fragment_triangles: 200, viewpoint: None }
     }
 }
 
