@@ -48,7 +48,7 @@ enum Command {
     Calibrate(cmd::calibrate::CalibrateCommand),
     /// Draw a cloud (by height, intensity, width or scan) or a mesh (shaded) as a PNG or JPEG picture.
     Render(cmd::render::Args),
-    /// Surfaces from clouds: `grid` meshes one sweep in profile order.
+    /// Surfaces from clouds: `grid` meshes one sweep in profile order, `tsdf` fuses sweeps into one surface.
     #[command(subcommand)]
     Mesh(cmd::mesh::MeshCommand),
     /// Smooth a mesh: `taubin` (λ/μ, without shrinkage).

@@ -210,7 +210,7 @@ fn summarise(
 
 /// The process's peak resident memory so far, MB (`VmHWM` of /proc/self/status; `None` where
 /// that file does not exist).
-fn peak_memory_mb() -> Option<f64> {
+pub(crate) fn peak_memory_mb() -> Option<f64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;

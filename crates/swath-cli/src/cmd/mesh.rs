@@ -1,6 +1,7 @@
 //! `swath mesh …`: surfaces from clouds. `swath mesh grid SWEEP --out MESH.ply|.stl` meshes one
-//! profiler sweep in profile order (swath-reconstruct's grid mesher); later methods (`tsdf`,
-//! `poisson`, `delaunay`) join this group.
+//! profiler sweep in profile order (swath-reconstruct's grid mesher); `swath mesh tsdf IN… --out
+//! MESH` fuses every input along its sensor rays into one surface; later methods (`poisson`,
+//! `delaunay`) join this group.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -18,6 +19,10 @@ pub enum MeshCommand {
     /// Mesh one sweep in profile order: two triangles per grid cell of valid neighbours, not
     /// across depth jumps (edge limit) or at grazing view (angle limit, needs sensor positions).
     Grid(GridArgs),
+    /// Fuse one or more clouds with sensor positions (sweeps, raw or voxelled) into one surface:
+    /// a sparse TSDF along each point's ray from its sensor, then marching tetrahedra (welded,
+    /// edge-manifold, facing the sensors, open only where no sweep saw).
+    Tsdf(crate::cmd::mesh_tsdf::TsdfArgs),
 }
 
 /// Arguments of `swath mesh grid`.
@@ -44,6 +49,7 @@ pub struct GridArgs {
 pub fn run(command: &MeshCommand, json: bool) -> Result<()> {
     match command {
         MeshCommand::Grid(args) => grid(args, json),
+        MeshCommand::Tsdf(args) => crate::cmd::mesh_tsdf::run(args, json),
     }
 }
 

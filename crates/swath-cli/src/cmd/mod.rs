@@ -9,6 +9,7 @@ pub mod filter;
 pub mod info;
 pub mod inputs;
 pub mod mesh;
+pub mod mesh_tsdf;
 pub mod normals;
 pub mod pose;
 pub mod render;
