@@ -58,10 +58,10 @@ fn measured(clouds: &[PointCloud]) -> (Vec<[f32; 3]>, Vec<[f32; 3]>) {
     let mut sensors = Vec::new();
     for c in clouds {
         let s = c.sensor_position.as_ref().expect("sensor positions");
-        for i in 0..c.len() {
+        for (i, (p, q)) in c.positions.iter().zip(s).enumerate() {
             if c.is_valid(i) {
-                points.push(c.positions[i]);
-                sensors.push(s[i]);
+                points.push(*p);
+                sensors.push(*q);
             }
         }
     }
@@ -115,7 +115,7 @@ fn quality(f: &Fixture, mesh: &TriMesh, clouds: &[PointCloud]) -> Quality {
     let point_crease = f.creases.distances(&sampled);
     let to_mesh = distances_to_mesh(mesh, &sampled).expect("distances");
     let away: Vec<usize> = (0..sampled.len()).filter(|&k| point_crease[k] > 2.0).collect();
-    let holes = away.iter().filter(|&&k| !(to_mesh[k] <= 0.2)).count();
+    let holes = away.iter().filter(|&&k| to_mesh[k].is_nan() || to_mesh[k] > 0.2).count();
     // Orientation: the triangle nearest each sampled point faces its sensor.
     let rc = Raycaster::new(mesh).expect("bvh");
     let mut wrong = 0;
@@ -182,7 +182,7 @@ fn six_raw_sweeps_fuse_onto_the_true_surface() {
     check_topology(&m);
     let q = quality(f, &m.mesh, &f.sweeps);
     println!("raw: {q:?}");
-    assert!(q.scored_vertices > 500_000, "{q:?}");
+    assert!(q.scored_vertices > 500_000 && q.scored_points > 200_000, "{q:?}");
     // Measured 0.0159 mm (holes 0.052 %).
     assert!((0.013..0.019).contains(&q.rms_mm), "pinned near 0.0159 mm, {q:?}");
     assert!(q.rms_mm <= 0.03, "issue target: RMS ≤ 0.03 mm, {q:?}");
@@ -199,7 +199,7 @@ fn six_voxelled_sweeps_fuse_onto_the_true_surface() {
     // Scored against the voxel centroids (what the mesher was given).
     let q = quality(f, &m.mesh, &voxelled);
     println!("voxelled: {q:?}");
-    assert!(q.scored_vertices > 300_000, "{q:?}");
+    assert!(q.scored_vertices > 300_000 && q.scored_points > 100_000, "{q:?}");
     // Measured 0.0206 mm (holes 0.072 %).
     assert!((0.017..0.024).contains(&q.rms_mm), "pinned near 0.0206 mm, {q:?}");
     assert!(q.rms_mm <= 0.03, "issue target: RMS ≤ 0.03 mm, {q:?}");
