@@ -1,0 +1,314 @@
+//! Multiway registration of N scans that are already roughly in one frame (as a robot poses its
+//! sweeps): voxel each scan, normals toward the sensor, find the overlapping pairs, register
+//! each pair (coarse then fine point-to-plane ICP, rayon over pairs), build a pose graph of
+//! odometry edges (i, i + 1) and loop edges with their information matrices, optimise and prune
+//! it ([`optimize_pose_graph`]), then refine: ICP of every kept pair again from the optimised
+//! relative poses, and optimise once more.
+//!
+//! Frames: every input is in one common frame (mm), with its own error; the result is
+//! `reference_from_scan` per input, mapping input i's coordinates into the frame of input 0 (the
+//! first is the identity). A pair that cannot be registered (too little overlap, a start too far
+//! off) leaves no edge; a scan that then links to scan 0 by no edge is an
+//! [`Error::Disconnected`] whose note carries each failed pair's figures — never a silently wrong
+//! pose.
+
+use nalgebra::{Isometry3, Point3};
+use rayon::prelude::*;
+use swath_cloud::PointCloud;
+use swath_filter::{estimate_normals, voxel_downsample, Neighbourhood, NormalOptions, Orientation};
+
+use crate::icp::{icp_prepared, IcpOptions};
+use crate::pose_graph::{EdgeKind, PoseGraph, PoseGraphEdge};
+use crate::pose_graph_optimize::{optimize_pose_graph, PoseGraphOptions};
+use crate::registration::Registration;
+use crate::target::PreparedTarget;
+use crate::{Error, Result};
+
+/// Parameters of [`multiway`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct MultiwayOptions {
+    /// Voxel edge of the downsampling before registration, mm (> 0; default 0.5).
+    pub voxel_mm: f64,
+    /// Neighbours of the normals (default the 30 nearest within 1.5 mm), oriented toward each
+    /// point's sensor position.
+    pub normals: Neighbourhood,
+    /// The first ICP of each pair (default [`IcpOptions::default`]: point-to-plane, Huber 0.1 mm,
+    /// 1.0 mm correspondences).
+    pub coarse: IcpOptions,
+    /// The second ICP of each pair and the refinement (default the same with 100 iterations).
+    pub fine: IcpOptions,
+    /// Loop pairs are registered only when at least this share of a sample of the source lies
+    /// within the coarse distance of the target (0 … 1; default 0.1). Odometry pairs always are.
+    pub min_overlap_share: f64,
+    /// The pose graph's options (its correspondence distance is set to the fine distance).
+    pub pose_graph: PoseGraphOptions,
+    /// Run the refinement pass (default true).
+    pub refine: bool,
+}
+
+impl Default for MultiwayOptions {
+    fn default() -> Self {
+        let coarse = IcpOptions::default();
+        let fine = IcpOptions { max_iterations: 100, ..IcpOptions::default() };
+        Self {
+            voxel_mm: 0.5,
+            normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
+            coarse,
+            fine,
+            min_overlap_share: 0.1,
+            pose_graph: PoseGraphOptions::default(),
+            refine: true,
+        }
+    }
+}
+
+/// What became of one tried pair.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MultiwayEdge {
+    /// Source scan i.
+    pub source: usize,
+    /// Target scan j.
+    pub target: usize,
+    /// Odometry (j = i + 1) or loop.
+    pub kind: EdgeKind,
+    /// Sampled share of the source within the coarse distance of the target at the start.
+    pub overlap_share: f64,
+    /// Point-to-plane RMS of the last ICP of the pair, mm (NaN when it failed).
+    pub rms_mm: f64,
+    /// Inlier share of the last ICP of the pair (NaN when it failed).
+    pub inlier_share: f64,
+    /// Line-process weight after the last optimisation (0 when pruned or failed).
+    pub weight: f64,
+    /// Pruned by the pose graph as disagreeing with the rest.
+    pub pruned: bool,
+    /// Why the pair gave no edge (the ICP's error, with its figures), `None` when it did.
+    pub failure: Option<String>,
+}
+
+/// The registered scans.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Multiway {
+    /// Per input, maps its coordinates (mm) into the frame of input 0; entry 0 is the identity.
+    pub reference_from_scan: Vec<Isometry3<f64>>,
+    /// Every pair tried.
+    pub edges: Vec<MultiwayEdge>,
+    /// Point-to-plane RMS over the kept pairs' overlaps (voxelled source onto target, within the
+    /// coarse distance) with the input poses, mm.
+    pub rms_before_mm: f64,
+    /// The same with the registered poses, mm.
+    pub rms_after_mm: f64,
+    /// Points of each voxelled scan.
+    pub voxelled_points: Vec<usize>,
+}
+
+/// Registers `scans` (see the module documentation).
+pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multiway> {
+    check(scans, options)?;
+    let prepared: Vec<(PointCloud, PreparedTarget)> =
+        scans.par_iter().enumerate().map(|(i, scan)| prepare(scan, i, options)).collect::<Result<_>>()?;
+    let n = scans.len();
+    let identity = vec![Isometry3::identity(); n];
+    let candidates: Vec<(usize, usize, EdgeKind, f64)> = (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .filter_map(|(i, j)| {
+            let kind = if j == i + 1 { EdgeKind::Odometry } else { EdgeKind::Loop };
+            let share = overlap_share(&prepared[i].0, &prepared[j].1, options.coarse.max_correspondence_mm);
+            (kind == EdgeKind::Odometry || share >= options.min_overlap_share).then_some((i, j, kind, share))
+        })
+        .collect();
+    let first: Vec<Result<Registration>> = candidates
+        .par_iter()
+        .map(|&(i, j, _, _)| {
+            let coarse = icp_prepared(&prepared[i].0, &prepared[j].1, &Isometry3::identity(), &options.coarse)?;
+            icp_prepared(&prepared[i].0, &prepared[j].1, &coarse.target_from_source, &options.fine)
+        })
+        .collect();
+    let graph_options = PoseGraphOptions { max_correspondence_mm: options.fine.max_correspondence_mm, ..options.pose_graph.clone() };
+    let (mut poses, mut registrations, mut solution) = solve(&candidates, first, &identity, &graph_options)?;
+    if options.refine {
+        let again: Vec<Result<Registration>> = candidates
+            .par_iter()
+            .zip(registrations.into_par_iter())
+            .map(|(&(i, j, _, _), previous)| {
+                previous?;
+                let start = poses[j].inverse() * poses[i];
+                icp_prepared(&prepared[i].0, &prepared[j].1, &start, &options.fine)
+            })
+            .collect();
+        (poses, registrations, solution) = solve(&candidates, again, &poses, &graph_options)?;
+    }
+    let kept: Vec<(usize, usize)> = candidates
+        .iter()
+        .zip(&registrations)
+        .zip(&solution.1)
+        .filter(|((_, r), &pruned)| r.is_ok() && !pruned)
+        .map(|((&(i, j, _, _), _), _)| (i, j))
+        .collect();
+    let rms = |poses: &[Isometry3<f64>]| pooled_rms(&prepared, &kept, poses, options.coarse.max_correspondence_mm);
+    let edges = candidates
+        .iter()
+        .zip(&registrations)
+        .enumerate()
+        .map(|(k, (&(source, target, kind, overlap_share), r))| MultiwayEdge {
+            source,
+            target,
+            kind,
+            overlap_share,
+            rms_mm: r.as_ref().map_or(f64::NAN, |r| r.rms_mm),
+            inlier_share: r.as_ref().map_or(f64::NAN, |r| r.inlier_share),
+            weight: solution.0[k],
+            pruned: solution.1[k],
+            failure: r.as_ref().err().map(ToString::to_string),
+        })
+        .collect();
+    Ok(Multiway {
+        rms_before_mm: rms(&identity),
+        rms_after_mm: rms(&poses),
+        reference_from_scan: poses,
+        edges,
+        voxelled_points: prepared.iter().map(|(c, _)| c.len()).collect(),
+    })
+}
+
+/// Per candidate pair: its line-process weight and pruned flag (failed pairs: 0, false).
+type EdgeOutcome = (Vec<f64>, Vec<bool>);
+
+/// Optimised poses, the pairs' registrations (as given) and their outcome in the graph.
+type Solved = (Vec<Isometry3<f64>>, Vec<Result<Registration>>, EdgeOutcome);
+
+/// Builds the graph of the pairs that registered and optimises it from `start`.
+fn solve(
+    candidates: &[(usize, usize, EdgeKind, f64)],
+    registrations: Vec<Result<Registration>>,
+    start: &[Isometry3<f64>],
+    options: &PoseGraphOptions,
+) -> Result<Solved> {
+    let mut edges = Vec::new();
+    let mut index = Vec::new();
+    for (k, (&(source, target, kind, _), r)) in candidates.iter().zip(&registrations).enumerate() {
+        if let Ok(r) = r {
+            edges.push(PoseGraphEdge { source, target, target_from_source: r.target_from_source, information: r.information, kind });
+            index.push(k);
+        }
+    }
+    let graph = PoseGraph { reference_from_scan: start.to_vec(), edges };
+    let unreached = graph.unreached(|_| true);
+    if !unreached.is_empty() {
+        let failures: Vec<String> = candidates
+            .iter()
+            .zip(&registrations)
+            .filter_map(|(&(i, j, _, share), r)| {
+                r.as_ref().err().map(|e| format!("scan {i} → {j} (sampled overlap {:.1} %): {e}", 100.0 * share))
+            })
+            .collect();
+        let note = if failures.is_empty() { String::new() } else { format!("; pairs that failed: {}", failures.join("; ")) };
+        return Err(Error::Disconnected { unreached, note });
+    }
+    let solution = optimize_pose_graph(&graph, options)?;
+    let mut weights = vec![0.0; candidates.len()];
+    let mut pruned = vec![false; candidates.len()];
+    for (e, &k) in index.iter().enumerate() {
+        weights[k] = solution.weights[e];
+        pruned[k] = solution.pruned[e];
+    }
+    Ok((solution.reference_from_scan, registrations, (weights, pruned)))
+}
+
+fn check(scans: &[PointCloud], options: &MultiwayOptions) -> Result<()> {
+    if scans.len() < 2 {
+        return Err(Error::BadParameter {
+            what: "scans",
+            value: scans.len() as f64,
+            why: "multiway registration needs at least two".into(),
+        });
+    }
+    if !(options.voxel_mm.is_finite() && options.voxel_mm > 0.0) {
+        return Err(Error::BadParameter { what: "voxel size (mm)", value: options.voxel_mm, why: "must be finite and > 0".into() });
+    }
+    if !(0.0..=1.0).contains(&options.min_overlap_share) {
+        return Err(Error::BadParameter {
+            what: "min overlap share",
+            value: options.min_overlap_share,
+            why: "must be within 0 … 1".into(),
+        });
+    }
+    options.coarse.validate()?;
+    options.fine.validate()?;
+    for (i, scan) in scans.iter().enumerate() {
+        if scan.valid_count() == 0 {
+            return Err(Error::EmptyCloud { which: format!("scan {i}") });
+        }
+        if scan.sensor_position.is_none() {
+            return Err(Error::BadParameter {
+                what: "scan without sensor positions",
+                value: i as f64,
+                why: "normals are turned toward each point's sensor position (sensor_x/y/z)".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The voxelled scan with sensor-oriented normals, and it prepared as a target.
+fn prepare(scan: &PointCloud, index: usize, options: &MultiwayOptions) -> Result<(PointCloud, PreparedTarget)> {
+    let mut voxelled = voxel_downsample(scan, options.voxel_mm)?;
+    if voxelled.valid_count() < 6 {
+        return Err(Error::EmptyCloud { which: format!("voxelled scan {index} (fewer than 6 points)") });
+    }
+    let features = estimate_normals(&voxelled, &NormalOptions { neighbourhood: options.normals, orientation: Orientation::Sensor })?;
+    features.attach(&mut voxelled, false);
+    let target = PreparedTarget::new(&voxelled, true, options.normals)?;
+    Ok((voxelled, target))
+}
+
+/// Share of about 2000 evenly taken finite source points with a target point within `max_mm`.
+fn overlap_share(source: &PointCloud, target: &PreparedTarget, max_mm: f64) -> f64 {
+    let step = (source.len() / 2000).max(1);
+    let max2 = (max_mm * max_mm) as f32;
+    let (mut hits, mut tried) = (0_usize, 0_usize);
+    for i in (0..source.len()).step_by(step).filter(|&i| source.is_valid(i)) {
+        tried += 1;
+        if target.nearest(&source.positions[i]).1 <= max2 {
+            hits += 1;
+        }
+    }
+    if tried == 0 {
+        0.0
+    } else {
+        hits as f64 / tried as f64
+    }
+}
+
+/// Point-to-plane RMS pooled over the pairs: each voxelled source point moved into its target's
+/// frame, nearest target point within `max_mm`, residual along the target's normal.
+fn pooled_rms(prepared: &[(PointCloud, PreparedTarget)], pairs: &[(usize, usize)], poses: &[Isometry3<f64>], max_mm: f64) -> f64 {
+    let max2 = (max_mm * max_mm) as f32;
+    let (squares, count) = pairs
+        .par_iter()
+        .map(|&(i, j)| {
+            let relative = poses[j].inverse() * poses[i];
+            let (source, target) = (&prepared[i].0, &prepared[j].1);
+            let mut sums = (0.0_f64, 0_usize);
+            for p in source.positions.iter().filter(|p| p.iter().all(|c| c.is_finite())) {
+                let moved = relative * Point3::from(p.map(f64::from));
+                let (k, d2) = target.nearest(&[moved.x as f32, moved.y as f32, moved.z as f32]);
+                if d2 <= max2 {
+                    if let Some(n) = target.normal(k) {
+                        let q = target.position(k);
+                        let r: f64 = (0..3).map(|a| f64::from(n[a]) * (moved[a] - f64::from(q[a]))).sum();
+                        sums.0 += r * r;
+                        sums.1 += 1;
+                    }
+                }
+            }
+            sums
+        })
+        .reduce(|| (0.0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+    if count == 0 {
+        f64::NAN
+    } else {
+        (squares / count as f64).sqrt()
+    }
+}
