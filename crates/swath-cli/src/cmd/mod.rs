@@ -11,6 +11,8 @@ pub mod inputs;
 pub mod mesh;
 pub mod normals;
 pub mod pose;
+pub mod register;
+pub mod register_multiway;
 pub mod render;
 pub mod simulate;
 pub mod smooth;
