@@ -82,6 +82,16 @@ fn perturbed() -> (Vec<PointCloud>, Vec<Isometry3<f64>>) {
 
 /// Six perturbed sweeps come back within 0.02 mm / 0.005° of the truth (at the part's centre),
 /// and the scan-to-scan point-to-plane RMS after registration is ≤ 1.2 σ.
+///
+/// Status (h-multi 04:40 UTC, with h-pair 210bb18): FAILS. The pairwise ICP refuses 13 of the 15
+/// pairs as degenerate (rotation about the part's vertical axis, and in-plane translations,
+/// below its `FREE_SHARE` 1e-3 of the largest eigenvalue), so scans 2 … 5 link to scan 0 by no
+/// edge and `multiway` returns `Error::Disconnected` with every pair's figures. With that check
+/// relaxed (1e-7, scratch build) the pairs register with RMS 0.018 … 0.021 mm (σ 0.02 mm) but
+/// four stop "not converged" sliding along the weak direction, and the worst pose is 0.23 mm off
+/// at the part centre. Needed from the pairwise ICP: a weakly constrained direction solved in the
+/// constrained subspace and reported through the information matrix (not an error), so that the
+/// pose graph fixes it from the other edges.
 #[test]
 #[ignore = "simulates six sweeps and registers them (minutes in debug); run: cargo test --release -p swath-register --test multiway_twin -- --ignored"]
 fn six_perturbed_sweeps_come_back_to_the_truth() {
