@@ -13,6 +13,7 @@ pub mod mesh_tsdf;
 pub mod normals;
 pub mod pose;
 pub mod register;
+pub mod register_multiway;
 pub mod render;
 pub mod simulate;
 pub mod smooth;

@@ -10,6 +10,7 @@ use nalgebra::{Isometry3, Matrix3, Matrix4, Rotation3, Translation3, UnitQuatern
 use swath_register::{icp, transformed, IcpOptions, Kernel, Method, Registration};
 
 use crate::cmd::filter::write_cloud;
+use crate::cmd::register_multiway::{run_multiway, MultiwayArgs};
 use crate::cmd::inputs::read_with_progress;
 use crate::output::{count_bar, print_json, Table};
 
@@ -19,6 +20,9 @@ pub enum RegisterCommand {
     /// Register one cloud onto another: ICP (point-to-plane, point-to-point) or GICP, from an
     /// initial pose, with a robust kernel; refuses starts too far off and small overlaps.
     Icp(IcpArgs),
+    /// Register N scans into the frame of the first: pairwise point-to-plane ICP of the
+    /// overlapping pairs, a pose graph with pruning of disagreeing loops, a refinement pass.
+    Multiway(MultiwayArgs),
 }
 
 /// Arguments of `swath register icp`.
@@ -57,6 +61,7 @@ pub struct IcpArgs {
 pub fn run(command: &RegisterCommand, json: bool) -> Result<()> {
     match command {
         RegisterCommand::Icp(args) => run_icp(args, json),
+        RegisterCommand::Multiway(args) => run_multiway(args, json),
     }
 }
 
