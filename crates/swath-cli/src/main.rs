@@ -60,12 +60,10 @@ enum Command {
     /// Filter a cloud: voxel downsampling, outlier removal, crop box.
     #[command(subcommand)]
     Filter(cmd::filter::FilterCommand),
-    /// Register clouds into one frame: multiway registration of N scans.
-    #[command(subcommand)]
-    Register(cmd::register::RegisterCommand),
     /// Estimate normals (PCA), oriented toward each point's sensor position.
     Normals(cmd::normals::Args),
-    /// Register clouds: `icp` aligns one cloud onto another.
+    /// Register clouds into one frame: `icp` aligns one cloud onto another, `multiway` N scans,
+    /// `cad` a scan onto a reference mesh.
     #[command(subcommand)]
     Register(cmd::register::RegisterCommand),
 }
@@ -107,7 +105,6 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Mesh(command) => cmd::mesh::run(&command, json),
         Command::Smooth(command) => cmd::smooth::run(&command, json),
         Command::Filter(command) => cmd::filter::run(&command, json),
-        Command::Register(command) => cmd::register::run(&command, json),
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
     }
