@@ -50,7 +50,7 @@ impl Raycaster {
 
     /// Closest point to a finite `point` and its leaf slot; the search starts with the
     /// distance to leaf slot `start` (if any) as its bound.
-    fn closest_from(&self, point: [f64; 3], start: Option<usize>) -> Option<(Closest, usize)> {
+    pub(crate) fn closest_from(&self, point: [f64; 3], start: Option<usize>) -> Option<(Closest, usize)> {
         let mut best_d2 = f64::INFINITY;
         let mut best = None;
         if let Some(slot) = start {

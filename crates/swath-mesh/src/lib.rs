@@ -6,7 +6,7 @@
 //!
 //! [`Raycaster`] is our own exact f64 BVH over a mesh ([`bvh`]; parry3d's f32 ray test leaves
 //! holes on shared edges): watertight ray casting and occlusion ([`raycast`]), closest points
-//! ([`closest`]) and parallel point-to-surface distances with their statistics ([`distance`]).
+//! ([`closest`]), signed distances by angle-weighted pseudo-normals ([`signed`]) and parallel point-to-surface distances with their statistics ([`distance`]).
 //! [`topology`] counts boundary, non-manifold and misoriented edges (manifold / orientation checks).
 //! Registration to CAD, deviation, analysis, planning and the twin's simulated sensors query
 //! meshes through it. Every coordinate is in the mesh's own frame, mm.
@@ -17,6 +17,7 @@ pub mod distance;
 pub mod error;
 mod primitives;
 pub mod raycast;
+pub mod signed;
 mod split_clip;
 #[cfg(test)]
 mod test_meshes;
@@ -28,5 +29,6 @@ pub use closest::Closest;
 pub use distance::{distances_to_mesh, distances_to_surface, stats, DistanceStats};
 pub use error::{Error, Result};
 pub use raycast::Hit;
+pub use signed::{signed_distances_to_mesh, SignedClosest, SignedMesh};
 pub use topology::{topology, Topology};
 pub use trimesh::{BadTriangle, TriMesh};
