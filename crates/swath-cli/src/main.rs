@@ -62,6 +62,11 @@ enum Command {
     Filter(cmd::filter::FilterCommand),
     /// Estimate normals (PCA), oriented toward each point's sensor position.
     Normals(cmd::normals::Args),
+    /// Registration: `cad` best-fits a scan to a reference mesh.
+    #[command(subcommand)]
+    Register(cmd::register::RegisterCommand),
+    /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
+    Deviation(cmd::deviation::Args),
 }
 
 fn main() -> ExitCode {
@@ -102,6 +107,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Smooth(command) => cmd::smooth::run(&command, json),
         Command::Filter(command) => cmd::filter::run(&command, json),
         Command::Normals(args) => cmd::normals::run(&args, json),
+        Command::Register(command) => cmd::register::run(&command, json),
+        Command::Deviation(args) => cmd::deviation::run(&args, json),
     }
 }
 

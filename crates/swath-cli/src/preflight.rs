@@ -2,7 +2,7 @@
 //! calibration that runs for minutes must not fail at its last step on a typo in `--out`.
 //!
 //! One rule for every command, read from the parsed command line itself: the arguments named
-//! `out`, `svg`, `cloud_out` (files; `swath demo --out` is a folder) and `output` (`swath
+//! `out`, `report`, `svg`, `cloud_out` (files; `swath demo --out` is a folder) and `output` (`swath
 //! convert`'s second file) are outputs.
 
 use std::fs::OpenOptions;
@@ -12,7 +12,7 @@ use anyhow::{bail, Context, Result};
 use clap::ArgMatches;
 
 /// Argument ids that name a file the command writes.
-const OUTPUT_FILES: [&str; 4] = ["out", "svg", "cloud_out", "output"];
+const OUTPUT_FILES: [&str; 5] = ["out", "svg", "cloud_out", "output", "report"];
 
 /// Commands whose `--out` is a folder.
 const OUTPUT_FOLDERS: [&str; 1] = ["demo"];
