@@ -82,7 +82,7 @@ pub fn fit_with_spinner(
     bar.enable_steady_tick(std::time::Duration::from_millis(200));
     let fit = fit_to_cad(scan, reference, initial, options);
     bar.finish_and_clear();
-    Ok(fit.context("scan-to-CAD fit")?)
+    fit.context("scan-to-CAD fit")
 }
 
 /// Reads the reference mesh; errors when the file has no triangles.
