@@ -66,6 +66,8 @@ enum Command {
     /// `cad` a scan onto a reference mesh.
     #[command(subcommand)]
     Register(cmd::register::RegisterCommand),
+    /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
+    Deviation(cmd::deviation::Args),
 }
 
 fn main() -> ExitCode {
@@ -107,6 +109,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Filter(command) => cmd::filter::run(&command, json),
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
+        Command::Deviation(args) => cmd::deviation::run(&args, json),
     }
 }
 

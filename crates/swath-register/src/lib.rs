@@ -9,6 +9,8 @@
 //! [`information_matrix`] for pose graphs.
 
 pub mod degenerate;
+pub mod cad;
+pub mod cad_error;
 pub mod error;
 pub mod gicp;
 pub mod icp;
@@ -22,6 +24,8 @@ pub mod step;
 pub mod target;
 pub mod transform;
 
+pub use cad::{fit_to_cad, pose_error, CadFit, CadFitOptions, PARAMETER_NAMES};
+pub use cad_error::{CadError, CadResult};
 pub use error::{Error, Result};
 pub use icp::{icp, icp_prepared, Convergence, IcpOptions, Method};
 pub use information::{information_matrix, information_matrix_prepared};

@@ -1,6 +1,6 @@
 //! `swath register …`: bringing clouds into one frame. `swath register icp SRC TGT` registers
-//! one cloud onto another (swath-register's ICP / GICP); `multiway` and `cad` join this group
-//! from their own files.
+//! one cloud onto another (swath-register's ICP / GICP); `multiway` (N scans) and `cad` (a scan
+//! onto a reference mesh) live in their own files.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -23,6 +23,9 @@ pub enum RegisterCommand {
     /// Register N scans into the frame of the first: pairwise point-to-plane ICP of the
     /// overlapping pairs, a pose graph with pruning of disagreeing loops, a refinement pass.
     Multiway(MultiwayArgs),
+    /// Best-fit a scan (cloud or mesh vertices) to a reference mesh (STL/OBJ/PLY) by ICP against
+    /// its triangles; prints `cad_from_scan`, RMS, σ of the six parameters and the inlier share.
+    Cad(crate::cmd::register_cad::Args),
 }
 
 /// Arguments of `swath register icp`.
@@ -62,6 +65,7 @@ pub fn run(command: &RegisterCommand, json: bool) -> Result<()> {
     match command {
         RegisterCommand::Icp(args) => run_icp(args, json),
         RegisterCommand::Multiway(args) => run_multiway(args, json),
+        RegisterCommand::Cad(args) => crate::cmd::register_cad::run(args, json),
     }
 }
 
