@@ -15,6 +15,7 @@
 //! no finite point is an [`Error::EmptyCloud`].
 
 pub mod crop;
+mod eigen3;
 pub mod error;
 pub mod keep;
 pub mod neighbours;
@@ -22,6 +23,8 @@ pub mod normals;
 pub mod radius;
 pub mod statistical;
 pub mod voxel;
+mod voxel_group;
+mod voxel_stream;
 
 pub use crop::{crop, crop_mask, OrientedBox};
 pub use error::{Error, Result};

@@ -17,6 +17,7 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use rayon::prelude::*;
 use swath_cloud::{PointCloud, Scalar};
 
+use crate::eigen3::smallest_eigen;
 use crate::error::{Error, Result};
 use crate::neighbours::{Neighbourhood, PointTree};
 
@@ -164,10 +165,17 @@ fn pca(
     }
     let mean = sum / n as f64;
     let covariance = outer / n as f64 - mean * mean.transpose();
-    let eigen = SymmetricEigen::new(covariance);
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
-    let normal = eigen.eigenvectors.column(order[0]).normalize();
-    let values = order.map(|k| eigen.eigenvalues[k].max(0.0) as f32);
+    let upper: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| covariance[(r, c)]));
+    let (normal, values) = match smallest_eigen(&upper) {
+        Some((values, normal)) => (Vector3::from(normal), values),
+        None => {
+            // λ0 (nearly) double or a degenerate matrix: the iterative solver decides.
+            let eigen = SymmetricEigen::new(covariance);
+            let mut order = [0usize, 1, 2];
+            order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+            (eigen.eigenvectors.column(order[0]).normalize(), order.map(|k| eigen.eigenvalues[k]))
+        }
+    };
+    let values = values.map(|v| v.max(0.0) as f32);
     Some((normal, values))
 }

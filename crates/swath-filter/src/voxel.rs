@@ -16,33 +16,38 @@
 //! columns, or from its grid when it is organised without them. NaN points are skipped.
 //! The output is unorganised, ordered by voxel (x fastest, then y, then z).
 //!
-//! Speed: one key per point computed in parallel, one parallel sort of `(key, scan, index)`
-//! (packed in one `u64` when the three fit in 63 bits, as on the demo's clouds), one parallel
-//! pass over the runs of equal keys; no per-point or per-voxel allocation.
+//! Speed: one key per point computed in parallel; per-chunk hash maps number the distinct keys
+//! and only those are sorted (`voxel_group`); then two streaming passes over the points sum
+//! each voxel's attributes and find its nearest point (`voxel_stream`). When there is nearly a
+//! voxel per point, a stable counting sort groups the points instead and each voxel's points
+//! are gathered. No per-point or per-voxel allocation.
 
 use rayon::prelude::*;
 use swath_cloud::{PointCloud, Scalar};
 
 use crate::error::{positive, Error, Result};
+use crate::voxel_group::{group_by_key, number_keys, Groups, Numbering, NO_KEY};
+use crate::voxel_stream::stream_voxels;
 
-/// One finite point's place in the sort: voxel key, scan id, cloud index.
+/// One finite point of a voxel: scan id and cloud index (ordered by both, in that order).
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Entry {
-    key: u64,
     scan: u16,
     index: u32,
 }
 
-/// The aggregates of one voxel.
+/// The aggregates of one voxel (see the module doc): centroid, mean sensor position (mm),
+/// re-normalised mean normal, rounded mean intensity and width, most common scan id, and the
+/// cloud index of the point nearest the centroid.
 #[derive(Clone, Copy)]
-struct Voxel {
-    position: [f32; 3],
-    sensor: [f32; 3],
-    normal: [f32; 3],
-    intensity: u16,
-    width: u16,
-    scan: u16,
-    nearest: u32,
+pub(crate) struct Voxel {
+    pub position: [f32; 3],
+    pub sensor: [f32; 3],
+    pub normal: [f32; 3],
+    pub intensity: u16,
+    pub width: u16,
+    pub scan: u16,
+    pub nearest: u32,
 }
 
 /// Downsamples `cloud` to one point per occupied voxel of edge `size_mm` (see the module doc
@@ -67,66 +72,58 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
         let cell = |k: usize, n: u64| (((f64::from(p[k]) - min[k]) / size_mm).floor() as u64).min(n - 1);
         cell(0, nx) + nx * (cell(1, ny) + ny * cell(2, nz))
     };
-    let key_bits = bits_for(nx * ny * nz - 1);
-    let entries = sorted_entries(cloud, key_bits, &key_of);
-    let runs = run_starts(&entries);
-    let voxels: Vec<Voxel> = runs.par_windows(2).map(|w| aggregate(cloud, &entries[w[0]..w[1]])).collect();
-    Ok(assemble(cloud, &entries, &runs, &voxels))
-}
-
-/// Number of bits needed to hold `max`.
-fn bits_for(max: u64) -> u32 {
-    u64::BITS - max.leading_zeros()
-}
-
-/// The finite points as entries sorted by (key, scan, index). When key, scan and index fit in
-/// 63 bits they are sorted packed in one `u64` (half the memory traffic of the entries; NaN
-/// points get `u64::MAX` and are cut off the end), otherwise as entries.
-fn sorted_entries(cloud: &PointCloud, key_bits: u32, key_of: &(dyn Fn(&[f32; 3]) -> u64 + Sync)) -> Vec<Entry> {
-    let scans = cloud.scan_id.as_deref();
-    let scan_bits = bits_for(scans.map_or(0, |s| s.par_iter().copied().max().map_or(0, u64::from)));
-    let index_bits = bits_for(cloud.len().saturating_sub(1) as u64);
     let finite = |p: &[f32; 3]| p.iter().all(|v| v.is_finite());
-    if key_bits + scan_bits + index_bits <= 63 {
-        let (scan_shift, key_shift) = (index_bits, index_bits + scan_bits);
-        let mut packed: Vec<u64> =
-            cloud
-                .positions
-                .par_iter()
-                .enumerate()
-                .map(|(i, p)| {
-                    if finite(p) {
-                        key_of(p) << key_shift | u64::from(scans.map_or(0, |s| s[i])) << scan_shift | i as u64
-                    } else {
-                        u64::MAX
-                    }
-                })
-                .collect();
-        packed.par_sort_unstable();
-        let valid = packed.partition_point(|&e| e != u64::MAX);
-        let index_mask = (1u64 << index_bits) - 1;
-        let scan_mask = (1u64 << scan_bits) - 1;
-        return packed[..valid]
-            .par_iter()
-            .map(|&e| Entry { key: e >> key_shift, scan: ((e >> scan_shift) & scan_mask) as u16, index: (e & index_mask) as u32 })
-            .collect();
-    }
-    let mut entries: Vec<Entry> = cloud
-        .positions
-        .par_iter()
-        .enumerate()
-        .filter(|(_, p)| finite(p))
-        .map(|(i, p)| Entry { key: key_of(p), scan: scans.map_or(0, |s| s[i]), index: i as u32 })
-        .collect();
-    entries.par_sort_unstable();
-    entries
+    let keys: Vec<u64> = cloud.positions.par_iter().map(|p| if finite(p) { key_of(p) } else { NO_KEY }).collect();
+    let numbering = number_keys(&keys);
+    drop(keys);
+    let local_keys: usize = numbering.chunks.iter().map(|c| c.ranks.len()).sum();
+    let (voxels, scalars) = if local_keys <= cloud.len() / 8 {
+        stream_voxels(cloud, &numbering)
+    } else {
+        // Nearly a voxel per point: per-key sums would outweigh the points; gather instead.
+        gathered_voxels(cloud, &numbering)
+    };
+    Ok(assemble(cloud, &voxels, scalars))
 }
 
-/// Start of each run of equal keys, followed by `entries.len()`.
-fn run_starts(entries: &[Entry]) -> Vec<usize> {
-    let mut starts: Vec<usize> = (0..entries.len()).filter(|&i| i == 0 || entries[i].key != entries[i - 1].key).collect();
-    starts.push(entries.len());
-    starts
+/// The voxels and scalar means from each voxel's points gathered in (scan, index) order.
+fn gathered_voxels(cloud: &PointCloud, numbering: &Numbering) -> (Vec<Voxel>, Vec<Vec<f32>>) {
+    let (entries, runs) = grouped_entries(cloud, numbering);
+    let voxels = runs.par_windows(2).map(|w| aggregate(cloud, &entries[w[0]..w[1]])).collect();
+    let scalars = cloud
+        .scalars
+        .iter()
+        .map(|s| {
+            runs.par_windows(2)
+                .map(|w| {
+                    let run = &entries[w[0]..w[1]];
+                    (run.iter().map(|e| f64::from(s.values[e.index as usize])).sum::<f64>() / run.len() as f64) as f32
+                })
+                .collect()
+        })
+        .collect();
+    (voxels, scalars)
+}
+
+/// The finite points as entries grouped by voxel key ascending, each group sorted by
+/// (scan, index), and the start of each group followed by the number of entries.
+fn grouped_entries(cloud: &PointCloud, numbering: &Numbering) -> (Vec<Entry>, Vec<usize>) {
+    let Groups { order, starts } = group_by_key(numbering);
+    let scans = cloud.scan_id.as_deref();
+    let mut entries: Vec<Entry> = order.par_iter().map(|&i| Entry { scan: scans.map_or(0, |s| s[i as usize]), index: i }).collect();
+    drop(order);
+    if scans.is_some() {
+        // Within a group the indices ascend; only interleaved scans need a sort.
+        let mut runs = Vec::with_capacity(starts.len().saturating_sub(1));
+        let mut rest = entries.as_mut_slice();
+        for w in starts.windows(2) {
+            let (run, tail) = rest.split_at_mut(w[1] - w[0]);
+            runs.push(run);
+            rest = tail;
+        }
+        runs.par_iter_mut().filter(|run| !run.is_sorted()).for_each(|run| run.sort_unstable());
+    }
+    (entries, starts)
 }
 
 /// Mean of three-vectors of the points of a run, f64 accumulation.
@@ -194,7 +191,7 @@ fn aggregate(cloud: &PointCloud, run: &[Entry]) -> Voxel {
 }
 
 /// The output cloud: the columns the input has, one entry per voxel.
-fn assemble(cloud: &PointCloud, entries: &[Entry], runs: &[usize], voxels: &[Voxel]) -> PointCloud {
+fn assemble(cloud: &PointCloud, voxels: &[Voxel], scalars: Vec<Vec<f32>>) -> PointCloud {
     let column = |present: bool, f: &(dyn Fn(&Voxel) -> [f32; 3] + Sync)| present.then(|| voxels.par_iter().map(f).collect::<Vec<_>>());
     let small = |present: bool, f: &(dyn Fn(&Voxel) -> u16 + Sync)| present.then(|| voxels.par_iter().map(f).collect::<Vec<_>>());
     let cols = cloud.grid.map(|g| g.cols as u32);
@@ -208,20 +205,7 @@ fn assemble(cloud: &PointCloud, entries: &[Entry], runs: &[usize], voxels: &[Vox
         (None, Some(c)) => Some(voxels.iter().map(|v| v.nearest % c).collect()),
         _ => None,
     };
-    let scalars = cloud
-        .scalars
-        .iter()
-        .map(|s| Scalar {
-            name: s.name.clone(),
-            values: runs
-                .par_windows(2)
-                .map(|w| {
-                    let run = &entries[w[0]..w[1]];
-                    (run.iter().map(|e| f64::from(s.values[e.index as usize])).sum::<f64>() / run.len() as f64) as f32
-                })
-                .collect(),
-        })
-        .collect();
+    let scalars = cloud.scalars.iter().zip(scalars).map(|(s, values)| Scalar { name: s.name.clone(), values }).collect();
     PointCloud {
         positions: voxels.par_iter().map(|v| v.position).collect(),
         normals: column(cloud.normals.is_some(), &|v| v.normal),
@@ -233,5 +217,55 @@ fn assemble(cloud: &PointCloud, entries: &[Entry], runs: &[usize], voxels: &[Vox
         sensor_position: column(cloud.sensor_position.is_some(), &|v| v.sensor),
         scalars,
         grid: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use swath_cloud::{PointCloud, Scalar};
+
+    use super::*;
+
+    /// 200 k points in 7 chunks over a 20 mm cube (64 000 voxels of 0.5 mm, ~61 000 occupied), every column, scans interleaved at random,
+    /// some NaN points: the streaming sums and the gathered runs must agree bit for bit.
+    #[test]
+    fn streaming_and_gathering_give_the_same_voxels() {
+        let n = 200_000;
+        let mut rng = ChaCha8Rng::seed_from_u64(8);
+        let mut positions: Vec<[f32; 3]> = (0..n).map(|_| std::array::from_fn(|_| rng.random_range(100.0..120.0f32))).collect();
+        positions[17] = [f32::NAN, 0.0, 0.0];
+        let mut cloud = PointCloud::from_positions(positions);
+        cloud.sensor_position = Some((0..n).map(|_| std::array::from_fn(|_| rng.random_range(-300.0..300.0f32))).collect());
+        cloud.normals = Some((0..n).map(|_| std::array::from_fn(|_| rng.random_range(-1.0..1.0f32))).collect());
+        cloud.intensity = Some((0..n).map(|_| rng.random_range(0..4096u16)).collect());
+        cloud.width = Some((0..n).map(|_| rng.random_range(0..9u16)).collect());
+        cloud.scan_id = Some((0..n).map(|_| rng.random_range(0..4u16)).collect());
+        cloud.row = Some((0..n as u32).collect());
+        cloud.col = Some((0..n as u32).map(|i| i * 3).collect());
+        cloud.scalars = vec![Scalar { name: "q".into(), values: (0..n).map(|_| rng.random_range(0.0..1.0f32)).collect() }];
+        let keys: Vec<u64> = cloud
+            .positions
+            .iter()
+            .map(|p| if p[0].is_finite() { p.iter().fold(0u64, |k, &v| k * 64 + ((v - 100.0) / 0.5) as u64) } else { NO_KEY })
+            .collect();
+        let numbering = number_keys(&keys);
+        assert!(
+            numbering.chunks.len() > 4 && numbering.distinct > 60_000,
+            "{} chunks, {} voxels",
+            numbering.chunks.len(),
+            numbering.distinct
+        );
+        let (a, sa) = stream_voxels(&cloud, &numbering);
+        let (b, sb) = gathered_voxels(&cloud, &numbering);
+        let (a, b) = (assemble(&cloud, &a, sa), assemble(&cloud, &b, sb));
+        let bits = |c: &PointCloud| {
+            let f = |v: &[[f32; 3]]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+            (f(&c.positions), f(c.normals.as_deref().unwrap_or(&[])), f(c.sensor_position.as_deref().unwrap_or(&[])))
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!((&a.intensity, &a.width, &a.scan_id, &a.row, &a.col), (&b.intensity, &b.width, &b.scan_id, &b.row, &b.col));
+        assert_eq!(a.scalars, b.scalars);
     }
 }
