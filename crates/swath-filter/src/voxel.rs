@@ -59,7 +59,7 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
     if u32::try_from(cloud.len()).is_err() {
         return Err(Error::InvalidParameter { name: "points", value: cloud.len().to_string(), rule: "at most 2^32 points" });
     }
-    let bounds = cloud.bounds().ok_or(Error::EmptyCloud { stage: "voxel downsampling", total: cloud.len() })?;
+    let bounds = finite_bounds(cloud).ok_or(Error::EmptyCloud { stage: "voxel downsampling", total: cloud.len() })?;
     let min = bounds.min.map(|v| f64::from(v) - size_mm / 2.0);
     let extent_mm = [0, 1, 2].map(|k| f64::from(bounds.max[k]) - f64::from(bounds.min[k]));
     let dims = extent_mm.map(|e| (e / size_mm).floor() + 2.0);
@@ -68,14 +68,17 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
         return Err(Error::GridTooLarge { size: size_mm, extent_mm });
     }
     let [nx, ny, nz] = dims.map(|d| d as u64);
-    let key_of = |p: &[f32; 3]| {
-        let cell = |k: usize, n: u64| (((f64::from(p[k]) - min[k]) / size_mm).floor() as u64).min(n - 1);
+    // Open3D's cell: floor((p − origin) / size), in f64. `p − origin ≥ size/2 > 0`, so the
+    // truncating cast is that floor (without a libm call per coordinate on baseline x86-64).
+    let key_of = |i: usize| {
+        let p = &cloud.positions[i];
+        if !p.iter().all(|v| v.is_finite()) {
+            return NO_KEY;
+        }
+        let cell = |k: usize, n: u64| (((f64::from(p[k]) - min[k]) / size_mm) as u64).min(n - 1);
         cell(0, nx) + nx * (cell(1, ny) + ny * cell(2, nz))
     };
-    let finite = |p: &[f32; 3]| p.iter().all(|v| v.is_finite());
-    let keys: Vec<u64> = cloud.positions.par_iter().map(|p| if finite(p) { key_of(p) } else { NO_KEY }).collect();
-    let numbering = number_keys(&keys);
-    drop(keys);
+    let numbering = number_keys(cloud.len(), key_of);
     let local_keys: usize = numbering.chunks.iter().map(|c| c.ranks.len()).sum();
     let (voxels, scalars) = if local_keys <= cloud.len() / 8 {
         stream_voxels(cloud, &numbering)
@@ -84,6 +87,23 @@ pub fn voxel_downsample(cloud: &PointCloud, size_mm: f64) -> Result<PointCloud> 
         gathered_voxels(cloud, &numbering)
     };
     Ok(assemble(cloud, &voxels, scalars))
+}
+
+/// The bounds of the finite points (in parallel; [`PointCloud::bounds`] is one thread).
+fn finite_bounds(cloud: &PointCloud) -> Option<swath_cloud::Bounds> {
+    let (min, max) = cloud
+        .positions
+        .par_iter()
+        .filter(|p| p.iter().all(|v| v.is_finite()))
+        .fold(
+            || ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]),
+            |(lo, hi), p| (std::array::from_fn(|k| lo[k].min(p[k])), std::array::from_fn(|k| hi[k].max(p[k]))),
+        )
+        .reduce(
+            || ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]),
+            |a, b| (std::array::from_fn(|k| a.0[k].min(b.0[k])), std::array::from_fn(|k| a.1[k].max(b.1[k]))),
+        );
+    (min[0] <= max[0]).then_some(swath_cloud::Bounds { min, max })
 }
 
 /// The voxels and scalar means from each voxel's points gathered in (scan, index) order.
@@ -250,7 +270,7 @@ mod tests {
             .iter()
             .map(|p| if p[0].is_finite() { p.iter().fold(0u64, |k, &v| k * 64 + ((v - 100.0) / 0.5) as u64) } else { NO_KEY })
             .collect();
-        let numbering = number_keys(&keys);
+        let numbering = number_keys(keys.len(), |i| keys[i]);
         assert!(
             numbering.chunks.len() > 4 && numbering.distinct > 60_000,
             "{} chunks, {} voxels",

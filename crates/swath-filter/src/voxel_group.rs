@@ -81,13 +81,12 @@ struct Chunk {
     counts: Vec<u32>,
 }
 
-/// Numbers the keys of `keys` (one per point, [`NO_KEY`] for none), chunk by chunk in
+/// Numbers the keys `key(i)` of points `0..n` ([`NO_KEY`] for none), chunk by chunk in
 /// parallel. Expects fewer than 2³² points (the caller checks).
-pub(crate) fn number_keys(keys: &[u64]) -> Numbering {
-    let n = keys.len();
+pub(crate) fn number_keys(n: usize, key: impl Fn(usize) -> u64 + Sync) -> Numbering {
     let chunk_len = n.div_ceil(rayon::current_num_threads() * 4).max(1 << 15);
     let mut local = vec![0u32; n];
-    let chunks: Vec<Chunk> = keys.par_chunks(chunk_len).zip(local.par_chunks_mut(chunk_len)).map(|(k, ids)| number_chunk(k, ids)).collect();
+    let chunks: Vec<Chunk> = local.par_chunks_mut(chunk_len).enumerate().map(|(c, ids)| number_chunk(c * chunk_len, ids, &key)).collect();
     let mut distinct: Vec<u64> = chunks.iter().flat_map(|c| c.keys.iter().copied()).collect();
     distinct.par_sort_unstable();
     distinct.dedup();
@@ -143,12 +142,14 @@ pub(crate) fn group_by_key(numbering: &Numbering) -> Groups {
     Groups { order: order.into_par_iter().map(AtomicU32::into_inner).collect(), starts }
 }
 
-/// Numbers the distinct keys of one chunk, writing each point's number to `ids`.
-fn number_chunk(keys: &[u64], ids: &mut [u32]) -> Chunk {
+/// Numbers the distinct keys of the chunk of points `first..first + ids.len()`, writing each
+/// point's number to `ids`.
+fn number_chunk(first: usize, ids: &mut [u32], key: &impl Fn(usize) -> u64) -> Chunk {
     let mut map: KeyMap<u64, u32> = KeyMap::default();
     let mut chunk = Chunk { keys: Vec::new(), counts: Vec::new() };
     let mut last = (NO_KEY, NONE);
-    for (&key, id) in keys.iter().zip(ids) {
+    for (j, id) in ids.iter_mut().enumerate() {
+        let key = key(first + j);
         if key == NO_KEY {
             *id = NONE;
             continue;
@@ -177,7 +178,7 @@ mod tests {
         // Many chunks' worth of keys, repeating in runs and across chunks, some without a key.
         let n = 200_000usize;
         let keys: Vec<u64> = (0..n as u64).map(|i| if i % 97 == 5 { NO_KEY } else { (i / 3 * 7_919) % 5_003 }).collect();
-        let groups = group_by_key(&number_keys(&keys));
+        let groups = group_by_key(&number_keys(n, |i| keys[i]));
         let mut expected: Vec<u32> = (0..n as u32).filter(|&i| keys[i as usize] != NO_KEY).collect();
         expected.sort_by_key(|&i| keys[i as usize]);
         assert_eq!(groups.order, expected);
@@ -195,7 +196,7 @@ mod tests {
 
     #[test]
     fn no_key_at_all_gives_no_group() {
-        let groups = group_by_key(&number_keys(&[NO_KEY; 5]));
+        let groups = group_by_key(&number_keys(5, |_| NO_KEY));
         assert!(groups.order.is_empty());
         assert_eq!(groups.starts, vec![0]);
     }

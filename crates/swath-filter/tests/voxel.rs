@@ -102,9 +102,9 @@ fn bad_input_is_refused_clearly() {
 }
 
 #[test]
-fn wide_keys_take_the_unpacked_sort_and_give_the_same_voxels() {
-    // 10⁷ × 10⁷ cells (47 bits) + 16-bit scan ids + index bits do not fit in 63 bits: the
-    // unpacked sort. With small scan ids (3 bits) the packed one. Same voxels either way.
+fn wide_keys_and_large_scan_ids_give_the_same_voxels() {
+    // 10⁷ × 10⁷ cells (47-bit keys) with 16-bit scan ids, and with small ones (3 bits): the
+    // same voxels either way (an older sort packed key, scan and index into 63 bits).
     let positions = vec![[0.0, 0.0, 0.0], [1e5, 1e5, 0.0], [1e5, 1e5, 0.001], [0.001, 0.0, 0.0]];
     let wide = PointCloud { scan_id: Some(vec![65_535, 1, 1, 65_535]), ..PointCloud::from_positions(positions.clone()) };
     let narrow = PointCloud { scan_id: Some(vec![4, 1, 1, 4]), ..PointCloud::from_positions(positions) };
