@@ -128,6 +128,10 @@ fn mean3(sum: &[f64; 3], count: u64) -> [f32; 3] {
     sum.map(|s| (s / count as f64) as f32)
 }
 
+fn add3(sum: &mut [f64; 3], v: &[f32; 3]) {
+    sum.iter_mut().zip(v).for_each(|(s, &x)| *s += f64::from(x));
+}
+
 /// Pass 1 over one chunk (`ids`: local numbers of points `first..`).
 fn chunk_sums(cloud: &PointCloud, ids: &[u32], first: usize, ranks: &[u32]) -> ChunkSums {
     let mut sums = vec![Sums::default(); ranks.len()];
@@ -142,19 +146,12 @@ fn chunk_sums(cloud: &PointCloud, ids: &[u32], first: usize, ranks: &[u32]) -> C
         let (i, l) = (first + j, l as usize);
         let s = &mut sums[l];
         s.count += 1;
-        let p = cloud.positions[i];
-        for k in 0..3 {
-            s.position[k] += f64::from(p[k]);
-        }
+        add3(&mut s.position, &cloud.positions[i]);
         if let Some(v) = &cloud.sensor_position {
-            for k in 0..3 {
-                s.sensor[k] += f64::from(v[i][k]);
-            }
+            add3(&mut s.sensor, &v[i]);
         }
         if let Some(v) = &cloud.normals {
-            for k in 0..3 {
-                s.normal[k] += f64::from(v[i][k]);
-            }
+            add3(&mut s.normal, &v[i]);
         }
         if let Some(v) = &cloud.intensity {
             s.intensity += u64::from(v[i]);
