@@ -105,4 +105,42 @@ impl PointTree {
             }
         }
     }
+
+    /// The `k` nearest points of `p` into `found` as `(squared distance mm², cloud index)`, in
+    /// no particular order (the same points as [`Neighbourhood::Nearest`], up to ties at the
+    /// k-th distance): a radius search of `radius_mm` first, cut to the `k` nearest when it
+    /// holds at least `k` points — those are then the `k` nearest — else the k-nearest query.
+    /// The radius search streams into `found` without allocating; kiddo's k-nearest query
+    /// allocates and sorts per call. A radius that usually holds a few more than `k` points is
+    /// fastest ([`PointTree::knn_radius_hint`]).
+    pub fn nearest_with_radius_hint(&self, p: &[f32; 3], k: usize, radius_mm: f64, found: &mut Vec<(f32, usize)>) {
+        let want = k.min(self.len());
+        if radius_mm > 0.0 {
+            self.neighbours(p, Neighbourhood::Hybrid { radius_mm, max_nn: want.max(1) }, found);
+            if found.len() >= want {
+                return;
+            }
+        }
+        self.neighbours(p, Neighbourhood::Nearest { k }, found);
+    }
+
+    /// A search radius (mm) holding about `k` points or a few more around most points: 1.25 × the
+    /// median distance to the k-th nearest point over up to 256 points spread through the tree.
+    pub fn knn_radius_hint(&self, positions: &[[f32; 3]], k: usize) -> f64 {
+        let step = (self.len() / 256).max(1);
+        let mut found = Vec::new();
+        let mut kth: Vec<f32> = (0..self.len())
+            .step_by(step)
+            .filter_map(|t| {
+                self.neighbours(&positions[self.index[t] as usize], Neighbourhood::Nearest { k }, &mut found);
+                found.last().map(|h| h.0)
+            })
+            .collect();
+        if kth.is_empty() {
+            return 0.0;
+        }
+        let mid = kth.len() / 2;
+        let (_, median, _) = kth.select_nth_unstable_by(mid, f32::total_cmp);
+        1.25 * f64::from(median.max(0.0)).sqrt()
+    }
 }

@@ -98,6 +98,10 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     }
     let tree = PointTree::new(cloud, "normals")?;
     let hood = options.neighbourhood;
+    let hint = match hood {
+        Neighbourhood::Nearest { k } => tree.knn_radius_hint(&cloud.positions, k),
+        Neighbourhood::Hybrid { .. } => 0.0,
+    };
     let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
         .into_par_iter()
         .map_init(Vec::new, |found, i| {
@@ -113,7 +117,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
             if !toward.iter().all(|v| v.is_finite()) {
                 return None;
             }
-            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, found)?;
+            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, hint, found)?;
             let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
             let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
             Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
@@ -142,18 +146,23 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
 }
 
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
-/// `p`'s neighbours; `None` with fewer than three neighbours.
+/// `p`'s neighbours (k nearest through a radius search of `radius_hint` mm first); `None` with
+/// fewer than three neighbours.
 fn pca(
     cloud: &PointCloud,
     tree: &PointTree,
     p: &[f32; 3],
     hood: Neighbourhood,
+    radius_hint: f64,
     found: &mut Vec<(f32, usize)>,
 ) -> Option<(Vector3<f64>, [f32; 3])> {
     // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
     let origin = Vector3::from(p.map(f64::from));
     let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
-    tree.neighbours(p, hood, found);
+    match hood {
+        Neighbourhood::Nearest { k } => tree.nearest_with_radius_hint(p, k, radius_hint, found),
+        Neighbourhood::Hybrid { .. } => tree.neighbours(p, hood, found),
+    }
     for &(_, j) in found.iter() {
         let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
         n += 1;
