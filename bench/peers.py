@@ -237,6 +237,7 @@ def run_sg(a):
     elif a.op == "gicp":
         _, target, t = read_sg(a.files[1:2])
         read_s += t
+        extra["n_target"] = len(target)
         run = lambda: small_gicp.align(target, points, registration_type="GICP", downsampling_resolution=a.size,
                                        max_correspondence_distance=a.max_dist, num_threads=CORES)
         out, op_s = median_time(run, a.runs)
