@@ -9,8 +9,8 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, voxel_downsample, Neighbourhood, NormalOptions, Orientation};
 
-/// `sweeps` scanner-like sweeps of 1000 × 1000 samples (0.05 mm along the line, 0.1 mm
-/// between profiles) over a wavy surface, the sweeps shifted 5 mm apart so they overlap (mm).
+/// `sweeps` scanner-like sweeps of `rows` × `cols` samples (`pitch` mm along the line, twice
+/// that between profiles) over a wavy surface, the sweeps shifted 5 mm apart so they overlap.
 fn sweeps(sweeps: usize, cols: usize, rows: usize, pitch: f32) -> PointCloud {
     let n = sweeps * rows * cols;
     let at = |i: usize| {
@@ -38,8 +38,9 @@ fn bench_voxel(c: &mut Criterion) {
 }
 
 fn bench_normals(c: &mut Criterion) {
-    // 401 × 401 samples at 0.5 mm: 161 k points, spaced like the demo's voxelled cloud.
-    let cloud = sweeps(1, 401, 401, 0.25);
+    // 401 × 401 samples, 0.35 × 0.7 mm apart: 161 k points at about the density of the demo's
+    // 0.5 mm voxelled surfaces (≈ 29 points within 1.5 mm).
+    let cloud = sweeps(1, 401, 401, 0.35);
     let mut g = c.benchmark_group("normals_161k");
     g.sample_size(10);
     g.throughput(Throughput::Elements(cloud.len() as u64));
