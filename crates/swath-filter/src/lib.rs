@@ -8,7 +8,10 @@
 //! - [`normals`]: PCA normals from k nearest or hybrid radius neighbourhoods, oriented toward
 //!   each point's recorded sensor position, with covariance eigenvalues and surface variation;
 //! - [`neighbours`]: the neighbourhood choice and the k-d tree (kiddo) they share;
-//! - [`keep`]: how a filter drops points (organised clouds keep their grid).
+//! - [`keep`]: how a filter drops points (organised clouds keep their grid);
+//! - inside: `voxel_group` (per-chunk hash numbering of voxel keys, a stable counting sort),
+//!   `voxel_stream` (the voxel sums in two streaming passes), `eigen3` (closed-form symmetric
+//!   3 × 3 eigen-solution for the normals).
 //!
 //! NaN policy, everywhere: points with a non-finite coordinate are **skipped** (an organised
 //! cloud marks invalid samples with NaN); they never enter a tree or an average. A cloud with
