@@ -17,6 +17,7 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use rayon::prelude::*;
 use swath_cloud::{PointCloud, Scalar};
 
+use crate::eigen3::smallest_eigen;
 use crate::error::{Error, Result};
 use crate::neighbours::{Neighbourhood, PointTree};
 
@@ -97,6 +98,10 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     }
     let tree = PointTree::new(cloud, "normals")?;
     let hood = options.neighbourhood;
+    let hint = match hood {
+        Neighbourhood::Nearest { k } => tree.knn_radius_hint(&cloud.positions, k),
+        Neighbourhood::Hybrid { .. } => 0.0,
+    };
     let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
         .into_par_iter()
         .map_init(Vec::new, |found, i| {
@@ -112,7 +117,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
             if !toward.iter().all(|v| v.is_finite()) {
                 return None;
             }
-            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, found)?;
+            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, hint, found)?;
             let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
             let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
             Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
@@ -141,18 +146,23 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
 }
 
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
-/// `p`'s neighbours; `None` with fewer than three neighbours.
+/// `p`'s neighbours (k nearest through a radius search of `radius_hint` mm first); `None` with
+/// fewer than three neighbours.
 fn pca(
     cloud: &PointCloud,
     tree: &PointTree,
     p: &[f32; 3],
     hood: Neighbourhood,
+    radius_hint: f64,
     found: &mut Vec<(f32, usize)>,
 ) -> Option<(Vector3<f64>, [f32; 3])> {
     // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
     let origin = Vector3::from(p.map(f64::from));
     let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
-    tree.neighbours(p, hood, found);
+    match hood {
+        Neighbourhood::Nearest { k } => tree.nearest_with_radius_hint(p, k, radius_hint, found),
+        Neighbourhood::Hybrid { .. } => tree.neighbours(p, hood, found),
+    }
     for &(_, j) in found.iter() {
         let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
         n += 1;
@@ -164,10 +174,17 @@ fn pca(
     }
     let mean = sum / n as f64;
     let covariance = outer / n as f64 - mean * mean.transpose();
-    let eigen = SymmetricEigen::new(covariance);
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
-    let normal = eigen.eigenvectors.column(order[0]).normalize();
-    let values = order.map(|k| eigen.eigenvalues[k].max(0.0) as f32);
+    let upper: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| covariance[(r, c)]));
+    let (normal, values) = match smallest_eigen(&upper) {
+        Some((values, normal)) => (Vector3::from(normal), values),
+        None => {
+            // λ0 (nearly) double or a degenerate matrix: the iterative solver decides.
+            let eigen = SymmetricEigen::new(covariance);
+            let mut order = [0usize, 1, 2];
+            order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+            (eigen.eigenvectors.column(order[0]).normalize(), order.map(|k| eigen.eigenvalues[k]))
+        }
+    };
+    let values = values.map(|v| v.max(0.0) as f32);
     Some((normal, values))
 }
