@@ -13,6 +13,21 @@ pub enum Error {
     /// A calibration refused its input or did not converge.
     #[error("calibration: {0}")]
     Calib(#[from] swath_calib::Error),
+    /// Filtering (voxel downsampling, normals) refused its input.
+    #[error("filter: {0}")]
+    Filter(#[from] swath_filter::Error),
+    /// Registration refused its input.
+    #[error("registration: {0}")]
+    Register(#[from] swath_register::Error),
+    /// Surface reconstruction (fusion, smoothing) refused its input.
+    #[error("meshing: {0}")]
+    Reconstruct(#[from] swath_reconstruct::Error),
+    /// The deviation from a reference refused its input.
+    #[error("deviation: {0}")]
+    Deviation(#[from] swath_deviation::Error),
+    /// A mesh query (the reference's signed distances) refused its mesh.
+    #[error("mesh: {0}")]
+    Mesh(#[from] swath_mesh::Error),
     /// Reading or writing a file failed.
     #[error(transparent)]
     Io(#[from] swath_io::Error),

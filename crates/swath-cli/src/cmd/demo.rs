@@ -8,6 +8,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use swath::jobs::steel_node_reconstruct::{
+    reconstruct, ReconstructOptions, Reconstruction, RegistrationOutcome, CREASE_MARGIN_MM,
+};
 use swath::jobs::steel_node_scan::{PreparedScene, Reference, ScanJob, SweepResult};
 use swath::jobs::streamed_scan::{scan_to_files, StreamedScan, SweepSummary};
 use swath::jobs::twin_calibration::{calibrate_on_twin, TwinCalibration};
@@ -16,6 +19,7 @@ use swath::jobs::twin_cell::{CalibrationError, TwinCell};
 use swath_cell::CellConfig;
 use swath_cloud::PointCloud;
 use swath_io::WriteOptions;
+use swath::render::{render_mesh_coloured, Colouring, Ramp, View};
 use swath_twin::distance::DistanceStats;
 
 use crate::cmd::inputs::{load_scene, parse_xyz};
@@ -26,6 +30,10 @@ const NOMINAL_PROFILE_STEP: usize = 10;
 
 /// `cloud.png` draws every this-many-th valid point (millions of points still, a few MB).
 const PICTURE_POINT_STEP: usize = 4;
+
+/// Each sweep is voxelled at this size as it streams in, for registration and fusion (mm; the
+/// steel-node system's 0.5 mm).
+const VOXEL_MM: f64 = 0.5;
 
 /// Arguments of `swath demo`.
 #[derive(Debug, clap::Args)]
@@ -81,45 +89,81 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     let prepared = PreparedScene::new(&job.scene)?;
     let scene_seconds = t.elapsed().as_secs_f64();
 
-    let (scan, picture_points) = run_sweeps(&job, &prepared, &reference, &args.out, json)?;
+    let (scan, picture_points, voxelled) = run_sweeps(&job, &prepared, &reference, &args.out, json)?;
     let t = Instant::now();
     scan.join_into(&args.out.join("cloud.ply"))?;
     let picture = crate::picture::draw(&picture_points, crate::picture::ColourBy::Height, &swath::render::View::default())?;
     crate::picture::write_picture(&args.out.join("cloud.png"), &picture)?;
     let merge_seconds = t.elapsed().as_secs_f64();
+    drop(picture_points);
+
+    let reconstruction = reconstruct_with_progress(&voxelled, &job.scene.mesh, json)?;
+    write_reconstruction(&reconstruction, &args.out)?;
 
     let seconds = Seconds { scene: scene_seconds, merge: merge_seconds, total: started.elapsed().as_secs_f64() };
-    let summary = summarise(args, &job, &calibration, &error, &scan, &seconds);
+    let mut summary = summarise(args, &job, &calibration, &error, &scan, &seconds);
+    add_reconstruction(&mut summary, &reconstruction, &voxelled);
     std::fs::write(args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?).context("writing summary.json")?;
     if json {
         print_json(&summary);
     } else {
         print_summary(&scan, &summary);
+        print_reconstruction(&summary);
     }
     Ok(())
 }
 
-/// Streams the sweeps to their files; returns the scan and every
-/// [`PICTURE_POINT_STEP`]-th valid point for the picture.
+/// Streams the sweeps to their files; returns the scan, every [`PICTURE_POINT_STEP`]-th valid
+/// point for the picture, and each sweep voxelled at [`VOXEL_MM`].
 fn run_sweeps(
     job: &ScanJob,
     prepared: &PreparedScene,
     reference: &Reference,
     out: &Path,
     json: bool,
-) -> Result<(StreamedScan, PointCloud)> {
+) -> Result<(StreamedScan, PointCloud, Vec<PointCloud>)> {
     let bar = count_bar(job.paths.len() as u64, "sweeps", json);
     bar.set_message(format!("sweep 1/{}", job.paths.len()));
     let mut picture = Vec::new();
+    let mut voxelled = Vec::new();
+    let mut voxel_error = None;
     let mut on_sweep = |r: &SweepResult| {
         let valid = r.cloud.positions.iter().filter(|p| p.iter().all(|v| v.is_finite()));
         picture.extend(valid.step_by(PICTURE_POINT_STEP).copied());
+        match swath_filter::voxel_downsample(&r.cloud, VOXEL_MM) {
+            Ok(cloud) => voxelled.push(cloud),
+            Err(e) => voxel_error = voxel_error.take().or(Some(format!("voxelling sweep {}: {e}", r.index))),
+        }
         bar.inc(1);
         bar.set_message(format!("sweep {}/{}", (r.index + 2).min(job.paths.len()), job.paths.len()));
     };
     let scan = scan_to_files(job, prepared, Some(reference), out, &mut on_sweep)?;
     bar.finish_and_clear();
-    Ok((scan, PointCloud::from_positions(picture)))
+    if let Some(e) = voxel_error {
+        anyhow::bail!(e);
+    }
+    Ok((scan, PointCloud::from_positions(picture), voxelled))
+}
+
+/// Registration, fusion, smoothing and deviation of the voxelled sweeps, behind a spinner.
+fn reconstruct_with_progress(voxelled: &[PointCloud], truth: &swath_mesh::TriMesh, json: bool) -> Result<Reconstruction> {
+    let bar = count_bar(1, "reconstruction", json);
+    bar.set_message("multiway registration, TSDF fusion, Taubin, deviation");
+    let result = reconstruct(voxelled, truth, &ReconstructOptions::default()).context("reconstructing the sweeps");
+    bar.finish_and_clear();
+    result
+}
+
+/// Writes `mesh.stl`, `mesh.ply` and `deviation.png` (the mesh coloured by |deviation|, green
+/// within the tolerance, red beyond twice it).
+fn write_reconstruction(r: &Reconstruction, out: &Path) -> Result<()> {
+    swath_io::write_mesh_file(&out.join("mesh.stl"), &r.mesh, &WriteOptions::default())?;
+    swath_io::write_mesh_file(&out.join("mesh.ply"), &r.mesh, &WriteOptions::default())?;
+    let tolerance = r.deviation.stats.tolerance_mm as f32;
+    let magnitude: Vec<f32> = r.deviation.distances.iter().map(|d| d.abs()).collect();
+    let colouring = Colouring { values: Some(&magnitude), label: "|deviation| mm", range: Some([0.0, 2.0 * tolerance]) };
+    let view = View { ramp: Ramp::Traffic, ..View::default() };
+    crate::picture::write_picture(&out.join("deviation.png"), &render_mesh_coloured(&r.mesh, &colouring, &view))
 }
 
 /// Wall-clock seconds outside the sweeps.
@@ -204,7 +248,7 @@ fn summarise(
             "total": seconds.total,
         },
         "peak_memory_mb": peak_memory_mb(),
-        "files": ["scene.stl", "cloud.ply", "cloud.png", "summary.json"],
+        "files": ["scene.stl", "cloud.ply", "cloud.png", "mesh.stl", "mesh.ply", "deviation.png", "summary.json"],
     })
 }
 
@@ -277,4 +321,93 @@ fn print_summary(scan: &StreamedScan, summary: &serde_json::Value) {
         summary["peak_memory_mb"].as_f64().map_or("unknown".to_string(), |mb| format!("{mb:.0} MB")),
         summary["out"].as_str().unwrap_or(""),
     ));
+}
+
+fn deviation_json(s: &swath_deviation::DeviationStats) -> serde_json::Value {
+    serde_json::json!({
+        "vertices": s.count,
+        "mean_mm": s.mean_mm,
+        "rms_mm": s.rms_mm,
+        "p95_mm": s.p95_abs_mm,
+        "max_mm": s.max_abs_mm,
+        "tolerance_mm": s.tolerance_mm,
+        "within_tolerance_share": s.within_tolerance_share,
+    })
+}
+
+fn registration_json(outcome: &RegistrationOutcome, voxelled: &[PointCloud]) -> serde_json::Value {
+    let voxelled_points: Vec<usize> = voxelled.iter().map(PointCloud::len).collect();
+    match outcome {
+        RegistrationOutcome::Registered(m) => serde_json::json!({
+            "method": "multiway: point-to-plane ICP of the overlapping pairs, pose graph with pruning, refinement pass",
+            "status": "registered",
+            "poses": m.reference_from_scan.iter().map(swath_geom::matrix_rows).collect::<Vec<_>>(),
+            "rms_before_mm": m.rms_before_mm,
+            "rms_after_mm": m.rms_after_mm,
+            "edges": m.edges.iter().filter(|e| e.failure.is_none()).count(),
+            "pruned_edges": m.edges.iter().filter(|e| e.pruned).count(),
+            "failed_pairs": m.edges.iter().filter(|e| e.failure.is_some()).count(),
+            "voxel_mm": VOXEL_MM,
+            "voxelled_points": voxelled_points,
+        }),
+        RegistrationOutcome::Refused(reason) => serde_json::json!({
+            "method": "multiway: point-to-plane ICP of the overlapping pairs, pose graph with pruning, refinement pass",
+            "status": "refused",
+            "reason": reason,
+            "voxel_mm": VOXEL_MM,
+            "voxelled_points": voxelled_points,
+        }),
+    }
+}
+
+/// Adds the reconstruction's figures to the summary (registration, mesh, deviation, seconds).
+fn add_reconstruction(summary: &mut serde_json::Value, r: &Reconstruction, voxelled: &[PointCloud]) {
+    summary["registration"] = registration_json(&r.registration, voxelled);
+    summary["mesh"] = serde_json::json!({
+        "method": "TSDF along each point's sensor ray (0.5 mm voxels), marching tetrahedra, Taubin 10 × 0.5 / −0.53",
+        "vertices": r.mesh.vertices.len(),
+        "triangles": r.mesh.triangles.len(),
+        "files": ["mesh.stl", "mesh.ply"],
+    });
+    let mut deviation = deviation_json(&r.deviation.stats);
+    deviation["reference"] = "the twin's true scene (signed, positive outside; every vertex)".into();
+    deviation["away_from_creases"] = r.away_from_creases.as_ref().map_or(serde_json::Value::Null, deviation_json);
+    deviation["crease_margin_mm"] = f64::from(CREASE_MARGIN_MM).into();
+    summary["deviation"] = deviation;
+    let s = &r.seconds;
+    for (key, value) in [("register", s.register), ("fuse", s.fuse), ("smooth", s.smooth), ("deviation", s.deviation)] {
+        summary["seconds"][key] = value.into();
+    }
+    summary["peak_memory_mb"] = peak_memory_mb().into();
+}
+
+fn print_reconstruction(summary: &serde_json::Value) {
+    let f = |v: &serde_json::Value| v.as_f64().map_or(String::new(), |v| format!("{v:.4}"));
+    let r = &summary["registration"];
+    let registration = if r["status"] == "registered" {
+        format!(
+            "registration: {} sweeps, scan-to-scan RMS {} → {} mm ({} edges, {} pruned)",
+            r["poses"].as_array().map_or(0, Vec::len),
+            f(&r["rms_before_mm"]),
+            f(&r["rms_after_mm"]),
+            r["edges"],
+            r["pruned_edges"],
+        )
+    } else {
+        let reason = r["reason"].as_str().unwrap_or("");
+        let short: String = reason.chars().take(240).collect();
+        let more = if short.len() < reason.len() { "… (summary.json has every figure)" } else { "" };
+        format!("registration refused, sweeps fused as the cell posed them: {short}{more}")
+    };
+    crate::output::emit(&format!(
+        "\n{registration}\nfused mesh: {} vertices, {} triangles (mesh.stl, mesh.ply, deviation.png)\n\n",
+        summary["mesh"]["vertices"], summary["mesh"]["triangles"]
+    ));
+    let d = &summary["deviation"];
+    let mut t = Table::new(&["mesh vs true scene", "vertices", "mean mm", "RMS mm", "P95 mm", "max mm", "within tol."]);
+    for (name, s) in [("every vertex".to_string(), d), (format!("> {} mm from a crease", d["crease_margin_mm"]), &d["away_from_creases"])] {
+        let share = s["within_tolerance_share"].as_f64().map_or(String::new(), |v| format!("{:.2} %", 100.0 * v));
+        t.row(&[name, s["vertices"].to_string(), f(&s["mean_mm"]), f(&s["rms_mm"]), f(&s["p95_mm"]), f(&s["max_mm"]), share]);
+    }
+    t.print();
 }

@@ -11,11 +11,14 @@
 //!   `swath simulate --plan calibration` → `swath calibrate time` does it.
 //! - [`steel_node_scan`]: the steel-node job — six sweeps, acquisition, accuracy per sweep.
 //! - [`streamed_scan`]: the steel-node job streamed to disk, one sweep in memory at a time.
+//! - [`steel_node_reconstruct`]: the voxelled sweeps → multiway registration → TSDF mesh →
+//!   Taubin → deviation from the reference.
 //! - [`ply_concat`]: sweep PLY files joined into one without loading them.
 
 pub mod capture_setup;
 pub mod ply_concat;
 pub mod session_sweeps;
+pub mod steel_node_reconstruct;
 pub mod steel_node_scan;
 pub mod streamed_scan;
 pub mod twin_calibration;
