@@ -212,8 +212,9 @@ def o3d_pipeline(a):
     o3d.io.write_triangle_mesh(a.stl, mesh)
     steps["write_s"] = time.perf_counter() - t
     total = time.perf_counter() - start
-    return dict(n_in=n_in, n_out=len(mesh.triangles), read_s=steps["read_s"], op_s=total - steps["read_s"],
-                total_s=total, stl=a.stl, **steps)
+    read_s = steps.pop("read_s")
+    return dict(n_in=n_in, n_out=len(mesh.triangles), read_s=read_s, op_s=total - read_s, total_s=total, stl=a.stl,
+                **{k: round(v, 3) for k, v in steps.items()})
 
 
 # ---- small_gicp --------------------------------------------------------------------------
