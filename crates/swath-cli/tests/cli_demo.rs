@@ -36,6 +36,9 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     }
     assert!(std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len() > 1000);
     check_calibration(&summary);
+    // Measured (seed 1): 0.0553 mm; the calibration's mount error (0.1 mm, seen differently by
+    // each sweep) is most of it.
+    check_reconstruction(&out, &summary, (0.04, 0.07));
     // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds (module doc).
     check_accuracy(&summary, (1.26, 1.28));
     assert!(summary["nominal_accuracy"]["points"].as_u64().expect("points") > 5000);
@@ -56,6 +59,37 @@ fn check_files(out: &Path, summary: &serde_json::Value) {
     }
     assert_eq!(info(&out.join("cloud.ply"))["points"].as_u64(), Some(total));
     assert_eq!(summary["valid_points"].as_u64(), Some(total));
+}
+
+/// The fused mesh as `swath info` reads it (welded: one vertex per point of `mesh.ply`, the same
+/// triangles in `mesh.stl`), the deviation picture, and the mesh's deviation from the true
+/// scene away from creases: RMS within `rms_mm`, and the registration's figures.
+fn check_reconstruction(out: &Path, summary: &serde_json::Value, rms_mm: (f64, f64)) {
+    let mesh = &summary["mesh"];
+    let ply = info(&out.join("mesh.ply"));
+    assert_eq!(ply["points"], mesh["vertices"], "{ply}");
+    assert_eq!(ply["triangles"], mesh["triangles"], "{ply}");
+    assert!(mesh["triangles"].as_u64().expect("triangles") > mesh["vertices"].as_u64().expect("vertices"), "welded: {mesh}");
+    assert_eq!(info(&out.join("mesh.stl"))["triangles"], mesh["triangles"]);
+    assert!(std::fs::metadata(out.join("deviation.png")).expect("deviation.png").len() > 10_000);
+    let away = &summary["deviation"]["away_from_creases"];
+    let rms = away["rms_mm"].as_f64().expect("rms");
+    assert!(rms > rms_mm.0 && rms < rms_mm.1, "mesh RMS to the true scene away from creases {rms} mm: {away}");
+    let every = summary["deviation"]["rms_mm"].as_f64().expect("rms");
+    assert!(every >= rms, "creases only add error: {every} vs {rms}");
+    let registration = &summary["registration"];
+    assert_eq!(registration["voxelled_points"].as_array().map(Vec::len), Some(6), "{registration}");
+    if registration["status"] == "registered" {
+        let poses = registration["poses"].as_array().expect("poses");
+        assert_eq!(poses.len(), 6);
+        assert_eq!(poses[0], serde_json::json!([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]));
+        let (before, after) =
+            (registration["rms_before_mm"].as_f64().expect("before"), registration["rms_after_mm"].as_f64().expect("after"));
+        assert!(after < before, "registration lowers the scan-to-scan RMS: {before} → {after}");
+    } else {
+        assert_eq!(registration["status"], "refused", "{registration}");
+        assert!(!registration["reason"].as_str().expect("reason").is_empty());
+    }
 }
 
 /// The cloud's RMS to the true surface with the calibrated cell — seed 1 measured 0.0702 mm
@@ -175,6 +209,8 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     // Measured: calibrated 0.0703 mm (the scaled-down demo's 0.0702 at the same seed),
     // nominal 1.244 mm (every 10th profile).
     check_accuracy(&summary, (1.22, 1.27));
+    // Measured: 0.0513 mm away from creases (every vertex 0.0537 mm).
+    check_reconstruction(&out, &summary, (0.04, 0.065));
     // Peak resident memory, measured by the process itself (VmHWM): 490 MB; budget 1.2 GB.
     match summary["peak_memory_mb"].as_f64() {
         Some(mb) => assert!(mb > 300.0 && mb < 1200.0, "peak memory {mb} MB"),

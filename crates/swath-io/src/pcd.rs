@@ -333,6 +333,7 @@ fn field_spec(c: &OutCol) -> Vec<(String, &'static str, &'static str)> {
         OutCol::U16(_, n) => vec![(n.to_string(), "2", "U")],
         OutCol::U32(_, n) => vec![(n.to_string(), "4", "U")],
         OutCol::F32(_, n) => vec![(n.to_string(), "4", "F")],
+        OutCol::Byte(_, n) => vec![(n.to_string(), "1", "U")],
     }
 }
 

@@ -195,7 +195,7 @@ pub fn write_xyz(out: &mut dyn Write, sink_name: &str, cloud: &PointCloud, delim
         .flat_map(|c| match c {
             OutCol::Triple(_, n) => n.to_vec(),
             OutCol::U16(_, n) | OutCol::U32(_, n) => vec![*n],
-            OutCol::F32(_, n) => vec![*n],
+            OutCol::F32(_, n) | OutCol::Byte(_, n) => vec![*n],
         })
         .collect();
     let io = |e| Error::Io { action: "write", path: sink_name.to_string(), source: e };

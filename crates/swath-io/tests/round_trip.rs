@@ -418,3 +418,32 @@ fn ply_with_no_vertices_and_no_final_newline_is_an_empty_cloud() {
     let empty = ply::ply_bytes(&PointCloud::default(), None, PlyEncoding::BinaryLittleEndian).unwrap();
     assert!(ply::read_ply(&empty, "e.ply").unwrap().cloud.is_empty());
 }
+
+#[test]
+fn colour_channels_of_whole_numbers_are_written_as_bytes_and_read_back() {
+    // Viewers expect `uchar red green blue`; a channel with a fraction stays float (no loss).
+    let mut c = PointCloud::from_positions(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]]);
+    let channel = |name: &str, values: Vec<f32>| Scalar { name: name.to_string(), values };
+    c.scalars = vec![
+        channel("red", vec![0.0, 128.0, 255.0]),
+        channel("green", vec![255.0, 0.0, 7.0]),
+        channel("blue", vec![0.5, 1.0, 2.0]),
+        channel("deviation_mm", vec![1.0, 2.0, 3.0]),
+    ];
+    for enc in [PlyEncoding::Ascii, PlyEncoding::BinaryLittleEndian, PlyEncoding::BinaryBigEndian] {
+        let bytes = ply::ply_bytes(&c, None, enc).unwrap();
+        let end = bytes.windows(11).position(|w| w == b"end_header\n").unwrap() + 11;
+        let header = std::str::from_utf8(&bytes[..end]).unwrap();
+        assert!(
+            header.contains("property uchar red\nproperty uchar green\nproperty float blue\nproperty float deviation_mm\n"),
+            "{header}"
+        );
+        let back = ply::read_ply(&bytes, "c.ply").unwrap();
+        assert_same_cloud(&c, &back.cloud);
+    }
+    for ascii in [false, true] {
+        let bytes = pcd::pcd_bytes(&c, &Iso3::identity(), ascii).unwrap();
+        let back = pcd::read_pcd(&bytes, "c.pcd").unwrap();
+        assert_same_cloud(&c, &back.cloud);
+    }
+}

@@ -8,18 +8,16 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use swath::jobs::steel_node_reconstruct::{
-    reconstruct, ReconstructOptions, Reconstruction, RegistrationOutcome, CREASE_MARGIN_MM,
-};
+use swath::jobs::steel_node_reconstruct::{reconstruct, ReconstructOptions, Reconstruction, RegistrationOutcome, CREASE_MARGIN_MM};
 use swath::jobs::steel_node_scan::{PreparedScene, Reference, ScanJob, SweepResult};
 use swath::jobs::streamed_scan::{scan_to_files, StreamedScan, SweepSummary};
 use swath::jobs::twin_calibration::{calibrate_on_twin, TwinCalibration};
 use swath::jobs::twin_calibration_capture::CalibrationCapture;
 use swath::jobs::twin_cell::{CalibrationError, TwinCell};
+use swath::render::{render_mesh_coloured, Colouring, Ramp, View};
 use swath_cell::CellConfig;
 use swath_cloud::PointCloud;
 use swath_io::WriteOptions;
-use swath::render::{render_mesh_coloured, Colouring, Ramp, View};
 use swath_twin::distance::DistanceStats;
 
 use crate::cmd::inputs::{load_scene, parse_xyz};

@@ -15,6 +15,17 @@ pub(crate) enum OutCol<'a> {
     U16(&'a [u16], &'static str),
     U32(&'a [u32], &'static str),
     F32(&'a [f32], &'a str),
+    /// A colour channel (`red`, `green`, `blue`, `alpha`) whose values are all whole numbers
+    /// 0 … 255: written as one byte, as viewers expect colours.
+    Byte(&'a [f32], &'a str),
+}
+
+/// Scalar names written as one byte when every value is a whole number 0 … 255.
+const COLOUR_CHANNELS: [&str; 4] = ["red", "green", "blue", "alpha"];
+
+/// True when `values` fit a byte exactly (the colour channels' test).
+fn fits_a_byte(values: &[f32]) -> bool {
+    values.par_iter().all(|&v| (0.0..=255.0).contains(&v) && v.fract() == 0.0)
 }
 
 impl OutCol<'_> {
@@ -22,6 +33,7 @@ impl OutCol<'_> {
         match self {
             OutCol::Triple(..) => 12,
             OutCol::U16(..) => 2,
+            OutCol::Byte(..) => 1,
             OutCol::U32(..) | OutCol::F32(..) => 4,
         }
     }
@@ -62,7 +74,13 @@ pub(crate) fn out_columns(cloud: &PointCloud) -> Vec<OutCol<'_>> {
     if let Some(s) = &cloud.sensor_position {
         cols.push(OutCol::Triple(s, ["sensor_x", "sensor_y", "sensor_z"]));
     }
-    cols.extend(cloud.scalars.iter().map(|s| OutCol::F32(&s.values, &s.name)));
+    cols.extend(cloud.scalars.iter().map(|s| {
+        if COLOUR_CHANNELS.contains(&s.name.as_str()) && fits_a_byte(&s.values) {
+            OutCol::Byte(&s.values, &s.name)
+        } else {
+            OutCol::F32(&s.values, &s.name)
+        }
+    }));
     cols
 }
 
@@ -86,6 +104,8 @@ pub(crate) fn encode_binary(cols: &[OutCol], range: std::ops::Range<usize>, stri
                 OutCol::F32(v, _) => {
                     scatter(chunk, stride, offset, &v[start..end], |x: f32| if big { x.to_be_bytes() } else { x.to_le_bytes() })
                 }
+                // The values were checked to be whole numbers 0 … 255 (`fits_a_byte`).
+                OutCol::Byte(v, _) => scatter(chunk, stride, offset, &v[start..end], |x: f32| [x as u8]),
             }
             offset += c.size();
         }
@@ -136,6 +156,7 @@ fn ascii_record(cols: &[OutCol], i: usize, sep: u8, text: &mut Vec<u8>) {
             OutCol::U16(v, _) => write!(text, "{}", v[i]),
             OutCol::U32(v, _) => write!(text, "{}", v[i]),
             OutCol::F32(v, _) => write!(text, "{}", v[i]),
+            OutCol::Byte(v, _) => write!(text, "{}", v[i] as u8),
         };
     }
     text.push(b'\n');

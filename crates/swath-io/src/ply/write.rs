@@ -21,6 +21,7 @@ fn header_text(cloud: &PointCloud, cols: &[OutCol], faces: usize, encoding: PlyE
             OutCol::U16(_, n) => h += &format!("property ushort {n}\n"),
             OutCol::U32(_, n) => h += &format!("property uint {n}\n"),
             OutCol::F32(_, n) => h += &format!("property float {n}\n"),
+            OutCol::Byte(_, n) => h += &format!("property uchar {n}\n"),
         }
     }
     if faces > 0 {

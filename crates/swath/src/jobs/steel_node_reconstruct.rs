@@ -104,8 +104,7 @@ pub fn reconstruct(voxelled: &[PointCloud], reference: &TriMesh, options: &Recon
     seconds.register = t.elapsed().as_secs_f64();
 
     let t = Instant::now();
-    let registered: Vec<PointCloud> =
-        voxelled.iter().enumerate().map(|(i, cloud)| transformed(cloud, &registration.pose(i))).collect();
+    let registered: Vec<PointCloud> = voxelled.iter().enumerate().map(|(i, cloud)| transformed(cloud, &registration.pose(i))).collect();
     let refs: Vec<&PointCloud> = registered.iter().collect();
     let fused = fuse_tsdf(&refs, &options.tsdf, &mut |_, _| {})?;
     seconds.fuse = t.elapsed().as_secs_f64();
