@@ -281,16 +281,15 @@ fn accumulate(
     c: &Vector3<f64>,
     options: &IcpOptions,
 ) -> NormalEquations {
-    let max2 = (options.max_correspondence_mm * options.max_correspondence_mm) as f32;
+    let max_dist = options.max_correspondence_mm as f32;
     let kernel = options.kernel;
     (0..points.positions.len())
         .into_par_iter()
         .fold(NormalEquations::zero, |mut sums, i| {
             let (s, s32) = moved(points, i, pose);
-            let (j, d2) = target.nearest(&s32);
-            if d2 > max2 {
+            let Some((j, _)) = target.nearest_within(&s32, max_dist) else {
                 return sums;
-            }
+            };
             let (s, q) = (s - c, f64v(target.position(j)) - c);
             match options.method {
                 Method::PointToPoint => {
@@ -331,16 +330,15 @@ struct Fit {
 
 /// The final pass: inliers, their residuals and the information matrix.
 fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64>, c: &Vector3<f64>, options: &IcpOptions) -> Fit {
-    let max2 = (options.max_correspondence_mm * options.max_correspondence_mm) as f32;
+    let max_dist = options.max_correspondence_mm as f32;
     let zero = || (NormalEquations::zero(), NormalEquations::zero());
     let (info, geometry) = (0..points.positions.len())
         .into_par_iter()
         .fold(zero, |(mut info, mut geometry), i| {
             let (s, s32) = moved(points, i, pose);
-            let (j, d2) = target.nearest(&s32);
-            if d2 > max2 {
+            let Some((j, _)) = target.nearest_within(&s32, max_dist) else {
                 return (info, geometry);
-            }
+            };
             let q = f64v(target.position(j));
             match target.normal(j).map(f64v) {
                 Some(n) if options.method != Method::PointToPoint => {

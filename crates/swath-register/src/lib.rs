@@ -8,11 +8,12 @@
 //! refused with their figures), [`PreparedTarget`] + [`icp_prepared`] to reuse a target, and
 //! [`information_matrix`] for pose graphs.
 
-pub mod degenerate;
 pub mod cad;
 pub mod cad_error;
+pub mod degenerate;
 pub mod error;
 pub mod gicp;
+mod grid;
 pub mod icp;
 pub mod information;
 pub mod kernel;

@@ -1,5 +1,8 @@
-//! A target cloud prepared once for many registrations: its k-d tree, unit normals and the
-//! centroid the solver linearises about.
+//! A target cloud prepared once for many registrations: its unit normals, the centroid the
+//! solver linearises about, and (built on first use) a voxel grid for searches bounded by the
+//! correspondence distance and a k-d tree for unbounded ones.
+
+use std::sync::OnceLock;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use nalgebra::Vector3;
@@ -7,12 +10,16 @@ use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, Neighbourhood, NormalOptions, Orientation};
 
 use crate::error::{Error, Result};
+use crate::grid::Grid;
 
-/// The target's finite points (those with a finite normal when normals are needed) in a kiddo
-/// tree, with their normals. Build it once with [`PreparedTarget::new`] and register any number
+/// The target's finite points (those with a finite normal when normals are needed) with their
+/// normals; the search structures are built on first use, so preparing is cheap. Build it once with [`PreparedTarget::new`] and register any number
 /// of sources onto it with [`crate::icp_prepared`]. Target frame, mm.
 pub struct PreparedTarget {
-    tree: ImmutableKdTree<f32, 3>,
+    /// `None` if kiddo refused the points (it checks the index width, which `new` checked too).
+    tree: OnceLock<Option<ImmutableKdTree<f32, 3>>>,
+    /// Cells as wide as the first bounded search asked for.
+    grid: OnceLock<Grid>,
     positions: Vec<[f32; 3]>,
     normals: Option<Vec<[f32; 3]>>,
     centroid: Vector3<f64>,
@@ -47,14 +54,9 @@ impl PreparedTarget {
         }
         let positions: Vec<[f32; 3]> = keep.iter().map(|&i| target.positions[i]).collect();
         let normals = normals.map(|n| keep.iter().map(|&i| unit(n[i])).collect());
-        let tree = ImmutableKdTree::new_from_slice(&positions).map_err(|e| Error::BadParameter {
-            what: "target points",
-            value: positions.len() as f64,
-            why: format!("k-d tree: {e:?}"),
-        })?;
         let sum = positions.iter().fold(Vector3::zeros(), |s, p| s + Vector3::from(p.map(f64::from)));
         let centroid = sum / positions.len() as f64;
-        Ok(Self { tree, positions, normals, centroid })
+        Ok(Self { tree: OnceLock::new(), grid: OnceLock::new(), positions, normals, centroid })
     }
 
     /// Number of points held.
@@ -79,8 +81,26 @@ impl PreparedTarget {
 
     /// The nearest held point to `p` (target frame, mm) as `(index, squared distance mm²)`.
     pub fn nearest(&self, p: &[f32; 3]) -> (usize, f32) {
-        let hit = self.tree.query(p).nearest_one::<SquaredEuclidean<f32>>().execute();
-        (hit.item as usize, hit.distance)
+        let tree = self.tree.get_or_init(|| ImmutableKdTree::new_from_slice(&self.positions).ok());
+        if let Some(tree) = tree {
+            let hit = tree.query(p).nearest_one::<SquaredEuclidean<f32>>().execute();
+            return (hit.item as usize, hit.distance);
+        }
+        let d2 = |q: &[f32; 3]| (0..3).map(|a| (q[a] - p[a]) * (q[a] - p[a])).sum::<f32>();
+        self.positions.iter().map(d2).enumerate().fold((0, f32::INFINITY), |best, (i, d)| if d < best.1 { (i, d) } else { best })
+    }
+
+    /// The nearest held point to `p` (target frame, mm) no farther than `max_mm` (finite, > 0)
+    /// as `(index, squared distance mm²)`, or `None`. The first call builds a voxel grid with
+    /// cells of `max_mm`; later calls with a larger bound fall back to the k-d tree.
+    pub fn nearest_within(&self, p: &[f32; 3], max_mm: f32) -> Option<(usize, f32)> {
+        let max2 = max_mm * max_mm;
+        let grid = self.grid.get_or_init(|| Grid::new(&self.positions, max_mm));
+        if max_mm <= grid.cell() {
+            grid.nearest_within(p, max2)
+        } else {
+            Some(self.nearest(p)).filter(|&(_, d2)| d2 <= max2)
+        }
     }
 
     /// Position of held point `i`, mm.

@@ -1,0 +1,154 @@
+//! A voxel-hash grid for nearest-neighbour searches bounded by a maximum distance (ICP's
+//! correspondence search): cells as wide as the bound, points sorted by cell, so the nearest
+//! point within the bound lies in the query's cell or one of its 26 neighbours. Cells that
+//! cannot hold a point nearer than the best so far are skipped before they are looked up.
+//!
+//! Why not kiddo: an unbounded `nearest_one` descends the whole tree (0.5–1 µs a query on
+//! 100 k points here); the bounded grid search visits a few cells of a few points each, and
+//! builds in one sort (BENCHMARKS.md, "Registration, pairwise").
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use rayon::prelude::*;
+
+/// Points grouped by cell of side `cell` mm, target frame.
+pub(crate) struct Grid {
+    cell: f32,
+    inverse: f32,
+    /// Positions sorted by cell, mm.
+    sorted: Vec<[f32; 3]>,
+    /// `sorted[k]` is the caller's point `index[k]`.
+    index: Vec<u32>,
+    /// Cell key → the range of `sorted` it holds.
+    cells: HashMap<u64, (u32, u32), BuildHasherDefault<KeyHasher>>,
+}
+
+impl Grid {
+    /// Groups `positions` (finite, fewer than 2³² — the caller checks) by cells of `cell` mm
+    /// (finite, > 0).
+    pub(crate) fn new(positions: &[[f32; 3]], cell: f32) -> Self {
+        let inverse = 1.0 / cell;
+        let mut keyed: Vec<(u64, u32)> = positions.par_iter().enumerate().map(|(i, p)| (key(coords(p, inverse)), i as u32)).collect();
+        keyed.par_sort_unstable();
+        let sorted = keyed.iter().map(|&(_, i)| positions[i as usize]).collect();
+        let index = keyed.iter().map(|&(_, i)| i).collect();
+        let mut cells = HashMap::with_capacity_and_hasher(keyed.len() / 4, BuildHasherDefault::default());
+        let mut start = 0usize;
+        for k in 1..=keyed.len() {
+            if k == keyed.len() || keyed[k].0 != keyed[start].0 {
+                cells.insert(keyed[start].0, (start as u32, k as u32));
+                start = k;
+            }
+        }
+        Self { cell, inverse, sorted, index, cells }
+    }
+
+    /// The cell side, mm.
+    pub(crate) fn cell(&self) -> f32 {
+        self.cell
+    }
+
+    /// The nearest point to `p` no farther than `sqrt(max2)` (≤ the cell side) as
+    /// `(caller's index, squared distance mm²)`, or `None`.
+    pub(crate) fn nearest_within(&self, p: &[f32; 3], max2: f32) -> Option<(usize, f32)> {
+        let c = coords(p, self.inverse);
+        // Squared distance from p to the lower and upper faces of its cell, per axis.
+        let gap = |a: usize| {
+            let low = p[a] - c[a] as f32 * self.cell;
+            let high = self.cell - low;
+            (low * low, high * high)
+        };
+        let gaps = [gap(0), gap(1), gap(2)];
+        let lower_bound = |d: i32, (low, high): (f32, f32)| match d {
+            -1 => low,
+            1 => high,
+            _ => 0.0,
+        };
+        let mut best = (usize::MAX, max2);
+        for dx in [0, -1, 1] {
+            let bx = lower_bound(dx, gaps[0]);
+            for dy in [0, -1, 1] {
+                let by = bx + lower_bound(dy, gaps[1]);
+                for dz in [0, -1, 1] {
+                    let bound = by + lower_bound(dz, gaps[2]);
+                    if bound > best.1 {
+                        continue;
+                    }
+                    let Some(&(start, end)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) else { continue };
+                    for k in start as usize..end as usize {
+                        let q = self.sorted[k];
+                        let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+                        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                        if d2 <= best.1 && (d2 < best.1 || best.0 == usize::MAX || k < best.0) {
+                            best = (k, d2);
+                        }
+                    }
+                }
+            }
+        }
+        (best.0 != usize::MAX).then(|| (self.index[best.0] as usize, best.1))
+    }
+}
+
+/// Integer cell coordinates of `p` (saturating far outside ±2²⁰ cells, where keys may alias:
+/// aliased cells only cost a few distance checks, never a wrong answer, since every candidate's
+/// distance is measured).
+fn coords(p: &[f32; 3], inverse: f32) -> [i32; 3] {
+    p.map(|v| (v * inverse).floor() as i32)
+}
+
+/// 21 bits per axis.
+fn key(c: [i32; 3]) -> u64 {
+    let bits = |v: i32| (v as u64) & 0x1f_ffff;
+    bits(c[0]) | bits(c[1]) << 21 | bits(c[2]) << 42
+}
+
+/// A fast mixer for the cell keys (std's SipHash costs more than the search itself).
+#[derive(Default)]
+pub(crate) struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(self.0.rotate_left(8) ^ u64::from(b));
+        }
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        let h = (v ^ (v >> 31)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        self.0 = h ^ (h >> 29);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Brute force against the grid on a small random-ish cloud.
+    #[test]
+    fn matches_brute_force() {
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 40) as f32 / (1u64 << 24) as f32) * 10.0 - 5.0
+        };
+        let points: Vec<[f32; 3]> = (0..2000).map(|_| [next(), next(), next()]).collect();
+        let grid = Grid::new(&points, 1.0);
+        for _ in 0..2000 {
+            let p = [next(), next(), next()];
+            let brute = points
+                .iter()
+                .enumerate()
+                .map(|(i, q)| (i, (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)))
+                .filter(|&(_, d2)| d2 <= 1.0)
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            let got = grid.nearest_within(&p, 1.0);
+            assert_eq!(got.map(|g| g.1), brute.map(|b| b.1), "at {p:?}");
+        }
+    }
+}
