@@ -8,6 +8,8 @@
 //! - [`normals`]: PCA normals from k nearest or hybrid radius neighbourhoods, oriented toward
 //!   each point's recorded sensor position, with covariance eigenvalues and surface variation;
 //! - [`neighbours`]: the neighbourhood choice and the k-d tree (kiddo) they share;
+//! - [`grid`]: a voxel-hash grid for searches bounded by a distance (hybrid normals, ICP's
+//!   correspondences), faster there than the tree;
 //! - [`keep`]: how a filter drops points (organised clouds keep their grid);
 //! - inside: `voxel_group` (per-chunk hash numbering of voxel keys, a stable counting sort),
 //!   `voxel_stream` (the voxel sums in two streaming passes), `eigen3` (closed-form symmetric
@@ -20,6 +22,7 @@
 pub mod crop;
 mod eigen3;
 pub mod error;
+pub mod grid;
 pub mod keep;
 pub mod neighbours;
 pub mod normals;
@@ -31,6 +34,7 @@ mod voxel_stream;
 
 pub use crop::{crop, crop_mask, OrientedBox};
 pub use error::{Error, Result};
+pub use grid::CellGrid;
 pub use keep::keep_mask;
 pub use neighbours::{Neighbourhood, PointTree};
 pub use normals::{estimate_normals, Features, NormalOptions, Orientation};

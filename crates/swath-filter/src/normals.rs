@@ -19,6 +19,7 @@ use swath_cloud::{PointCloud, Scalar};
 
 use crate::eigen3::smallest_eigen;
 use crate::error::{Error, Result};
+use crate::grid::CellGrid;
 use crate::neighbours::{Neighbourhood, PointTree};
 
 /// Which way a normal is turned.
@@ -96,12 +97,8 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     if let Some(v) = viewpoint.filter(|v| !v.iter().all(|x| x.is_finite())) {
         return Err(Error::InvalidParameter { name: "viewpoint", value: format!("{v:?}"), rule: "must be finite" });
     }
-    let tree = PointTree::new(cloud, "normals")?;
     let hood = options.neighbourhood;
-    let hint = match hood {
-        Neighbourhood::Nearest { k } => tree.knn_radius_hint(&cloud.positions, k),
-        Neighbourhood::Hybrid { .. } => 0.0,
-    };
+    let search = Search::new(cloud, hood)?;
     let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
         .into_par_iter()
         .map_init(Vec::new, |found, i| {
@@ -117,7 +114,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
             if !toward.iter().all(|v| v.is_finite()) {
                 return None;
             }
-            let (normal, eigenvalues) = pca(cloud, &tree, &p, hood, hint, found)?;
+            let (normal, eigenvalues) = pca(cloud, &search, &p, hood, found)?;
             let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
             let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
             Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
@@ -145,24 +142,70 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     })
 }
 
+/// The neighbour search: the k-d tree for k nearest (with a radius hint), a [`CellGrid`] of
+/// radius-wide cells over the finite points for the hybrid neighbourhood (a bounded search,
+/// ~2× faster there than kiddo's `within`; BENCHMARKS.md, "Registration, pairwise").
+enum Search {
+    Tree { tree: PointTree, radius_hint: f64 },
+    Grid { grid: CellGrid, index: Vec<u32> },
+}
+
+impl Search {
+    fn new(cloud: &PointCloud, hood: Neighbourhood) -> Result<Self> {
+        match hood {
+            Neighbourhood::Nearest { k } => {
+                let tree = PointTree::new(cloud, "normals")?;
+                let radius_hint = tree.knn_radius_hint(&cloud.positions, k);
+                Ok(Self::Tree { tree, radius_hint })
+            }
+            Neighbourhood::Hybrid { radius_mm, .. } => {
+                if u32::try_from(cloud.len()).is_err() {
+                    return Err(Error::InvalidParameter { name: "points", value: cloud.len().to_string(), rule: "at most 2^32 points" });
+                }
+                let index: Vec<u32> = (0..cloud.len()).filter(|&i| cloud.is_valid(i)).map(|i| i as u32).collect();
+                if index.is_empty() {
+                    return Err(Error::EmptyCloud { stage: "normals", total: cloud.len() });
+                }
+                let points: Vec<[f32; 3]> = index.iter().map(|&i| cloud.positions[i as usize]).collect();
+                Ok(Self::Grid { grid: CellGrid::new(&points, radius_mm as f32), index })
+            }
+        }
+    }
+
+    /// As [`PointTree::neighbours`] (hybrid: the points within the radius, cut to the `max_nn`
+    /// nearest, in no particular order; k nearest through the radius hint).
+    fn neighbours(&self, p: &[f32; 3], hood: Neighbourhood, found: &mut Vec<(f32, usize)>) {
+        match (self, hood) {
+            (Self::Grid { grid, index }, Neighbourhood::Hybrid { radius_mm, max_nn }) => {
+                found.clear();
+                let r2 = (radius_mm * radius_mm) as f32;
+                grid.within(p, r2, |d2, i| found.push((d2, index[i] as usize)));
+                if found.len() > max_nn {
+                    found.select_nth_unstable_by(max_nn - 1, |a, b| a.0.total_cmp(&b.0));
+                    found.truncate(max_nn);
+                }
+            }
+            (Self::Tree { tree, radius_hint }, Neighbourhood::Nearest { k }) => tree.nearest_with_radius_hint(p, k, *radius_hint, found),
+            (Self::Tree { tree, .. }, hood) => tree.neighbours(p, hood, found),
+            (Self::Grid { .. }, _) => found.clear(),
+        }
+    }
+}
+
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
 /// `p`'s neighbours (k nearest through a radius search of `radius_hint` mm first); `None` with
 /// fewer than three neighbours.
 fn pca(
     cloud: &PointCloud,
-    tree: &PointTree,
+    search: &Search,
     p: &[f32; 3],
     hood: Neighbourhood,
-    radius_hint: f64,
     found: &mut Vec<(f32, usize)>,
 ) -> Option<(Vector3<f64>, [f32; 3])> {
     // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
     let origin = Vector3::from(p.map(f64::from));
     let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
-    match hood {
-        Neighbourhood::Nearest { k } => tree.nearest_with_radius_hint(p, k, radius_hint, found),
-        Neighbourhood::Hybrid { .. } => tree.neighbours(p, hood, found),
-    }
+    search.neighbours(p, hood, found);
     for &(_, j) in found.iter() {
         let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
         n += 1;

@@ -13,7 +13,6 @@ pub mod cad_error;
 pub mod degenerate;
 pub mod error;
 pub mod gicp;
-mod grid;
 pub mod icp;
 pub mod information;
 pub mod kernel;

@@ -7,10 +7,9 @@ use std::sync::OnceLock;
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use nalgebra::Vector3;
 use swath_cloud::PointCloud;
-use swath_filter::{estimate_normals, Neighbourhood, NormalOptions, Orientation};
+use swath_filter::{estimate_normals, CellGrid, Neighbourhood, NormalOptions, Orientation};
 
 use crate::error::{Error, Result};
-use crate::grid::Grid;
 
 /// The target's finite points (those with a finite normal when normals are needed) with their
 /// normals; the search structures are built on first use, so preparing is cheap. Build it once with [`PreparedTarget::new`] and register any number
@@ -19,7 +18,7 @@ pub struct PreparedTarget {
     /// `None` if kiddo refused the points (it checks the index width, which `new` checked too).
     tree: OnceLock<Option<ImmutableKdTree<f32, 3>>>,
     /// Cells as wide as the first bounded search asked for.
-    grid: OnceLock<Grid>,
+    grid: OnceLock<CellGrid>,
     positions: Vec<[f32; 3]>,
     normals: Option<Vec<[f32; 3]>>,
     centroid: Vector3<f64>,
@@ -95,7 +94,7 @@ impl PreparedTarget {
     /// cells of `max_mm`; later calls with a larger bound fall back to the k-d tree.
     pub fn nearest_within(&self, p: &[f32; 3], max_mm: f32) -> Option<(usize, f32)> {
         let max2 = max_mm * max_mm;
-        let grid = self.grid.get_or_init(|| Grid::new(&self.positions, max_mm));
+        let grid = self.grid.get_or_init(|| CellGrid::new(&self.positions, max_mm));
         if max_mm <= grid.cell() {
             grid.nearest_within(p, max2)
         } else {

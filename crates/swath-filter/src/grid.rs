@@ -1,19 +1,21 @@
-//! A voxel-hash grid for nearest-neighbour searches bounded by a maximum distance (ICP's
-//! correspondence search): cells as wide as the bound, points sorted by cell, so the nearest
-//! point within the bound lies in the query's cell or one of its 26 neighbours. Cells that
-//! cannot hold a point nearer than the best so far are skipped before they are looked up.
+//! A voxel-hash grid for neighbour searches bounded by a distance (ICP's correspondence search,
+//! the hybrid normal neighbourhood): cells at least as wide as the bound, points sorted by
+//! cell, so every point within the bound lies in the query's cell or one of its 26 neighbours.
+//! Cells that cannot hold a point within the bound (or nearer than the best so far) are
+//! skipped before they are looked up.
 //!
 //! Why not kiddo: an unbounded `nearest_one` descends the whole tree (0.5–1 µs a query on
 //! 100 k points here); the bounded grid search visits a few cells of a few points each, and
 //! builds in one sort (BENCHMARKS.md, "Registration, pairwise").
 
+use std::cell::Cell;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 use rayon::prelude::*;
 
-/// Points grouped by cell of side `cell` mm, target frame.
-pub(crate) struct Grid {
+/// Points grouped by cells of side `cell` mm; queries answer with the caller's indices.
+pub struct CellGrid {
     cell: f32,
     inverse: f32,
     /// Positions sorted by cell, mm.
@@ -24,10 +26,10 @@ pub(crate) struct Grid {
     cells: HashMap<u64, (u32, u32), BuildHasherDefault<KeyHasher>>,
 }
 
-impl Grid {
-    /// Groups `positions` (finite, fewer than 2³² — the caller checks) by cells of `cell` mm
-    /// (finite, > 0).
-    pub(crate) fn new(positions: &[[f32; 3]], cell: f32) -> Self {
+impl CellGrid {
+    /// Groups `positions` (finite, mm) by cells of `cell` mm (finite, > 0); the caller's index
+    /// of a point is its place in `positions` (fewer than 2³² points — the caller checks).
+    pub fn new(positions: &[[f32; 3]], cell: f32) -> Self {
         let inverse = 1.0 / cell;
         let mut keyed: Vec<(u64, u32)> = positions.par_iter().enumerate().map(|(i, p)| (key(coords(p, inverse)), i as u32)).collect();
         keyed.par_sort_unstable();
@@ -45,17 +47,46 @@ impl Grid {
     }
 
     /// The cell side, mm.
-    pub(crate) fn cell(&self) -> f32 {
+    pub fn cell(&self) -> f32 {
         self.cell
     }
 
-    /// The nearest point to `p` no farther than `sqrt(max2)` (≤ the cell side) as
+    /// The nearest point to `p` no farther than `sqrt(max2)` mm (≤ the cell side) as
     /// `(caller's index, squared distance mm²)`, or `None`.
-    pub(crate) fn nearest_within(&self, p: &[f32; 3], max2: f32) -> Option<(usize, f32)> {
+    pub fn nearest_within(&self, p: &[f32; 3], max2: f32) -> Option<(usize, f32)> {
+        let best = Cell::new((usize::MAX, max2));
+        let better = |k: usize, d2: f32| {
+            let (at, least) = best.get();
+            if d2 < least || (d2 == least && (at == usize::MAX || k < at)) {
+                best.set((k, d2));
+            }
+        };
+        self.scan(p, |bound| bound <= best.get().1, better);
+        let (at, d2) = best.get();
+        (at != usize::MAX).then(|| (self.index[at] as usize, d2))
+    }
+
+    /// Calls `visit(squared distance mm², caller's index)` for every point within `sqrt(r2)` mm
+    /// (≤ the cell side) of `p`, in no particular order.
+    pub fn within(&self, p: &[f32; 3], r2: f32, mut visit: impl FnMut(f32, usize)) {
+        self.scan(
+            p,
+            |bound| bound <= r2,
+            |k, d2| {
+                if d2 <= r2 {
+                    visit(d2, self.index[k] as usize);
+                }
+            },
+        );
+    }
+
+    /// Visits `(sorted place, squared distance)` of the points in the 27 cells around `p` whose
+    /// squared distance bound from `p` passes `open` (asked again before every cell).
+    fn scan(&self, p: &[f32; 3], open: impl Fn(f32) -> bool, mut visit: impl FnMut(usize, f32)) {
         let c = coords(p, self.inverse);
         // Squared distance from p to the lower and upper faces of its cell, per axis.
         let gap = |a: usize| {
-            let low = p[a] - c[a] as f32 * self.cell;
+            let low = (p[a] - c[a] as f32 * self.cell).clamp(0.0, self.cell);
             let high = self.cell - low;
             (low * low, high * high)
         };
@@ -65,29 +96,23 @@ impl Grid {
             1 => high,
             _ => 0.0,
         };
-        let mut best = (usize::MAX, max2);
         for dx in [0, -1, 1] {
             let bx = lower_bound(dx, gaps[0]);
             for dy in [0, -1, 1] {
                 let by = bx + lower_bound(dy, gaps[1]);
                 for dz in [0, -1, 1] {
-                    let bound = by + lower_bound(dz, gaps[2]);
-                    if bound > best.1 {
+                    if !open(by + lower_bound(dz, gaps[2])) {
                         continue;
                     }
                     let Some(&(start, end)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) else { continue };
                     for k in start as usize..end as usize {
                         let q = self.sorted[k];
                         let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
-                        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                        if d2 <= best.1 && (d2 < best.1 || best.0 == usize::MAX || k < best.0) {
-                            best = (k, d2);
-                        }
+                        visit(k, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                     }
                 }
             }
         }
-        (best.0 != usize::MAX).then(|| (self.index[best.0] as usize, best.1))
     }
 }
 
@@ -106,7 +131,7 @@ fn key(c: [i32; 3]) -> u64 {
 
 /// A fast mixer for the cell keys (std's SipHash costs more than the search itself).
 #[derive(Default)]
-pub(crate) struct KeyHasher(u64);
+struct KeyHasher(u64);
 
 impl Hasher for KeyHasher {
     fn finish(&self) -> u64 {
@@ -138,7 +163,7 @@ mod tests {
             ((state >> 40) as f32 / (1u64 << 24) as f32) * 10.0 - 5.0
         };
         let points: Vec<[f32; 3]> = (0..2000).map(|_| [next(), next(), next()]).collect();
-        let grid = Grid::new(&points, 1.0);
+        let grid = CellGrid::new(&points, 1.0);
         for _ in 0..2000 {
             let p = [next(), next(), next()];
             let brute = points
@@ -149,6 +174,16 @@ mod tests {
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let got = grid.nearest_within(&p, 1.0);
             assert_eq!(got.map(|g| g.1), brute.map(|b| b.1), "at {p:?}");
+            let mut inside = Vec::new();
+            grid.within(&p, 0.81, |d2, i| inside.push((i, d2)));
+            inside.sort_by_key(|h| h.0);
+            let expected: Vec<(usize, f32)> = points
+                .iter()
+                .enumerate()
+                .map(|(i, q)| (i, (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)))
+                .filter(|&(_, d2)| d2 <= 0.81)
+                .collect();
+            assert_eq!(inside, expected);
         }
     }
 }
