@@ -97,8 +97,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     if let Some(v) = viewpoint.filter(|v| !v.iter().all(|x| x.is_finite())) {
         return Err(Error::InvalidParameter { name: "viewpoint", value: format!("{v:?}"), rule: "must be finite" });
     }
-    let hood = options.neighbourhood;
-    let search = Search::new(cloud, hood)?;
+    let search = Search::new(cloud, options.neighbourhood)?;
     let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
         .into_par_iter()
         .map_init(Vec::new, |found, i| {
@@ -114,7 +113,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
             if !toward.iter().all(|v| v.is_finite()) {
                 return None;
             }
-            let (normal, eigenvalues) = pca(cloud, &search, &p, hood, found)?;
+            let (normal, eigenvalues) = pca(cloud, &search, &p, found)?;
             let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
             let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
             Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
@@ -143,11 +142,12 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
 }
 
 /// The neighbour search: the k-d tree for k nearest (with a radius hint), a [`CellGrid`] of
-/// radius-wide cells over the finite points for the hybrid neighbourhood (a bounded search,
-/// ~2× faster there than kiddo's `within`; BENCHMARKS.md, "Registration, pairwise").
+/// radius-wide cells over the finite points for the hybrid neighbourhood (a bounded search:
+/// hybrid 1.5 mm / 30 normals of 91 k points took 0.12 s against 0.28 s with kiddo's `within`,
+/// the same normals; BENCHMARKS.md, "Registration, pairwise").
 enum Search {
-    Tree { tree: PointTree, radius_hint: f64 },
-    Grid { grid: CellGrid, index: Vec<u32> },
+    Tree { tree: PointTree, hood: Neighbourhood, radius_hint: f64 },
+    Grid { grid: CellGrid, index: Vec<u32>, r2: f32, max_nn: usize },
 }
 
 impl Search {
@@ -156,9 +156,9 @@ impl Search {
             Neighbourhood::Nearest { k } => {
                 let tree = PointTree::new(cloud, "normals")?;
                 let radius_hint = tree.knn_radius_hint(&cloud.positions, k);
-                Ok(Self::Tree { tree, radius_hint })
+                Ok(Self::Tree { tree, hood, radius_hint })
             }
-            Neighbourhood::Hybrid { radius_mm, .. } => {
+            Neighbourhood::Hybrid { radius_mm, max_nn } => {
                 if u32::try_from(cloud.len()).is_err() {
                     return Err(Error::InvalidParameter { name: "points", value: cloud.len().to_string(), rule: "at most 2^32 points" });
                 }
@@ -167,27 +167,28 @@ impl Search {
                     return Err(Error::EmptyCloud { stage: "normals", total: cloud.len() });
                 }
                 let points: Vec<[f32; 3]> = index.iter().map(|&i| cloud.positions[i as usize]).collect();
-                Ok(Self::Grid { grid: CellGrid::new(&points, radius_mm as f32), index })
+                let r2 = (radius_mm * radius_mm) as f32;
+                Ok(Self::Grid { grid: CellGrid::new(&points, radius_mm as f32), index, r2, max_nn })
             }
         }
     }
 
     /// As [`PointTree::neighbours`] (hybrid: the points within the radius, cut to the `max_nn`
     /// nearest, in no particular order; k nearest through the radius hint).
-    fn neighbours(&self, p: &[f32; 3], hood: Neighbourhood, found: &mut Vec<(f32, usize)>) {
-        match (self, hood) {
-            (Self::Grid { grid, index }, Neighbourhood::Hybrid { radius_mm, max_nn }) => {
+    fn neighbours(&self, p: &[f32; 3], found: &mut Vec<(f32, usize)>) {
+        match self {
+            Self::Grid { grid, index, r2, max_nn } => {
                 found.clear();
-                let r2 = (radius_mm * radius_mm) as f32;
-                grid.within(p, r2, |d2, i| found.push((d2, index[i] as usize)));
-                if found.len() > max_nn {
+                grid.within(p, *r2, |d2, i| found.push((d2, index[i] as usize)));
+                if found.len() > *max_nn {
                     found.select_nth_unstable_by(max_nn - 1, |a, b| a.0.total_cmp(&b.0));
-                    found.truncate(max_nn);
+                    found.truncate(*max_nn);
                 }
             }
-            (Self::Tree { tree, radius_hint }, Neighbourhood::Nearest { k }) => tree.nearest_with_radius_hint(p, k, *radius_hint, found),
-            (Self::Tree { tree, .. }, hood) => tree.neighbours(p, hood, found),
-            (Self::Grid { .. }, _) => found.clear(),
+            Self::Tree { tree, hood: Neighbourhood::Nearest { k }, radius_hint } => {
+                tree.nearest_with_radius_hint(p, *k, *radius_hint, found)
+            }
+            Self::Tree { tree, hood, .. } => tree.neighbours(p, *hood, found),
         }
     }
 }
@@ -195,17 +196,11 @@ impl Search {
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
 /// `p`'s neighbours (k nearest through a radius search of `radius_hint` mm first); `None` with
 /// fewer than three neighbours.
-fn pca(
-    cloud: &PointCloud,
-    search: &Search,
-    p: &[f32; 3],
-    hood: Neighbourhood,
-    found: &mut Vec<(f32, usize)>,
-) -> Option<(Vector3<f64>, [f32; 3])> {
+fn pca(cloud: &PointCloud, search: &Search, p: &[f32; 3], found: &mut Vec<(f32, usize)>) -> Option<(Vector3<f64>, [f32; 3])> {
     // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
     let origin = Vector3::from(p.map(f64::from));
     let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
-    search.neighbours(p, hood, found);
+    search.neighbours(p, found);
     for &(_, j) in found.iter() {
         let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
         n += 1;
