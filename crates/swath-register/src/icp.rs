@@ -11,19 +11,22 @@
 //! The result is refused, with the figures, when it cannot be trusted: too little of the source
 //! matched ([`Error::TooLittleOverlap`]), the matched residuals spread over the whole distance
 //! ([`Error::StartTooFarOff`]), steps still large at the end ([`Error::NotConverged`]), or
-//! directions no pair constrains ([`Error::Degenerate`]).
+//! directions no pair constrains ([`Error::Degenerate`]) — unless
+//! [`IcpOptions::weak_directions`] is [`WeakDirections::Constrain`]: then each step is solved in
+//! the constrained subspace only and the registration is returned, its information matrix
+//! saying how weak each direction is (multiway registration, where the pose graph fixes them).
 
 use nalgebra::{Isometry3, Matrix6, Point3, Translation3, Vector3};
 use rayon::prelude::*;
 use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, Neighbourhood, NormalOptions, Orientation};
 
-use crate::degenerate::free_directions;
+use crate::degenerate::{constrained_step, free_directions, WeakDirections};
 use crate::error::{Error, Result};
 use crate::gicp::{equivalent_residual, mahalanobis};
 use crate::kernel::Kernel;
 use crate::registration::Registration;
-use crate::step::NormalEquations;
+use crate::step::{isometry_from_twist, NormalEquations};
 use crate::target::PreparedTarget;
 
 /// The residual ICP minimises.
@@ -44,13 +47,28 @@ impl Method {
     }
 }
 
-/// When iterating stops: both parts of a step below these.
+/// When iterating stops: both parts of a step below these (with
+/// [`WeakDirections::Constrain`]: the RMS change of the residuals a step causes,
+/// `√(xᵀHx / n)`, below `translation_mm`, so that only the constrained directions count).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Convergence {
     /// Translation of a step at the target's centroid, mm.
     pub translation_mm: f64,
     /// Rotation angle of a step, rad.
     pub rotation_rad: f64,
+}
+
+/// What [`Registration::information`] is computed from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InformationFrom {
+    /// Σ JᵀJ of point-to-point pairs at the target points, as Open3D's
+    /// `get_information_matrix_from_point_clouds` computes it (well conditioned even where the
+    /// overlap is one plane, so it hides weak directions).
+    #[default]
+    PointToPoint,
+    /// The final pass's unweighted point-to-plane Hessian Σ JᵀJ, J = [p × n, n] (point-to-point
+    /// for point-to-point ICP): small exactly along the directions the overlap leaves weak.
+    PointToPlane,
 }
 
 /// Options of [`icp`].
@@ -73,11 +91,16 @@ pub struct IcpOptions {
     pub max_rms_share: f64,
     /// Neighbours of the normals estimated for clouds that have none.
     pub normals: Neighbourhood,
+    /// Refuse weakly constrained directions or solve in the constrained subspace.
+    pub weak_directions: WeakDirections,
+    /// What the information matrix of the result is computed from.
+    pub information: InformationFrom,
 }
 
 impl Default for IcpOptions {
     /// Point-to-plane, Huber 0.1 mm, 1.0 mm correspondences, 50 iterations, convergence 1e-4 mm /
-    /// 1e-6 rad, 10 % overlap, RMS ≤ 30 % of the distance, normals from the 30 nearest within 1.5 mm.
+    /// 1e-6 rad, 10 % overlap, RMS ≤ 30 % of the distance, normals from the 30 nearest within 1.5 mm,
+    /// weak directions refused, Open3D's point-to-point information matrix.
     fn default() -> Self {
         Self {
             method: Method::PointToPlane,
@@ -88,6 +111,8 @@ impl Default for IcpOptions {
             min_inlier_share: 0.1,
             max_rms_share: 0.3,
             normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
+            weak_directions: WeakDirections::Refuse,
+            information: InformationFrom::PointToPoint,
         }
     }
 }
@@ -166,6 +191,7 @@ pub fn icp_prepared(
     let mut pose = *initial;
     let mut iterations = 0;
     let mut last = (f64::INFINITY, f64::INFINITY);
+    let mut converged = false;
     let mut degenerate = None;
     for _ in 0..options.max_iterations {
         let sums = accumulate(&points, target, &pose, &c, options);
@@ -175,14 +201,27 @@ pub fn icp_prepared(
         // Free directions are judged on the final, unweighted pass (a kernel may weigh a
         // direction down for a while), after the overlap checks: a start far off or a small
         // overlap also leaves directions free, and is the better explanation then.
-        let Some(step) = sums.increment() else {
+        let (step, effect) = match options.weak_directions {
+            WeakDirections::Refuse => (sums.increment(), None),
+            WeakDirections::Constrain => match constrained_step(&sums.hessian, &sums.gradient, length) {
+                // How much the step changes the residuals (RMS, mm): a slide along a weak
+                // direction changes them little, and is left to the pose graph.
+                Some(x) => (Some(isometry_from_twist(&x)), Some((x.dot(&(sums.hessian * x)) / sums.count as f64).max(0.0).sqrt())),
+                None => (None, None),
+            },
+        };
+        let Some(step) = step else {
             degenerate = Some(Error::Degenerate { count: 6, free: "some direction (the normal equations are singular)".into() });
             break;
         };
         pose = around * step * around.inverse() * pose;
         iterations += 1;
         last = (step.translation.vector.norm(), step.rotation.angle());
-        if last.0 < options.convergence.translation_mm && last.1 < options.convergence.rotation_rad {
+        converged = match effect {
+            Some(effect) => effect < options.convergence.translation_mm,
+            None => last.0 < options.convergence.translation_mm && last.1 < options.convergence.rotation_rad,
+        };
+        if converged {
             break;
         }
     }
@@ -203,14 +242,16 @@ pub fn icp_prepared(
             iterations,
         });
     }
-    let free = free_directions(&fit.geometry, length);
+    let free = match options.weak_directions {
+        WeakDirections::Refuse => free_directions(&fit.geometry, length),
+        WeakDirections::Constrain => Vec::new(),
+    };
     if !free.is_empty() {
         return Err(Error::Degenerate { count: free.len(), free: free.join(", ") });
     }
     if let Some(err) = degenerate {
         return Err(err);
     }
-    let converged = last.0 < options.convergence.translation_mm && last.1 < options.convergence.rotation_rad;
     if !converged {
         return Err(Error::NotConverged {
             iterations,
@@ -227,7 +268,10 @@ pub fn icp_prepared(
         rms_mm,
         inlier_share,
         correspondences: fit.count,
-        information: fit.information,
+        information: match options.information {
+            InformationFrom::PointToPoint => fit.information,
+            InformationFrom::PointToPlane => about_origin(&fit.geometry, &c),
+        },
         iterations,
     })
 }
@@ -356,4 +400,13 @@ fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64
         })
         .reduce(zero, |a, b| (a.0.merge(b.0), a.1.merge(b.1)));
     Fit { count: geometry.count, squares: geometry.squares, information: info.hessian, geometry: geometry.hessian }
+}
+
+/// A Hessian of left perturbations about `c` re-expressed about the origin: the Jacobian row
+/// about the origin is `[p × n, n] = A [(p − c) × n, n]` with `A = [[I, [c]×], [0, I]]`, so the
+/// Hessian becomes `A H Aᵀ`.
+fn about_origin(hessian: &Matrix6<f64>, c: &Vector3<f64>) -> Matrix6<f64> {
+    let mut a = Matrix6::identity();
+    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&c.cross_matrix());
+    a * hessian * a.transpose()
 }

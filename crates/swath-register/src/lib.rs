@@ -8,9 +8,9 @@
 //! refused with their figures), [`PreparedTarget`] + [`icp_prepared`] to reuse a target, and
 //! [`information_matrix`] for pose graphs.
 
-pub mod degenerate;
 pub mod cad;
 pub mod cad_error;
+pub mod degenerate;
 pub mod error;
 pub mod gicp;
 pub mod icp;
@@ -26,8 +26,9 @@ pub mod transform;
 
 pub use cad::{fit_to_cad, pose_error, CadFit, CadFitOptions, PARAMETER_NAMES};
 pub use cad_error::{CadError, CadResult};
+pub use degenerate::{constrained_step, WeakDirections};
 pub use error::{Error, Result};
-pub use icp::{icp, icp_prepared, Convergence, IcpOptions, Method};
+pub use icp::{icp, icp_prepared, Convergence, IcpOptions, InformationFrom, Method};
 pub use information::{information_matrix, information_matrix_prepared};
 pub use kernel::Kernel;
 pub use multiway::{multiway, Multiway, MultiwayEdge, MultiwayOptions};

@@ -17,7 +17,8 @@ use rayon::prelude::*;
 use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, voxel_downsample, Neighbourhood, NormalOptions, Orientation};
 
-use crate::icp::{icp_prepared, IcpOptions};
+use crate::degenerate::WeakDirections;
+use crate::icp::{icp_prepared, IcpOptions, InformationFrom};
 use crate::pose_graph::{EdgeKind, PoseGraph, PoseGraphEdge};
 use crate::pose_graph_optimize::{optimize_pose_graph, PoseGraphOptions};
 use crate::registration::Registration;
@@ -33,7 +34,8 @@ pub struct MultiwayOptions {
     /// point's sensor position.
     pub normals: Neighbourhood,
     /// The first ICP of each pair (default [`IcpOptions::default`]: point-to-plane, Huber 0.1 mm,
-    /// 1.0 mm correspondences).
+    /// 1.0 mm correspondences, but weak directions constrained and the point-to-plane
+    /// information matrix).
     pub coarse: IcpOptions,
     /// The second ICP of each pair and the refinement (default the same with 100 iterations).
     pub fine: IcpOptions,
@@ -48,8 +50,11 @@ pub struct MultiwayOptions {
 
 impl Default for MultiwayOptions {
     fn default() -> Self {
-        let coarse = IcpOptions::default();
-        let fine = IcpOptions { max_iterations: 100, ..IcpOptions::default() };
+        // Weak directions (an overlap dominated by one plane) are solved in the constrained
+        // subspace and reported through the point-to-plane information: the graph fixes them.
+        let coarse =
+            IcpOptions { weak_directions: WeakDirections::Constrain, information: InformationFrom::PointToPlane, ..IcpOptions::default() };
+        let fine = IcpOptions { max_iterations: 100, ..coarse };
         Self {
             voxel_mm: 0.5,
             normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
@@ -83,6 +88,9 @@ pub struct MultiwayEdge {
     pub pruned: bool,
     /// Why the pair gave no edge (the ICP's error, with its figures), `None` when it did.
     pub failure: Option<String>,
+    /// The last ICP's `target_from_source` (input i into input j's frame, mm), `None` when it
+    /// failed.
+    pub target_from_source: Option<Isometry3<f64>>,
 }
 
 /// The registered scans.
@@ -161,6 +169,7 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
             weight: solution.0[k],
             pruned: solution.1[k],
             failure: r.as_ref().err().map(ToString::to_string),
+            target_from_source: r.as_ref().ok().map(|r| r.target_from_source),
         })
         .collect();
     Ok(Multiway {

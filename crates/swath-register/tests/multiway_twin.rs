@@ -103,8 +103,10 @@ fn six_perturbed_sweeps_come_back_to_the_truth() {
     for (i, pose) in result.reference_from_scan.iter().enumerate() {
         let truth = errors[0] * errors[i].inverse();
         let difference = pose * truth.inverse();
-        worst_mm = worst_mm.max((difference * reference_center - reference_center).norm());
-        worst_deg = worst_deg.max(difference.rotation.angle().to_degrees());
+        let (mm, deg) = ((difference * reference_center - reference_center).norm(), difference.rotation.angle().to_degrees());
+        eprintln!("scan {i}: {mm:.5} mm / {deg:.5}° off the truth at the part centre");
+        worst_mm = worst_mm.max(mm);
+        worst_deg = worst_deg.max(deg);
     }
     let injected_mm =
         (1..errors.len()).map(|i| ((errors[0] * errors[i].inverse()) * reference_center - reference_center).norm()).fold(0.0, f64::max);
@@ -115,9 +117,16 @@ fn six_perturbed_sweeps_come_back_to_the_truth() {
         result.edges.len()
     );
     for e in &result.edges {
+        // The pair's own error against the true relative pose E_j · E_i⁻¹, at the part centre.
+        let pair_error = e.target_from_source.map(|t| {
+            let truth = errors[e.target] * errors[e.source].inverse();
+            let d = t * truth.inverse();
+            let at = errors[e.target] * f.center;
+            ((d * at - at).norm(), d.rotation.angle().to_degrees())
+        });
         eprintln!(
-            "  {} → {} {:?} overlap {:.3} rms {:.4} inliers {:.3} w {:.3} pruned {} {:?}",
-            e.source, e.target, e.kind, e.overlap_share, e.rms_mm, e.inlier_share, e.weight, e.pruned, e.failure
+            "  {} → {} {:?} overlap {:.3} rms {:.4} inliers {:.3} w {:.3} pruned {} pair error {:?} {:?}",
+            e.source, e.target, e.kind, e.overlap_share, e.rms_mm, e.inlier_share, e.weight, e.pruned, pair_error, e.failure
         );
     }
     assert!(worst_mm <= 0.02, "position error at the part centre {worst_mm} mm");
