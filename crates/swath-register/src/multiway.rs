@@ -46,6 +46,10 @@ pub struct MultiwayOptions {
     pub pose_graph: PoseGraphOptions,
     /// Run the refinement pass (default true).
     pub refine: bool,
+    /// How many refinement passes (≥ 1 when `refine`; default 3). The pairs' weak directions stay
+    /// where each pass starts them, at the graph's estimate, so repeating lets the strong
+    /// directions of every pair and the graph agree.
+    pub refinement_passes: usize,
 }
 
 impl Default for MultiwayOptions {
@@ -63,6 +67,7 @@ impl Default for MultiwayOptions {
             min_overlap_share: 0.1,
             pose_graph: PoseGraphOptions::default(),
             refine: true,
+            refinement_passes: 3,
         }
     }
 }
@@ -135,7 +140,7 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
         .collect();
     let graph_options = PoseGraphOptions { max_correspondence_mm: options.fine.max_correspondence_mm, ..options.pose_graph.clone() };
     let (mut poses, mut registrations, mut solution) = solve(&candidates, first, &identity, &graph_options)?;
-    if options.refine {
+    for _ in 0..if options.refine { options.refinement_passes.max(1) } else { 0 } {
         let again: Vec<Result<Registration>> = candidates
             .par_iter()
             .zip(registrations.into_par_iter())
@@ -147,6 +152,7 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
             .collect();
         (poses, registrations, solution) = solve(&candidates, again, &poses, &graph_options)?;
     }
+    refuse_inconsistent(&candidates, &registrations, options.min_overlap_share)?;
     let kept: Vec<(usize, usize)> = candidates
         .iter()
         .zip(&registrations)
@@ -223,6 +229,35 @@ fn solve(
         pruned[k] = solution.pruned[e];
     }
     Ok((solution.reference_from_scan, registrations, (weights, pruned)))
+}
+
+/// With weak directions constrained, a pair can register with a start far off along a weak
+/// direction (a scan slid along the beam) and reach the graph through that edge alone. Its
+/// other pairs, which overlap by at least `min_share` at the start, then fail: the scans named
+/// most by such failures are refused, with every failed pair's figures.
+fn refuse_inconsistent(candidates: &[(usize, usize, EdgeKind, f64)], registrations: &[Result<Registration>], min_share: f64) -> Result<()> {
+    let failed: Vec<(usize, usize, f64, String)> = candidates
+        .iter()
+        .zip(registrations)
+        .filter(|((_, _, _, share), _)| *share >= min_share)
+        .filter_map(|(&(i, j, _, share), r)| r.as_ref().err().map(|e| (i, j, share, e.to_string())))
+        .collect();
+    if failed.is_empty() {
+        return Ok(());
+    }
+    let mut count = std::collections::BTreeMap::new();
+    for (i, j, _, _) in &failed {
+        *count.entry(*i).or_insert(0_usize) += 1;
+        *count.entry(*j).or_insert(0_usize) += 1;
+    }
+    let most = count.values().copied().max().unwrap_or(0);
+    let unreached: Vec<usize> = count.iter().filter(|(_, &c)| c == most).map(|(&k, _)| k).collect();
+    let list: Vec<String> =
+        failed.iter().map(|(i, j, share, e)| format!("scan {i} → {j} (sampled overlap {:.1} %): {e}", 100.0 * share)).collect();
+    Err(Error::Disconnected {
+        unreached,
+        note: format!("; pairs that overlap but failed (inconsistent with the edges kept): {}", list.join("; ")),
+    })
 }
 
 fn check(scans: &[PointCloud], options: &MultiwayOptions) -> Result<()> {
