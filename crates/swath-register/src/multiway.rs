@@ -3,14 +3,20 @@
 //! each pair (coarse then fine point-to-plane ICP, rayon over pairs), build a pose graph of
 //! odometry edges (i, i + 1) and loop edges with their information matrices, optimise and prune
 //! it ([`optimize_pose_graph`]), then refine: ICP of every kept pair again from the optimised
-//! relative poses, and optimise once more.
+//! relative poses, and optimise once more (three passes by default).
+//!
+//! The steel node's overlaps are dominated by one flange plane, so the pairwise ICP runs with
+//! [`WeakDirections::Constrain`]: each pair solves only the directions its overlap constrains
+//! and reports the point-to-plane information, and the graph fixes the weak ones from the
+//! other edges; each refinement pass starts the weak directions at the graph's estimate.
 //!
 //! Frames: every input is in one common frame (mm), with its own error; the result is
 //! `reference_from_scan` per input, mapping input i's coordinates into the frame of input 0 (the
 //! first is the identity). A pair that cannot be registered (too little overlap, a start too far
 //! off) leaves no edge; a scan that then links to scan 0 by no edge is an
 //! [`Error::Disconnected`] whose note carries each failed pair's figures — never a silently wrong
-//! pose.
+//! pose. So is a scan whose pairs overlap at the start yet fail (it reached the graph through an
+//! edge that slid along a weak direction).
 
 use nalgebra::{Isometry3, Point3};
 use rayon::prelude::*;

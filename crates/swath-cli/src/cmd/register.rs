@@ -10,8 +10,8 @@ use nalgebra::{Isometry3, Matrix3, Matrix4, Rotation3, Translation3, UnitQuatern
 use swath_register::{icp, transformed, IcpOptions, Kernel, Method, Registration};
 
 use crate::cmd::filter::write_cloud;
-use crate::cmd::register_multiway::{run_multiway, MultiwayArgs};
 use crate::cmd::inputs::read_with_progress;
+use crate::cmd::register_multiway::{run_multiway, MultiwayArgs};
 use crate::output::{count_bar, print_json, Table};
 
 /// The registration methods.
