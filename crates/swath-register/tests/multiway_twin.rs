@@ -142,6 +142,7 @@ fn six_perturbed_sweeps_come_back_to_the_truth() {
 #[ignore = "simulates six sweeps and registers them (minutes in debug); run: cargo test --release -p swath-register --test multiway_twin -- --ignored"]
 fn a_sweep_moved_30_mm_is_refused_with_the_figures() {
     let (mut clouds, _) = perturbed();
+    clouds.truncate(4); // four sweeps are enough to show it, and faster
     clouds[3] = moved(&clouds[3], &Isometry3::translation(30.0, 0.0, 0.0));
     let result = multiway(&clouds, &MultiwayOptions::default());
     let error = result.expect_err("refused");
