@@ -90,7 +90,7 @@ fn perturbed() -> (Vec<PointCloud>, Vec<Isometry3<f64>>) {
 /// Per-pair errors against the true relative poses (printed) show where it is lost: the pairs
 /// onto scans 0 and 2 are off by up to 0.33 mm / 0.09° along their weak directions (RMS 0.033 …
 /// 0.036 mm there, above σ√2 ≈ 0.028), so the pairwise ICP, not the graph, is what is left.
-/// About 70 s in release on two loaded cores.
+/// 23 s in release on two cores at load 1.7 (about 70 s while other builds shared them).
 #[test]
 #[ignore = "simulates six sweeps and registers them (minutes in debug); run: cargo test --release -p swath-register --test multiway_twin -- --ignored"]
 fn six_perturbed_sweeps_come_back_to_the_truth() {
