@@ -3,21 +3,28 @@
 //! each pair (coarse then fine point-to-plane ICP, rayon over pairs), build a pose graph of
 //! odometry edges (i, i + 1) and loop edges with their information matrices, optimise and prune
 //! it ([`optimize_pose_graph`]), then refine: ICP of every kept pair again from the optimised
-//! relative poses, and optimise once more.
+//! relative poses, and optimise once more (three passes by default).
+//!
+//! The steel node's overlaps are dominated by one flange plane, so the pairwise ICP runs with
+//! [`WeakDirections::Constrain`]: each pair solves only the directions its overlap constrains
+//! and reports the point-to-plane information, and the graph fixes the weak ones from the
+//! other edges; each refinement pass starts the weak directions at the graph's estimate.
 //!
 //! Frames: every input is in one common frame (mm), with its own error; the result is
 //! `reference_from_scan` per input, mapping input i's coordinates into the frame of input 0 (the
 //! first is the identity). A pair that cannot be registered (too little overlap, a start too far
 //! off) leaves no edge; a scan that then links to scan 0 by no edge is an
 //! [`Error::Disconnected`] whose note carries each failed pair's figures — never a silently wrong
-//! pose.
+//! pose. So is a scan whose pairs overlap at the start yet fail (it reached the graph through an
+//! edge that slid along a weak direction).
 
 use nalgebra::{Isometry3, Point3};
 use rayon::prelude::*;
 use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, voxel_downsample, Neighbourhood, NormalOptions, Orientation};
 
-use crate::icp::{icp_prepared, IcpOptions};
+use crate::degenerate::WeakDirections;
+use crate::icp::{icp_prepared, IcpOptions, InformationFrom};
 use crate::pose_graph::{EdgeKind, PoseGraph, PoseGraphEdge};
 use crate::pose_graph_optimize::{optimize_pose_graph, PoseGraphOptions};
 use crate::registration::Registration;
@@ -33,7 +40,8 @@ pub struct MultiwayOptions {
     /// point's sensor position.
     pub normals: Neighbourhood,
     /// The first ICP of each pair (default [`IcpOptions::default`]: point-to-plane, Huber 0.1 mm,
-    /// 1.0 mm correspondences).
+    /// 1.0 mm correspondences, but weak directions constrained and the point-to-plane
+    /// information matrix).
     pub coarse: IcpOptions,
     /// The second ICP of each pair and the refinement (default the same with 100 iterations).
     pub fine: IcpOptions,
@@ -44,12 +52,19 @@ pub struct MultiwayOptions {
     pub pose_graph: PoseGraphOptions,
     /// Run the refinement pass (default true).
     pub refine: bool,
+    /// How many refinement passes (≥ 1 when `refine`; default 3). The pairs' weak directions stay
+    /// where each pass starts them, at the graph's estimate, so repeating lets the strong
+    /// directions of every pair and the graph agree.
+    pub refinement_passes: usize,
 }
 
 impl Default for MultiwayOptions {
     fn default() -> Self {
-        let coarse = IcpOptions::default();
-        let fine = IcpOptions { max_iterations: 100, ..IcpOptions::default() };
+        // Weak directions (an overlap dominated by one plane) are solved in the constrained
+        // subspace and reported through the point-to-plane information: the graph fixes them.
+        let coarse =
+            IcpOptions { weak_directions: WeakDirections::Constrain, information: InformationFrom::PointToPlane, ..IcpOptions::default() };
+        let fine = IcpOptions { max_iterations: 100, ..coarse };
         Self {
             voxel_mm: 0.5,
             normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
@@ -58,6 +73,7 @@ impl Default for MultiwayOptions {
             min_overlap_share: 0.1,
             pose_graph: PoseGraphOptions::default(),
             refine: true,
+            refinement_passes: 3,
         }
     }
 }
@@ -83,6 +99,9 @@ pub struct MultiwayEdge {
     pub pruned: bool,
     /// Why the pair gave no edge (the ICP's error, with its figures), `None` when it did.
     pub failure: Option<String>,
+    /// The last ICP's `target_from_source` (input i into input j's frame, mm), `None` when it
+    /// failed.
+    pub target_from_source: Option<Isometry3<f64>>,
 }
 
 /// The registered scans.
@@ -127,7 +146,7 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
         .collect();
     let graph_options = PoseGraphOptions { max_correspondence_mm: options.fine.max_correspondence_mm, ..options.pose_graph.clone() };
     let (mut poses, mut registrations, mut solution) = solve(&candidates, first, &identity, &graph_options)?;
-    if options.refine {
+    for _ in 0..if options.refine { options.refinement_passes.max(1) } else { 0 } {
         let again: Vec<Result<Registration>> = candidates
             .par_iter()
             .zip(registrations.into_par_iter())
@@ -139,6 +158,7 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
             .collect();
         (poses, registrations, solution) = solve(&candidates, again, &poses, &graph_options)?;
     }
+    refuse_inconsistent(&candidates, &registrations, options.min_overlap_share)?;
     let kept: Vec<(usize, usize)> = candidates
         .iter()
         .zip(&registrations)
@@ -161,6 +181,7 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
             weight: solution.0[k],
             pruned: solution.1[k],
             failure: r.as_ref().err().map(ToString::to_string),
+            target_from_source: r.as_ref().ok().map(|r| r.target_from_source),
         })
         .collect();
     Ok(Multiway {
@@ -214,6 +235,35 @@ fn solve(
         pruned[k] = solution.pruned[e];
     }
     Ok((solution.reference_from_scan, registrations, (weights, pruned)))
+}
+
+/// With weak directions constrained, a pair can register with a start far off along a weak
+/// direction (a scan slid along the beam) and reach the graph through that edge alone. Its
+/// other pairs, which overlap by at least `min_share` at the start, then fail: the scans named
+/// most by such failures are refused, with every failed pair's figures.
+fn refuse_inconsistent(candidates: &[(usize, usize, EdgeKind, f64)], registrations: &[Result<Registration>], min_share: f64) -> Result<()> {
+    let failed: Vec<(usize, usize, f64, String)> = candidates
+        .iter()
+        .zip(registrations)
+        .filter(|((_, _, _, share), _)| *share >= min_share)
+        .filter_map(|(&(i, j, _, share), r)| r.as_ref().err().map(|e| (i, j, share, e.to_string())))
+        .collect();
+    if failed.is_empty() {
+        return Ok(());
+    }
+    let mut count = std::collections::BTreeMap::new();
+    for (i, j, _, _) in &failed {
+        *count.entry(*i).or_insert(0_usize) += 1;
+        *count.entry(*j).or_insert(0_usize) += 1;
+    }
+    let most = count.values().copied().max().unwrap_or(0);
+    let unreached: Vec<usize> = count.iter().filter(|(_, &c)| c == most).map(|(&k, _)| k).collect();
+    let list: Vec<String> =
+        failed.iter().map(|(i, j, share, e)| format!("scan {i} → {j} (sampled overlap {:.1} %): {e}", 100.0 * share)).collect();
+    Err(Error::Disconnected {
+        unreached,
+        note: format!("; pairs that overlap but failed (inconsistent with the edges kept): {}", list.join("; ")),
+    })
 }
 
 fn check(scans: &[PointCloud], options: &MultiwayOptions) -> Result<()> {
