@@ -37,7 +37,8 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     assert!(std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len() > 1000);
     check_calibration(&summary);
     // Measured (seed 1): 0.0553 mm; the calibration's mount error (0.1 mm, seen differently by
-    // each sweep) is most of it.
+    // each sweep) is most of it. At 3 mm between profiles the voxelled sweeps are too sparse for
+    // ICP, and registration refuses with its figures (the full-size run registers).
     check_reconstruction(&out, &summary, (0.04, 0.07));
     // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds (module doc).
     check_accuracy(&summary, (1.26, 1.28));
@@ -209,8 +210,14 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     // Measured: calibrated 0.0703 mm (the scaled-down demo's 0.0702 at the same seed),
     // nominal 1.244 mm (every 10th profile).
     check_accuracy(&summary, (1.22, 1.27));
-    // Measured: 0.0513 mm away from creases (every vertex 0.0537 mm).
-    check_reconstruction(&out, &summary, (0.04, 0.065));
+    // Registered (measured: scan-to-scan RMS 0.0670 → 0.0144 mm, 15 edges, none pruned); the
+    // mesh then measured 0.0403 mm from the true scene away from creases (every vertex 0.0449 mm),
+    // most of it the calibration's 0.1 mm mount error that sweep 0's frame keeps.
+    let registration = &summary["registration"];
+    assert_eq!(registration["status"], "registered", "{registration}");
+    let after = registration["rms_after_mm"].as_f64().expect("rms after");
+    assert!(after > 0.010 && after < 0.018, "scan-to-scan RMS after registration {after} mm");
+    check_reconstruction(&out, &summary, (0.03, 0.05));
     // Peak resident memory, measured by the process itself (VmHWM): 490 MB; budget 1.2 GB.
     match summary["peak_memory_mb"].as_f64() {
         Some(mb) => assert!(mb > 300.0 && mb < 1200.0, "peak memory {mb} MB"),
