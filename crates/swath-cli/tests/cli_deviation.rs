@@ -7,7 +7,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{json, s, swath};
+use common::{failure, run_json, s};
 
 /// The box [0, 40] × [0, 30] × [0, 20] mm as an ASCII STL, triangles counter-clockwise seen
 /// from outside.
@@ -100,20 +100,6 @@ fn files() -> Files {
     let reference = root.join("box.stl");
     write_box_stl(&reference);
     Files { _dir: dir, root, reference }
-}
-
-fn run_json(args: &[&str]) -> serde_json::Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let (ok, stdout, stderr) = swath(&all);
-    assert!(ok, "{args:?}: {stderr}");
-    json(&stdout)
-}
-
-fn failure(args: &[&str]) -> String {
-    let (ok, _, stderr) = swath(args);
-    assert!(!ok, "{args:?} should fail");
-    stderr
 }
 
 #[test]

@@ -6,7 +6,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{json, s, swath};
+use common::{failure, json, run_json, s, swath};
 
 /// Writes an ASCII PLY of points with `sensor_x/y/z` and `scan_id`.
 fn write_ply(path: &Path, points: &[([f32; 3], [f32; 3], u16)]) {
@@ -28,20 +28,6 @@ fn grid_with(dir: &Path, extra: &[[f32; 3]]) -> PathBuf {
     let path = dir.join("grid.ply");
     write_ply(&path, &points);
     path
-}
-
-fn run_json(args: &[&str]) -> serde_json::Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let (ok, stdout, stderr) = swath(&all);
-    assert!(ok, "{args:?}: {stderr}");
-    json(&stdout)
-}
-
-fn failure(args: &[&str]) -> String {
-    let (ok, _, stderr) = swath(args);
-    assert!(!ok, "{args:?} should fail");
-    stderr
 }
 
 fn is_binary_le(path: &Path) -> bool {

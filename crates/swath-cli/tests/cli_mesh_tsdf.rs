@@ -6,7 +6,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{json, s, swath};
+use common::{failure, json, s, swath};
 
 const RADIUS: f32 = 10.0;
 
@@ -38,12 +38,6 @@ fn half_sphere(path: &Path, keep: impl Fn([f32; 3]) -> bool, with_sensor: bool) 
     );
     std::fs::write(path, text).expect("write ply");
     path.to_path_buf()
-}
-
-fn failure(args: &[&str]) -> String {
-    let (ok, _, stderr) = swath(args);
-    assert!(!ok, "{args:?} should fail");
-    stderr
 }
 
 #[test]

@@ -5,7 +5,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{json, s, swath};
+use common::{json, run_json, s, swath};
 
 /// Writes an ASCII PLY of the three faces of a 20 mm box corner (0.5 mm apart), moved by `d`,
 /// with a `scan_id` of `id`.
@@ -27,14 +27,6 @@ fn corner(dir: &Path, name: &str, d: [f32; 3], id: u16) -> PathBuf {
     let path = dir.join(name);
     std::fs::write(&path, text).expect("write ply");
     path
-}
-
-fn run_json(args: &[&str]) -> serde_json::Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let (ok, stdout, stderr) = swath(&all);
-    assert!(ok, "{args:?}: {stderr}");
-    json(&stdout)
 }
 
 fn translation(r: &serde_json::Value) -> [f64; 3] {

@@ -9,10 +9,10 @@
 //! builds in one sort (BENCHMARKS.md, "Registration, pairwise").
 
 use std::cell::Cell;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 use rayon::prelude::*;
+
+use crate::key_hash::KeyMap;
 
 /// Points grouped by cells of side `cell` mm; queries answer with the caller's indices.
 pub struct CellGrid {
@@ -23,7 +23,7 @@ pub struct CellGrid {
     /// `sorted[k]` is the caller's point `index[k]`.
     index: Vec<u32>,
     /// Cell key → the range of `sorted` it holds.
-    cells: HashMap<u64, (u32, u32), BuildHasherDefault<KeyHasher>>,
+    cells: KeyMap<u64, (u32, u32)>,
 }
 
 impl CellGrid {
@@ -35,7 +35,7 @@ impl CellGrid {
         keyed.par_sort_unstable();
         let sorted = keyed.iter().map(|&(_, i)| positions[i as usize]).collect();
         let index = keyed.iter().map(|&(_, i)| i).collect();
-        let mut cells = HashMap::with_capacity_and_hasher(keyed.len() / 4, BuildHasherDefault::default());
+        let mut cells = KeyMap::with_capacity_and_hasher(keyed.len() / 4, Default::default());
         let mut start = 0usize;
         for k in 1..=keyed.len() {
             if k == keyed.len() || keyed[k].0 != keyed[start].0 {
@@ -127,27 +127,6 @@ fn coords(p: &[f32; 3], inverse: f32) -> [i32; 3] {
 fn key(c: [i32; 3]) -> u64 {
     let bits = |v: i32| (v as u64) & 0x1f_ffff;
     bits(c[0]) | bits(c[1]) << 21 | bits(c[2]) << 42
-}
-
-/// A fast mixer for the cell keys (std's SipHash costs more than the search itself).
-#[derive(Default)]
-struct KeyHasher(u64);
-
-impl Hasher for KeyHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(self.0.rotate_left(8) ^ u64::from(b));
-        }
-    }
-
-    fn write_u64(&mut self, v: u64) {
-        let h = (v ^ (v >> 31)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        self.0 = h ^ (h >> 29);
-    }
 }
 
 #[cfg(test)]

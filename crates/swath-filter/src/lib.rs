@@ -24,6 +24,7 @@ mod eigen3;
 pub mod error;
 pub mod grid;
 pub mod keep;
+mod key_hash;
 pub mod neighbours;
 pub mod normals;
 pub mod radius;

@@ -9,11 +9,11 @@
 //! key in ascending index order (a stable counting sort). On the demo's 18.7 M-point cloud
 //! this replaces a parallel sort of 18.7 M `u64`s (1.7 s of the 1.8 s operation on 2 cores).
 
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 use std::sync::atomic::{AtomicU32, Ordering};
 
 use rayon::prelude::*;
+
+use crate::key_hash::KeyMap;
 
 /// The key of a point that belongs to no voxel (a NaN position); real keys are below 2⁶³.
 pub(crate) const NO_KEY: u64 = u64::MAX;
@@ -49,31 +49,6 @@ pub(crate) struct ChunkKeys {
 
 /// The local number of a point without a key.
 pub(crate) const NONE: u32 = u32::MAX;
-
-/// Multiply-shift hash of a `u64` key. std's default SipHash guards against chosen keys, which
-/// voxel keys are not, at several times the cost per lookup (the lookup is the inner loop here).
-#[derive(Default)]
-pub(crate) struct KeyHasher(u64);
-
-impl Hasher for KeyHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(self.0.rotate_left(8) ^ u64::from(b));
-        }
-    }
-
-    fn write_u64(&mut self, v: u64) {
-        let h = (v ^ (v >> 31)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        self.0 = h ^ (h >> 29);
-    }
-}
-
-/// A hash map with [`KeyHasher`].
-pub(crate) type KeyMap<K, V> = HashMap<K, V, BuildHasherDefault<KeyHasher>>;
 
 /// One chunk's distinct keys (in order of first appearance) and how many points hold each.
 struct Chunk {

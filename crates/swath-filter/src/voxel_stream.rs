@@ -15,8 +15,9 @@
 use rayon::prelude::*;
 use swath_cloud::PointCloud;
 
+use crate::key_hash::KeyMap;
 use crate::voxel::Voxel;
-use crate::voxel_group::{KeyMap, Numbering, NONE};
+use crate::voxel_group::{Numbering, NONE};
 
 /// Running sums of one voxel (or of one chunk's share of it).
 #[derive(Clone, Copy, Default)]

@@ -60,15 +60,7 @@ mod tests {
     /// On a box corner with exact normals, GICP steps undo a small motion.
     #[test]
     fn gicp_steps_undo_a_small_motion() {
-        let mut pairs = Vec::new();
-        for i in 0..10 {
-            for j in 0..10 {
-                let (a, b) = (f64::from(i) * 3.0 + 1.0, f64::from(j) * 3.0 + 1.0);
-                pairs.push((Vector3::new(a, b, 0.0), Vector3::z()));
-                pairs.push((Vector3::new(0.0, a, b), Vector3::x()));
-                pairs.push((Vector3::new(b, 0.0, a), Vector3::y()));
-            }
-        }
+        let pairs = crate::step::tests::corner();
         let moved = isometry_from_twist(&Vector6::new(0.004, -0.003, 0.002, 0.3, -0.2, 0.25));
         let mut pose = Isometry3::identity();
         for _ in 0..8 {

@@ -92,11 +92,11 @@ pub fn isometry_from_twist(twist: &Vector6<f64>) -> Isometry3<f64> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// Points on the three faces of a box corner and their normals (independent geometry).
-    fn corner() -> Vec<(Vector3<f64>, Vector3<f64>)> {
+    pub(crate) fn corner() -> Vec<(Vector3<f64>, Vector3<f64>)> {
         let mut pairs = Vec::new();
         for i in 0..10 {
             for j in 0..10 {

@@ -19,3 +19,19 @@ pub fn json(text: &str) -> serde_json::Value {
 pub fn s(path: &Path) -> &str {
     path.to_str().expect("utf8 path")
 }
+
+/// Runs `swath ARGS… --json`, failing the test with stderr unless it succeeds; its JSON.
+pub fn run_json(args: &[&str]) -> serde_json::Value {
+    let mut all = args.to_vec();
+    all.push("--json");
+    let (ok, stdout, stderr) = swath(&all);
+    assert!(ok, "{args:?}: {stderr}");
+    json(&stdout)
+}
+
+/// Runs `swath ARGS…`, failing the test unless it fails; its stderr.
+pub fn failure(args: &[&str]) -> String {
+    let (ok, _, stderr) = swath(args);
+    assert!(!ok, "{args:?} should fail");
+    stderr
+}
