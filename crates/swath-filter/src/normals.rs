@@ -141,12 +141,13 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     })
 }
 
-/// The neighbour search: the k-d tree for k nearest (with a radius hint), a [`CellGrid`] of
-/// radius-wide cells over the finite points for the hybrid neighbourhood (a bounded search:
-/// hybrid 1.5 mm / 30 normals of 91 k points took 0.12 s against 0.28 s with kiddo's `within`,
-/// the same normals; BENCHMARKS.md, "Registration, pairwise").
+/// The neighbour search: a [`CellGrid`] of radius-wide cells over the finite points (a bounded
+/// search: hybrid 1.5 mm / 30 normals of 91 k points took 0.12 s against 0.28 s with kiddo's
+/// `within`, the same normals; BENCHMARKS.md, "Registration, pairwise"). For k nearest the
+/// radius is the k-d tree's hint (about k points or a few more around most points): where the
+/// grid finds at least k within it those are the k nearest, elsewhere the tree answers.
 enum Search {
-    Tree { tree: PointTree, hood: Neighbourhood, radius_hint: f64 },
+    Nearest { tree: PointTree, k: usize, grid: Option<CellGrid>, index: Vec<u32>, r2: f32 },
     Grid { grid: CellGrid, index: Vec<u32>, r2: f32, max_nn: usize },
 }
 
@@ -155,8 +156,11 @@ impl Search {
         match hood {
             Neighbourhood::Nearest { k } => {
                 let tree = PointTree::new(cloud, "normals")?;
-                let radius_hint = tree.knn_radius_hint(&cloud.positions, k);
-                Ok(Self::Tree { tree, hood, radius_hint })
+                let radius = tree.knn_radius_hint(&cloud.positions, k) as f32;
+                let index = tree.indices().to_vec();
+                let points: Vec<[f32; 3]> = index.iter().map(|&i| cloud.positions[i as usize]).collect();
+                let grid = (radius > 0.0).then(|| CellGrid::new(&points, radius));
+                Ok(Self::Nearest { tree, k, grid, index, r2: radius * radius })
             }
             Neighbourhood::Hybrid { radius_mm, max_nn } => {
                 if u32::try_from(cloud.len()).is_err() {
@@ -185,10 +189,19 @@ impl Search {
                     found.truncate(*max_nn);
                 }
             }
-            Self::Tree { tree, hood: Neighbourhood::Nearest { k }, radius_hint } => {
-                tree.nearest_with_radius_hint(p, *k, *radius_hint, found)
+            Self::Nearest { tree, k, grid, index, r2 } => {
+                let want = (*k).min(index.len()).max(1);
+                if let Some(grid) = grid {
+                    found.clear();
+                    grid.within(p, *r2, |d2, i| found.push((d2, index[i] as usize)));
+                    if found.len() >= want {
+                        found.select_nth_unstable_by(want - 1, |a, b| a.0.total_cmp(&b.0));
+                        found.truncate(want);
+                        return;
+                    }
+                }
+                tree.neighbours(p, Neighbourhood::Nearest { k: *k }, found)
             }
-            Self::Tree { tree, hood, .. } => tree.neighbours(p, *hood, found),
         }
     }
 }
@@ -225,4 +238,37 @@ fn pca(cloud: &PointCloud, search: &Search, p: &[f32; 3], found: &mut Vec<(f32, 
     };
     let values = values.map(|v| v.max(0.0) as f32);
     Some((normal, values))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The grid's k nearest are the k-d tree's, where the hinted radius holds k points (a dense
+    /// patch) and where it does not (sparse outliers fall back to the tree).
+    #[test]
+    fn grid_k_nearest_are_the_tree_k_nearest() {
+        let mut state = 7u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut points: Vec<[f32; 3]> = (0..4000).map(|_| [10.0 * next(), 10.0 * next(), 0.2 * next()]).collect();
+        points.extend((0..40).map(|_| [100.0 * next(), 100.0 * next(), 30.0 + 50.0 * next()]));
+        points.push([f32::NAN, 0.0, 0.0]);
+        let cloud = PointCloud::from_positions(points);
+        let k = 20;
+        let search = Search::new(&cloud, Neighbourhood::Nearest { k }).expect("search");
+        let tree = PointTree::new(&cloud, "test").expect("tree");
+        let (mut got, mut want) = (Vec::new(), Vec::new());
+        for p in cloud.positions.iter().filter(|p| p[0].is_finite()) {
+            search.neighbours(p, &mut got);
+            tree.neighbours(p, Neighbourhood::Nearest { k }, &mut want);
+            let mut a: Vec<usize> = got.iter().map(|h| h.1).collect();
+            let mut b: Vec<usize> = want.iter().map(|h| h.1).collect();
+            a.sort_unstable();
+            b.sort_unstable();
+            assert_eq!(a, b, "at {p:?}");
+        }
+    }
 }
