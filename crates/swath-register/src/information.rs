@@ -40,14 +40,13 @@ pub fn information_matrix_prepared(
     if source.valid_count() == 0 {
         return Err(Error::EmptyCloud { which: "source".into() });
     }
-    let max2 = (max_correspondence_mm * max_correspondence_mm) as f32;
+    let max_mm = max_correspondence_mm as f32;
     let sums = (0..source.len())
         .into_par_iter()
         .filter(|&i| source.is_valid(i))
         .fold(NormalEquations::zero, |mut sums, i| {
             let s = target_from_source * Point3::from(source.positions[i].map(f64::from));
-            let (j, d2) = target.nearest(&[s.x as f32, s.y as f32, s.z as f32]);
-            if d2 <= max2 {
+            if let Some((j, _)) = target.nearest_within(&[s.x as f32, s.y as f32, s.z as f32], max_mm) {
                 let q = nalgebra::Vector3::from(target.position(j).map(f64::from));
                 sums.add_point_to_point(&q, &q, 1.0);
             }

@@ -316,11 +316,10 @@ fn prepare(scan: &PointCloud, index: usize, options: &MultiwayOptions) -> Result
 /// Share of about 2000 evenly taken finite source points with a target point within `max_mm`.
 fn overlap_share(source: &PointCloud, target: &PreparedTarget, max_mm: f64) -> f64 {
     let step = (source.len() / 2000).max(1);
-    let max2 = (max_mm * max_mm) as f32;
     let (mut hits, mut tried) = (0_usize, 0_usize);
     for i in (0..source.len()).step_by(step).filter(|&i| source.is_valid(i)) {
         tried += 1;
-        if target.nearest(&source.positions[i]).1 <= max2 {
+        if target.nearest_within(&source.positions[i], max_mm as f32).is_some() {
             hits += 1;
         }
     }
@@ -334,7 +333,6 @@ fn overlap_share(source: &PointCloud, target: &PreparedTarget, max_mm: f64) -> f
 /// Point-to-plane RMS pooled over the pairs: each voxelled source point moved into its target's
 /// frame, nearest target point within `max_mm`, residual along the target's normal.
 fn pooled_rms(prepared: &[(PointCloud, PreparedTarget)], pairs: &[(usize, usize)], poses: &[Isometry3<f64>], max_mm: f64) -> f64 {
-    let max2 = (max_mm * max_mm) as f32;
     let (squares, count) = pairs
         .par_iter()
         .map(|&(i, j)| {
@@ -343,8 +341,7 @@ fn pooled_rms(prepared: &[(PointCloud, PreparedTarget)], pairs: &[(usize, usize)
             let mut sums = (0.0_f64, 0_usize);
             for p in source.positions.iter().filter(|p| p.iter().all(|c| c.is_finite())) {
                 let moved = relative * Point3::from(p.map(f64::from));
-                let (k, d2) = target.nearest(&[moved.x as f32, moved.y as f32, moved.z as f32]);
-                if d2 <= max2 {
+                if let Some((k, _)) = target.nearest_within(&[moved.x as f32, moved.y as f32, moved.z as f32], max_mm as f32) {
                     if let Some(n) = target.normal(k) {
                         let q = target.position(k);
                         let r: f64 = (0..3).map(|a| f64::from(n[a]) * (moved[a] - f64::from(q[a]))).sum();

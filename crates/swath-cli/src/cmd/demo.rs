@@ -130,7 +130,7 @@ fn run_sweeps(
         picture.extend(valid.step_by(PICTURE_POINT_STEP).copied());
         match swath_filter::voxel_downsample(&r.cloud, VOXEL_MM) {
             Ok(cloud) => voxelled.push(cloud),
-            Err(e) => voxel_error = voxel_error.take().or(Some(format!("voxelling sweep {}: {e}", r.index))),
+            Err(e) => _ = voxel_error.get_or_insert(format!("voxelling sweep {}: {e}", r.index)),
         }
         bar.inc(1);
         bar.set_message(format!("sweep {}/{}", (r.index + 2).min(job.paths.len()), job.paths.len()));
@@ -334,28 +334,27 @@ fn deviation_json(s: &swath_deviation::DeviationStats) -> serde_json::Value {
 }
 
 fn registration_json(outcome: &RegistrationOutcome, voxelled: &[PointCloud]) -> serde_json::Value {
-    let voxelled_points: Vec<usize> = voxelled.iter().map(PointCloud::len).collect();
+    let mut json = serde_json::json!({
+        "method": "multiway: point-to-plane ICP of the overlapping pairs, pose graph with pruning, refinement passes",
+        "voxel_mm": VOXEL_MM,
+        "voxelled_points": voxelled.iter().map(PointCloud::len).collect::<Vec<_>>(),
+    });
     match outcome {
-        RegistrationOutcome::Registered(m) => serde_json::json!({
-            "method": "multiway: point-to-plane ICP of the overlapping pairs, pose graph with pruning, refinement pass",
-            "status": "registered",
-            "poses": m.reference_from_scan.iter().map(swath_geom::matrix_rows).collect::<Vec<_>>(),
-            "rms_before_mm": m.rms_before_mm,
-            "rms_after_mm": m.rms_after_mm,
-            "edges": m.edges.iter().filter(|e| e.failure.is_none()).count(),
-            "pruned_edges": m.edges.iter().filter(|e| e.pruned).count(),
-            "failed_pairs": m.edges.iter().filter(|e| e.failure.is_some()).count(),
-            "voxel_mm": VOXEL_MM,
-            "voxelled_points": voxelled_points,
-        }),
-        RegistrationOutcome::Refused(reason) => serde_json::json!({
-            "method": "multiway: point-to-plane ICP of the overlapping pairs, pose graph with pruning, refinement pass",
-            "status": "refused",
-            "reason": reason,
-            "voxel_mm": VOXEL_MM,
-            "voxelled_points": voxelled_points,
-        }),
+        RegistrationOutcome::Registered(m) => {
+            json["status"] = "registered".into();
+            json["poses"] = m.reference_from_scan.iter().map(swath_geom::matrix_rows).collect::<Vec<_>>().into();
+            json["rms_before_mm"] = m.rms_before_mm.into();
+            json["rms_after_mm"] = m.rms_after_mm.into();
+            json["edges"] = m.edges.iter().filter(|e| e.failure.is_none()).count().into();
+            json["pruned_edges"] = m.edges.iter().filter(|e| e.pruned).count().into();
+            json["failed_pairs"] = m.edges.iter().filter(|e| e.failure.is_some()).count().into();
+        }
+        RegistrationOutcome::Refused(reason) => {
+            json["status"] = "refused".into();
+            json["reason"] = reason.as_str().into();
+        }
     }
+    json
 }
 
 /// Adds the reconstruction's figures to the summary (registration, mesh, deviation, seconds).
