@@ -24,8 +24,9 @@ pub enum Ramp {
     Rainbow,
     /// Black → white.
     Grey,
-    /// For deviations against a tolerance: green over the lower half of the range (set the
-    /// range to `[0, 2 × tolerance]` and green means within tolerance), then yellow, then red.
+    /// For deviations against a tolerance, with the range set to `[0, 2 × tolerance]`: the
+    /// colours of swath-deviation's [`swath_deviation::ColourScale`] (green within tolerance,
+    /// yellow → red up to twice it), so a picture and a coloured PLY agree.
     Traffic,
 }
 
@@ -240,17 +241,8 @@ pub fn colour(t: f32, ramp: Ramp) -> [u8; 3] {
             };
             [(255.0 * r) as u8, (255.0 * g) as u8, (255.0 * b) as u8]
         }
-        Ramp::Traffic => {
-            // green up to t = 0.5, green → yellow up to 0.75, yellow → red up to 1
-            let (r, g) = if t <= 0.5 {
-                (0.0, 0.8)
-            } else if t <= 0.75 {
-                (4.0 * (t - 0.5), 0.8 + 0.8 * (t - 0.5))
-            } else {
-                (1.0, 4.0 * (1.0 - t))
-            };
-            [(255.0 * r) as u8, (255.0 * g) as u8, 0]
-        }
+        // t = |d| / (2 × tolerance)
+        Ramp::Traffic => swath_deviation::ColourScale::new(1.0).colour(2.0 * f64::from(t)),
     }
 }
 
@@ -341,10 +333,12 @@ mod tests {
 
     #[test]
     fn traffic_ramp_is_green_to_the_tolerance_then_yellow_then_red() {
-        assert_eq!(colour(0.0, Ramp::Traffic), colour(0.5, Ramp::Traffic));
-        assert_eq!(colour(0.5, Ramp::Traffic), [0, 204, 0]);
-        assert_eq!(colour(0.75, Ramp::Traffic), [255, 255, 0]);
-        assert_eq!(colour(1.0, Ramp::Traffic), [255, 0, 0]);
+        use swath_deviation::colour::{GREEN, RED};
+        assert_eq!(colour(0.0, Ramp::Traffic), GREEN);
+        assert_eq!(colour(0.5, Ramp::Traffic), GREEN);
+        let just_beyond = colour(0.501, Ramp::Traffic);
+        assert!(just_beyond[0] >= 250 && just_beyond[1] >= 225, "yellow just beyond the tolerance: {just_beyond:?}");
+        assert_eq!(colour(1.0, Ramp::Traffic), RED);
     }
 
     #[test]
