@@ -40,6 +40,9 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     // each sweep) is most of it. At 3 mm between profiles the voxelled sweeps are too sparse for
     // ICP, and registration refuses with its figures (the full-size run registers).
     check_reconstruction(&out, &summary, (0.04, 0.07));
+    let registration = &summary["registration"];
+    assert_eq!(registration["status"], "refused", "{registration}");
+    assert!(registration["reason"].as_str().expect("reason").contains("too far off"), "{registration}");
     // The nominal (uncalibrated) cell: 1.2707–1.2715 mm across seeds (module doc).
     check_accuracy(&summary, (1.26, 1.28));
     assert!(summary["nominal_accuracy"]["points"].as_u64().expect("points") > 5000);
