@@ -1,0 +1,1 @@
+//! swath-capture: see Cargo.toml description. (Skeleton: filled in by issue 9.)
