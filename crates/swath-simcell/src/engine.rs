@@ -6,6 +6,11 @@
 //! stands. Errors are typed ([`Error::kind`]): bad speeds, non-finite or out-of-workspace
 //! targets and empty paths are `BadArgs`; a motion while the robot still moves is `WrongState`.
 //! Times are Unix-epoch ns; poses `base_from_tcp`, mm.
+//!
+//! A move may start in the future: a robot simulator that publishes the new plan to a
+//! simulated profiler elsewhere (`<robot>/sim/motion`) should start it a little later than
+//! now (say 50 ms, more than the broker's delivery time), so the profiler holds the plan
+//! before the motion begins and never renders the robot standing while it moves.
 
 use swath_geom::Iso3;
 
@@ -97,7 +102,7 @@ impl RobotEngine {
     pub fn with_limits(home: Iso3, limits: EngineLimits) -> Result<Self> {
         limits.validate()?;
         limits.check_target("home pose", &home)?;
-        Ok(Self { limits, plan: MotionPlan::standstill(home, i64::MIN)? })
+        Ok(Self { limits, plan: MotionPlan::standstill(home, 0)? })
     }
 
     /// The limits in force.
