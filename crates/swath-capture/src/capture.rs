@@ -167,4 +167,3 @@ impl Capture {
         self.recent_profiles.clear();
     }
 }
-

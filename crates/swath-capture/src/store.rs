@@ -281,7 +281,9 @@ mod tests {
         }
         assert!(store.disk_bytes() > 0 && store.memory_bytes() <= 3000 + 37 * 10 + 16);
         let back = store.read(0, 20).expect("read");
-        let bits = |p: &Profile| (p.stamp_nanos, p.seq, p.x_mm.iter().chain(&p.z_mm).map(|v| v.to_bits()).collect::<Vec<_>>(), p.intensity.clone());
+        let bits = |p: &Profile| {
+            (p.stamp_nanos, p.seq, p.x_mm.iter().chain(&p.z_mm).map(|v| v.to_bits()).collect::<Vec<_>>(), p.intensity.clone())
+        };
         assert_eq!(back.iter().map(bits).collect::<Vec<_>>(), profiles.iter().map(bits).collect::<Vec<_>>());
         assert_eq!(store.read(5, 7).expect("read").iter().map(|p| p.seq).collect::<Vec<_>>(), vec![5, 6]);
     }
