@@ -1,5 +1,6 @@
 //! The capture: profiles and pose samples pushed as they arrive.
 
+use std::borrow::Borrow;
 use std::collections::VecDeque;
 use std::path::PathBuf;
 
@@ -90,15 +91,16 @@ impl Capture {
         self.poses.insert(&sample, self.config.time, self.config.fallback_latency_ns, self.config.rate_window_nanos)
     }
 
-    /// Adds a raw profile (stamp = exposure, Unix-epoch ns). Cheap: its samples are copied into
-    /// the store's buffer, no allocation per sample.
+    /// Adds a raw profile (stamp = exposure, Unix-epoch ns), by value or by reference. Cheap:
+    /// its samples are copied into the store's buffer, no allocation per sample.
     ///
     /// # Errors
     /// [`CaptureError::BadProfile`] when it does not match the capture's first profile;
     /// [`CaptureError::DiskCapReached`] once spilling would exceed the disk cap (from then on
     /// every push is refused and counted as dropped; what was captured stays exportable);
     /// [`CaptureError::Spill`] when the spill file cannot be written (the capture stops too).
-    pub fn push_profile(&mut self, profile: &Profile) -> Result<()> {
+    pub fn push_profile(&mut self, profile: impl Borrow<Profile>) -> Result<()> {
+        let profile = profile.borrow();
         if let Err(e) = self.store.push(profile) {
             if !matches!(e, CaptureError::BadProfile(_)) {
                 self.refused += 1;

@@ -65,13 +65,26 @@ impl Layout {
         Ok(())
     }
 
+    /// Appends the record of `p` (whose shape was checked) to `out`: one resize, then each
+    /// column copied in place — no allocation per sample.
     fn encode(&self, p: &Profile, out: &mut Vec<u8>) {
-        out.extend_from_slice(&p.stamp_nanos.to_le_bytes());
-        out.extend_from_slice(&p.seq.to_le_bytes());
-        p.x_mm.iter().for_each(|v| out.extend_from_slice(&v.to_le_bytes()));
-        p.z_mm.iter().for_each(|v| out.extend_from_slice(&v.to_le_bytes()));
+        fn put<const N: usize, T: Copy>(dst: &mut [u8], values: &[T], bytes: impl Fn(T) -> [u8; N]) {
+            dst.chunks_exact_mut(N).zip(values).for_each(|(d, &v)| d.copy_from_slice(&bytes(v)));
+        }
+        let n = self.samples;
+        let start = out.len();
+        out.resize(start + self.record_bytes(), 0);
+        let rec = &mut out[start..];
+        rec[..8].copy_from_slice(&p.stamp_nanos.to_le_bytes());
+        rec[8..16].copy_from_slice(&p.seq.to_le_bytes());
+        let (x, rest) = rec[16..].split_at_mut(4 * n);
+        let (z, mut rest) = rest.split_at_mut(4 * n);
+        put(x, &p.x_mm, f32::to_le_bytes);
+        put(z, &p.z_mm, f32::to_le_bytes);
         for column in [&p.intensity, &p.width].into_iter().flatten() {
-            column.iter().for_each(|v| out.extend_from_slice(&v.to_le_bytes()));
+            let (dst, tail) = rest.split_at_mut(2 * n);
+            put(dst, column, u16::to_le_bytes);
+            rest = tail;
         }
     }
 

@@ -32,7 +32,7 @@ fn memory_stays_bounded_and_the_spill_file_holds_the_rest() {
     let n = 300;
     let mut most = 0;
     for seq in 0..n {
-        capture.push_profile(&profile(seq, SAMPLES)).expect("push");
+        capture.push_profile(profile(seq, SAMPLES)).expect("push");
         most = most.max(capture.stats().bytes_in_memory);
     }
     assert!(most <= limit + RECORD, "memory peaked at {most} bytes (limit {limit} + one profile {RECORD})");
@@ -60,8 +60,9 @@ fn memory_stays_bounded_and_the_spill_file_holds_the_rest() {
 #[test]
 fn pushing_a_3200_sample_profile_is_cheap() {
     // The device runs 2 kHz × 3200 with capture on: 0.5 ms per profile is the budget for
-    // everything, so a push must take a small part of it. Release builds are held to a tenth
-    // of the budget; unoptimised test builds (≈ 0.4 ms measured) only to 10× the budget.
+    // everything, so a push must take a small part of it. Measured ≈ 100 µs in the opt-level-1
+    // test build on two cores shared with a load of 10 (≈ 20 µs of CPU); release builds are
+    // held to half the budget even so, test builds to 5× the budget.
     let spill = tempfile::tempdir().expect("spill");
     let mut capture = Capture::new(CaptureConfig { memory_limit_bytes: 8 << 20, ..config(spill.path()) }).expect("capture");
     let profiles: Vec<Profile> = (0..400).map(|s| profile(s, SAMPLES)).collect();
@@ -71,7 +72,7 @@ fn pushing_a_3200_sample_profile_is_cheap() {
     }
     let per = start.elapsed().as_secs_f64() / profiles.len() as f64;
     println!("push_profile: {:.1} µs per 3200-sample profile (spilling included)", per * 1e6);
-    let limit = if cfg!(debug_assertions) { 5e-3 } else { 5e-5 };
+    let limit = if cfg!(debug_assertions) { 2.5e-3 } else { 2.5e-4 };
     assert!(per < limit, "{per} s per profile");
 }
 
@@ -86,7 +87,7 @@ fn the_disk_cap_stops_the_capture_and_keeps_what_it_holds() {
     }
     let mut refused = None;
     for seq in 0..30 {
-        if let Err(e) = capture.push_profile(&profile(seq, SAMPLES)) {
+        if let Err(e) = capture.push_profile(profile(seq, SAMPLES)) {
             refused = Some((seq, e));
             break;
         }
@@ -98,7 +99,7 @@ fn the_disk_cap_stops_the_capture_and_keeps_what_it_holds() {
     assert_eq!(held as u64, seq, "every profile before the refused one is held");
     assert!(held >= 8, "two spills (8 profiles) fit under the cap, {held} held");
     assert!(capture.stopped());
-    assert!(matches!(capture.push_profile(&profile(99, SAMPLES)), Err(CaptureError::DiskCapReached { .. })));
+    assert!(matches!(capture.push_profile(profile(99, SAMPLES)), Err(CaptureError::DiskCapReached { .. })));
     let stats = capture.stats();
     assert_eq!(stats.dropped, 2);
     assert!(stats.stopped && stats.bytes_on_disk <= cap);
@@ -135,7 +136,7 @@ fn exporting_an_empty_capture_is_a_clear_error_and_writes_nothing() {
 fn a_bad_export_dir_is_a_clear_error() {
     let spill = tempfile::tempdir().expect("spill");
     let mut capture = Capture::new(config(spill.path())).expect("capture");
-    capture.push_profile(&profile(0, 8)).expect("push");
+    capture.push_profile(profile(0, 8)).expect("push");
     let out = tempfile::tempdir().expect("out");
     let file = out.path().join("a-file");
     std::fs::write(&file, b"x").expect("file");
@@ -153,8 +154,8 @@ fn a_bad_spill_dir_stops_the_capture_with_a_clear_error_at_the_first_spill() {
         ..CaptureConfig::default()
     })
     .expect("capture");
-    capture.push_profile(&profile(0, SAMPLES)).expect("in memory");
-    let err = capture.push_profile(&profile(1, SAMPLES)).expect_err("cannot spill");
+    capture.push_profile(profile(0, SAMPLES)).expect("in memory");
+    let err = capture.push_profile(profile(1, SAMPLES)).expect_err("cannot spill");
     assert!(matches!(err, CaptureError::Spill { .. }) && err.to_string().contains("/nonexistent/swath-spill"), "{err}");
     assert_eq!(capture.len(), 1);
 }
@@ -196,7 +197,7 @@ fn stats_report_rates_pose_age_latency_and_interpolation_gaps() {
     }
     // 2 kHz profiles from 1.0 s to 3.2 s: 0.5 ms apart (stamps as in `profile`).
     for s in 0..4400 {
-        capture.push_profile(&profile(s, 8)).expect("profile");
+        capture.push_profile(profile(s, 8)).expect("profile");
     }
     let st = capture.stats_at(last_arrival + 25_000_000);
     assert_eq!(st.pose_age_ms, Some(25.0));
