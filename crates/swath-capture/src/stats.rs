@@ -39,7 +39,8 @@ pub struct CaptureStats {
     pub profile_seq_gaps: usize,
     /// Profiles refused because the capture had stopped (disk cap or spill error).
     pub dropped: u64,
-    /// Raw profile bytes held in memory.
+    /// Bytes of memory held for raw profile records (the buffer's capacity; ≤ the memory limit
+    /// plus one record). Not counted: 8 bytes per profile of stamps kept for these statistics.
     pub bytes_in_memory: usize,
     /// Bytes of the spill file.
     pub bytes_on_disk: u64,
@@ -67,7 +68,7 @@ impl Capture {
     }
 
     /// The capture's statistics at `now_nanos` (Unix-epoch ns; only the pose age depends on it).
-    /// Cost: O(profiles · log poses).
+    /// Cost: O(profiles · log poses) over the profiles' stamps (in memory, never the spill file).
     pub fn stats_at(&self, now_nanos: i64) -> CaptureStats {
         let period = self.poses.period_nanos();
         let gap_limit = period.map_or(i64::MAX, |p| (p as f64 * self.config.interpolation_gap_factor).round() as i64);

@@ -247,3 +247,31 @@ fn poses_lost_for_good_leave_their_profiles_unposed_and_flagged_and_the_rest_pos
         }
     }
 }
+
+#[test]
+fn source_stamps_pose_the_sweep_like_arrival_minus_latency_and_give_the_latency_estimate() {
+    let f = fixture();
+    let spill = tempfile::tempdir().expect("spill");
+    let latency = f.job.sweep.robot.latency_nanos;
+    // A robot that stamps its states: t = the twin's stamp − latency; they arrive 8 ms later
+    // ± 1 ms (alternating), so arrival time alone would be off by the ±1 ms.
+    let stamped: Vec<PoseSample> = samples(&f.recording)
+        .into_iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let t = s.arrival_nanos - latency;
+            PoseSample { source_nanos: Some(t), arrival_nanos: t + latency + if k % 2 == 0 { 1_000_000 } else { -1_000_000 }, ..s }
+        })
+        .collect();
+    let by_source = capture_all(&f, CaptureConfig { time: PoseTime::Source, ..config(&f.job, spill.path()) }, &stamped);
+    let by_arrival = capture_all(&f, config(&f.job, spill.path()), &samples(&f.recording));
+    let (a, b) = (tempfile::tempdir().expect("a"), tempfile::tempdir().expect("b"));
+    by_source.export(a.path(), &[ExportFormat::Ply]).expect("export");
+    by_arrival.export(b.path(), &[ExportFormat::Ply]).expect("export");
+    let bytes = |d: &Path| std::fs::read(d.join("cloud.ply")).expect("ply");
+    assert!(bytes(a.path()) == bytes(b.path()), "source time = the exact pose time");
+    let stats = by_source.stats();
+    let (mean, sigma) = (stats.latency_mean_ms.expect("mean"), stats.latency_sigma_ms.expect("sigma"));
+    assert!((mean - latency as f64 * 1e-6).abs() < 0.02 && (sigma - 1.0).abs() < 0.02, "latency {mean} ± {sigma} ms");
+    assert_eq!(by_arrival.stats().latency_mean_ms, None, "no source stamps, no estimate");
+}
