@@ -246,3 +246,11 @@ fn a_single_line_is_posed_through_the_cell() {
     assert!(cloud.positions[2][0].is_nan());
     assert_eq!(cloud.sensor_position.expect("origin")[0], [5.0, 0.0, 1500.0]);
 }
+
+#[test]
+fn a_capture_can_move_to_the_thread_that_serves_it() {
+    fn send<T: Send>() {}
+    send::<Capture>();
+    send::<swath_capture::ExportReport>();
+    send::<swath_capture::CaptureStats>();
+}
