@@ -160,8 +160,17 @@ fn a_spilled_chunked_capture_records_a_session_swath_build_rebuilds_bit_for_bit(
         );
     }
     assert_eq!(bits(&read(&out.path().join("cloud.ply"))), bits(&built));
-    let stl = swath_io::read_mesh_file(&out.path().join("mesh.stl")).expect("stl");
-    assert!(stl.triangles.len() > 10_000, "{} triangles over the chunks", stl.triangles.len());
+    // The chunked grid mesh (9-row chunks, one row of overlap) against the whole cloud's.
+    let chunked = std::fs::read(out.path().join("mesh.stl")).expect("stl");
+    let whole_mesh = swath_reconstruct::mesh_grid(&built, &Default::default()).expect("mesh").mesh;
+    let whole = whole_mesh.triangle_count();
+    // On this sweep the edge limit of the first chunk keeps the same triangles as the whole
+    // cloud's, and the row overlap leaves no seam: the file is the whole mesh's, byte for byte
+    // (in general only the edge limit may differ, see the export module docs).
+    assert!(chunked == swath_io::stl::stl_bytes(&whole_mesh, false).expect("stl"), "chunked STL = the whole cloud's");
+    let count = u32::from_le_bytes([chunked[80], chunked[81], chunked[82], chunked[83]]) as usize;
+    assert_eq!(chunked.len(), 84 + 50 * count, "a well-formed binary STL");
+    assert_eq!(count, whole);
 }
 
 #[test]
