@@ -503,6 +503,20 @@ mod tests {
     }
 
     #[test]
+    fn a_full_queue_refuses_and_counts() {
+        let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+        let url = BrokerUrl::parse(&format!("mqtt://127.0.0.1:{port}")).unwrap();
+        let (link, _events) = Link::connect(LinkConfig { queue_capacity: 3, ..LinkConfig::new(url, "full") }).unwrap();
+        for i in 0..3 {
+            link.publish("a/b", vec![i], QoS::AtLeastOnce, false).unwrap();
+        }
+        let e = link.publish("a/b", vec![3], QoS::AtLeastOnce, false).unwrap_err();
+        assert!(matches!(&e, Error::QueueFull { capacity: 3, topic } if topic == "a/b"), "{e}");
+        let stats = link.stats();
+        assert_eq!((stats.published, stats.queued_offline, stats.dropped_full), (3, 3, 1));
+    }
+
+    #[test]
     fn an_unreachable_broker_is_reported_and_retried() {
         let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
         let url = BrokerUrl::parse(&format!("mqtt://127.0.0.1:{port}")).unwrap();
