@@ -88,3 +88,42 @@ fn an_outage_mid_stream_loses_nothing_and_keeps_order() {
         start.elapsed()
     );
 }
+
+/// Publishes in flight when the connection drops (sent, never acknowledged: the network stalled
+/// first) are sent again after the reconnect. rumqttc alone would discard them, since the broker
+/// keeps no session for a clean-session client.
+#[test]
+fn publishes_in_flight_at_a_drop_are_sent_again() {
+    let broker = broker();
+    let proxy = Proxy::start(broker.addr());
+    let (_observer, observed) = link(broker.addr(), "observer-stall", &["r2/state"]);
+    let (robot, robot_events) = link(proxy.addr, "robot-stall", &[]);
+    for seq in 0..20u64 {
+        robot.publish("r2/state", format!("{seq}").into_bytes(), QoS::AtLeastOnce, false).unwrap();
+    }
+    let mut seen = Vec::new();
+    while seen.len() < 20 {
+        let (_, payload, _) = next_message(&observed, Duration::from_secs(5)).expect("the states before the stall");
+        seen.push(String::from_utf8(payload).unwrap().parse::<u64>().unwrap());
+    }
+    proxy.stall();
+    for seq in 20..50u64 {
+        robot.publish("r2/state", format!("{seq}").into_bytes(), QoS::AtLeastOnce, false).unwrap();
+    }
+    std::thread::sleep(Duration::from_millis(300)); // handed to rumqttc, written, held by the proxy
+    let acked_before_cut = robot.stats().acked;
+    proxy.cut();
+    std::thread::sleep(Duration::from_millis(300));
+    proxy.restore();
+    wait_for(&robot_events, Duration::from_secs(5), |e| matches!(e, LinkEvent::Disconnected { .. })).expect("the drop");
+    wait_for(&robot_events, Duration::from_secs(5), |e| *e == LinkEvent::Connected).expect("the reconnect");
+    while seen.len() < 50 {
+        let Some((_, payload, _)) = next_message(&observed, Duration::from_secs(5)) else { break };
+        seen.push(String::from_utf8(payload).unwrap().parse::<u64>().unwrap());
+    }
+    assert_eq!(seen, (0..50).collect::<Vec<_>>(), "lost or reordered");
+    let stats = robot.stats();
+    assert_eq!(acked_before_cut, 20, "the stalled publishes were not acknowledged before the cut: {stats:?}");
+    assert_eq!(stats.resent, 30, "{stats:?}");
+    assert_eq!(stats.acked, 50, "{stats:?}");
+}

@@ -1,6 +1,7 @@
 //! TLS toward a broker: a rustls (ring) terminating proxy with a test certificate in front of the
 //! embedded broker. The link must connect and round-trip with the right CA, and refuse a server
 //! whose certificate another CA signed.
+#![allow(clippy::unwrap_used)] // test set-up outside #[test] functions
 
 mod common;
 

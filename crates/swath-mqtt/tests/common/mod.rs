@@ -1,8 +1,8 @@
 //! Test helpers: an embedded broker on a free port, a TCP proxy that can be cut, event waits.
 #![allow(dead_code, missing_docs, clippy::unwrap_used)]
 
-use std::io;
 use std::net::{Shutdown, SocketAddr, TcpListener, TcpStream};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use swath_mqtt::{BrokerUrl, EmbeddedBroker, Link, LinkConfig, LinkEvent, QoS};
@@ -69,6 +69,9 @@ struct ProxyState {
 pub struct Proxy {
     pub addr: SocketAddr,
     state: Arc<Mutex<ProxyState>>,
+    /// Set while the proxy holds every byte back (a stalled network: nothing is lost yet,
+    /// nothing arrives, no acknowledgement comes back).
+    stalled: Arc<AtomicBool>,
 }
 
 impl Proxy {
@@ -77,6 +80,8 @@ impl Proxy {
         let addr = listener.local_addr().unwrap();
         let state = Arc::new(Mutex::new(ProxyState::default()));
         let shared = Arc::clone(&state);
+        let stalled = Arc::new(AtomicBool::new(false));
+        let hold = Arc::clone(&stalled);
         std::thread::spawn(move || {
             for client in listener.incoming() {
                 let Ok(client) = client else { continue };
@@ -89,11 +94,11 @@ impl Proxy {
                 let _ = (client.set_nodelay(true), server.set_nodelay(true));
                 state.open.push(client.try_clone().unwrap());
                 state.open.push(server.try_clone().unwrap());
-                pipe(client.try_clone().unwrap(), server.try_clone().unwrap());
-                pipe(server, client);
+                pipe(client.try_clone().unwrap(), server.try_clone().unwrap(), Arc::clone(&hold));
+                pipe(server, client, Arc::clone(&hold));
             }
         });
-        Proxy { addr, state }
+        Proxy { addr, state, stalled }
     }
 
     pub fn cut(&self) {
@@ -106,12 +111,32 @@ impl Proxy {
 
     pub fn restore(&self) {
         self.state.lock().unwrap().down = false;
+        self.stalled.store(false, Ordering::SeqCst);
+    }
+
+    /// Holds every byte back until `restore`.
+    pub fn stall(&self) {
+        self.stalled.store(true, Ordering::SeqCst);
     }
 }
 
-fn pipe(mut from: TcpStream, mut to: TcpStream) {
+fn pipe(mut from: TcpStream, mut to: TcpStream, stalled: Arc<AtomicBool>) {
+    use std::io::{Read, Write};
     std::thread::spawn(move || {
-        let _: io::Result<u64> = io::copy(&mut from, &mut to);
+        let mut buffer = [0u8; 16 * 1024];
+        loop {
+            let n = match from.read(&mut buffer) {
+                Ok(0) | Err(_) => break,
+                Ok(n) => n,
+            };
+            // Stalled: the chunk is held (and dropped with the connection when it is cut).
+            while stalled.load(Ordering::SeqCst) {
+                std::thread::sleep(Duration::from_millis(2));
+            }
+            if to.write_all(&buffer[..n]).is_err() {
+                break;
+            }
+        }
         let _ = to.shutdown(Shutdown::Both);
         let _ = from.shutdown(Shutdown::Both);
     });
