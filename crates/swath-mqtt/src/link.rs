@@ -35,6 +35,8 @@ use std::time::{Duration, Instant};
 pub const MIN_BACKOFF: Duration = Duration::from_millis(100);
 /// The longest wait between two connection attempts.
 pub const MAX_BACKOFF: Duration = Duration::from_secs(1);
+/// QoS 1 publishes sent and not yet acknowledged at most (rumqttc's `inflight`).
+pub const INFLIGHT: u16 = 100;
 
 /// How to connect.
 #[derive(Debug, Clone)]
@@ -124,7 +126,8 @@ pub struct LinkStats {
     pub published: u64,
     /// Of those, publishes accepted while offline (queued for the reconnect).
     pub queued_offline: u64,
-    /// Publishes refused because the queue was full.
+    /// Publishes refused because the queue was full (and, if a connection keeps dropping before
+    /// it can send them, the oldest kept publishes beyond `queue_capacity` + [`INFLIGHT`]).
     pub dropped_full: u64,
     /// QoS 1 publishes acknowledged by the broker.
     pub acked: u64,
@@ -217,6 +220,7 @@ impl Link {
             events,
             subscriptions: config.subscriptions.clone(),
             authority: config.url.authority(),
+            max_unacked: config.queue_capacity + usize::from(INFLIGHT),
         };
         std::thread::Builder::new().name(format!("mqtt-link-{}", config.client_id)).spawn(move || driver.run())?;
         Ok((Link { client, shared, queue_capacity: config.queue_capacity }, receiver))
@@ -307,6 +311,7 @@ fn mqtt_options(config: &LinkConfig) -> Result<MqttOptions> {
         .set_keep_alive(config.keep_alive.max(Duration::from_secs(1)))
         .set_clean_session(true)
         .set_max_packet_size(config.max_packet_bytes, config.max_packet_bytes)
+        .set_inflight(INFLIGHT)
         .set_pending_throttle(Duration::ZERO);
     let username = config.username.clone().or_else(|| url.username.clone());
     let password = if config.username.is_some() { config.password.clone() } else { url.password.clone() };
@@ -370,6 +375,9 @@ struct Driver {
     events: SyncSender<LinkEvent>,
     subscriptions: Vec<(String, QoS)>,
     authority: String,
+    /// Most publishes kept across a disconnect (a connection that keeps dropping before it can
+    /// send them must not grow them without bound); beyond it the oldest are dropped and counted.
+    max_unacked: usize,
 }
 
 impl Driver {
@@ -430,6 +438,12 @@ impl Driver {
                     // (when the connection had been up); keep the publishes, in order.
                     let pending = &mut self.connection.eventloop.pending;
                     unacked.extend(pending.drain(..).filter(|r| matches!(r, Request::Publish(_))));
+                    if unacked.len() > self.max_unacked {
+                        let excess = unacked.len() - self.max_unacked;
+                        unacked.drain(..excess);
+                        self.shared.counters.dropped_full.fetch_add(excess as u64, Ordering::Relaxed);
+                        self.shared.set_error(format!("{excess} queued publishes dropped: the connection keeps dropping"));
+                    }
                     awaiting_suback = false;
                     let reason = describe(&error, &self.authority);
                     self.shared.set_error(reason.clone());
