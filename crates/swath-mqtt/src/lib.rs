@@ -5,6 +5,7 @@
 //! * [`Link`] — a client on its own thread that reconnects forever, re-subscribes on every
 //!   connection, queues publishes while offline and stamps every message's arrival.
 //! * [`EmbeddedBroker`] — rumqttd in the process, on localhost by default.
+//! * [`topics`] — topic names and their QoS / retain choices.
 //!
 //! Stamps are Unix-epoch nanoseconds from the system clock ([`now_nanos`]).
 
@@ -12,6 +13,7 @@ pub mod broker;
 pub mod error;
 pub mod link;
 pub mod protocol;
+pub mod topics;
 pub mod url;
 
 pub use broker::EmbeddedBroker;

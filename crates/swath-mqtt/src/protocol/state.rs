@@ -32,6 +32,7 @@ pub enum SyncSource {
 
 /// Synchronisation quality.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default)]
 pub struct SyncState {
     /// Which clock poses the profiles.
     pub source: SyncSource,
@@ -43,8 +44,10 @@ pub struct SyncState {
 }
 
 /// The scanner device's state, filled by `swath serve`. Rates are 0 when unknown; counters count
-/// since the last `ClearPointCloud` (or start).
+/// since the last `ClearPointCloud` (or start). A key missing when parsed takes its default (0,
+/// `idle`, `null`), so clients read states of older or newer devices.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default)]
 pub struct DeviceState {
     /// When this state was taken, Unix-epoch ns.
     pub t_nanos: i64,
