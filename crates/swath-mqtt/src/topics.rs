@@ -71,6 +71,6 @@ mod tests {
         for bad in ["", "a/b", "a+", "#", "a\0"] {
             assert!(check_device_id(bad).is_err(), "{bad:?}");
         }
-        assert!(DEVICE_STATE.retain && !ROBOT_STATE.retain && !COMMAND.retain && SIM_MOTION.retain);
+        const { assert!(DEVICE_STATE.retain && !ROBOT_STATE.retain && !COMMAND.retain && SIM_MOTION.retain) };
     }
 }
