@@ -35,6 +35,8 @@ use std::time::{Duration, Instant};
 pub const MIN_BACKOFF: Duration = Duration::from_millis(100);
 /// The longest wait between two connection attempts.
 pub const MAX_BACKOFF: Duration = Duration::from_secs(1);
+/// How long a dropped [`Link`] goes on sending what it had queued (when connected).
+pub const DRAIN_TIMEOUT: Duration = Duration::from_secs(5);
 /// QoS 1 publishes sent and not yet acknowledged at most (rumqttc's `inflight`).
 pub const INFLIGHT: u16 = 100;
 
@@ -159,6 +161,8 @@ struct Counters {
 #[derive(Default)]
 struct Shared {
     stop: AtomicBool,
+    /// Set when the DISCONNECT could not be queued: stop without draining.
+    abandon: AtomicBool,
     connected: Mutex<bool>,
     changed: Condvar,
     counters: Counters,
@@ -185,7 +189,8 @@ impl Shared {
 }
 
 /// A connection to a broker that survives the broker going away (see the module docs).
-/// Dropping it sends a DISCONNECT after what is queued (when online) and stops its thread.
+/// Dropping it returns at once; its thread sends what is queued and a DISCONNECT when
+/// connected (for up to [`DRAIN_TIMEOUT`]) and then stops; what is queued while offline is lost.
 pub struct Link {
     client: Client,
     shared: Arc<Shared>,
@@ -295,9 +300,11 @@ impl Link {
 
 impl Drop for Link {
     fn drop(&mut self) {
+        // The DISCONNECT goes out after what is already queued; the thread stops once it is sent.
+        if self.client.try_disconnect().is_err() {
+            self.shared.abandon.store(true, Ordering::Relaxed);
+        }
         self.shared.stop.store(true, Ordering::Relaxed);
-        // Goes out after what is already queued; wakes the thread if it waits on the network.
-        let _ = self.client.try_disconnect();
     }
 }
 
@@ -388,7 +395,16 @@ impl Driver {
         let mut connected_once = false;
         let mut awaiting_suback = false;
         let mut last_reported: Option<String> = None;
-        while !self.shared.stop.load(Ordering::Relaxed) {
+        let mut stopping_since: Option<Instant> = None;
+        loop {
+            // Dropped: while connected, go on until the DISCONNECT queued behind the last publish
+            // is out (at most `DRAIN_TIMEOUT`); offline, stop at once.
+            if self.shared.stop.load(Ordering::Relaxed) {
+                let since = *stopping_since.get_or_insert_with(Instant::now);
+                if !self.shared.is_connected() || self.shared.abandon.load(Ordering::Relaxed) || since.elapsed() > DRAIN_TIMEOUT {
+                    break;
+                }
+            }
             let Ok(event) = self.connection.recv() else { break };
             match event {
                 Ok(Event::Incoming(Incoming::ConnAck(_))) => {
@@ -431,7 +447,9 @@ impl Driver {
                 Ok(Event::Incoming(Incoming::PubAck(_))) => {
                     self.shared.counters.acked.fetch_add(1, Ordering::Relaxed);
                 }
-                Ok(Event::Outgoing(Outgoing::Disconnect)) if self.shared.stop.load(Ordering::Relaxed) => break,
+                // After the DISCONNECT, read until the broker closes: closing a socket with unread
+                // acks in it would reset the connection and lose the last publishes at the broker.
+                Ok(Event::Outgoing(Outgoing::Disconnect)) => {}
                 Ok(_) => {}
                 Err(error) => {
                     // rumqttc has moved what was unacknowledged or still queued into `pending`
@@ -452,6 +470,9 @@ impl Driver {
                     if was_connected || last_reported.as_ref() != Some(&reason) {
                         let _ = self.events.try_send(LinkEvent::Disconnected { reason: reason.clone() });
                         last_reported = Some(reason);
+                    }
+                    if self.shared.stop.load(Ordering::Relaxed) {
+                        break;
                     }
                     self.sleep(backoff);
                     backoff = (backoff * 2).min(MAX_BACKOFF);

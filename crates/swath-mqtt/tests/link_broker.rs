@@ -58,3 +58,37 @@ fn users_and_passwords_are_checked_by_the_broker() {
         bad.stats()
     );
 }
+
+#[test]
+fn dropping_a_link_sends_what_it_queued_first() {
+    let broker = broker();
+    let (_observer, observed) = link(broker.addr(), "observer-drop", &["r3/state"]);
+    let (robot, _) = link(broker.addr(), "dropme", &[]);
+    assert_eq!(link_threads("mqtt-link-dropm"), 1);
+    for seq in 0..200u32 {
+        robot.publish("r3/state", seq.to_string().into_bytes(), QoS::AtLeastOnce, false).unwrap();
+    }
+    drop(robot);
+    let seen: Vec<u32> =
+        (0..200).map_while(|_| next_message(&observed, WAIT).map(|(_, p, _)| String::from_utf8(p).unwrap().parse().unwrap())).collect();
+    assert_eq!(seen, (0..200).collect::<Vec<_>>());
+    // And its thread has stopped.
+    let deadline = std::time::Instant::now() + WAIT;
+    while link_threads("mqtt-link-dropm") > 0 && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert_eq!(link_threads("mqtt-link-dropm"), 0, "the link's thread outlived it");
+}
+
+/// Threads of this process whose name starts with `prefix` (Linux: /proc/self/task/*/comm,
+/// names cut to 15 bytes).
+fn link_threads(prefix: &str) -> usize {
+    std::fs::read_dir("/proc/self/task")
+        .map(|tasks| {
+            tasks
+                .filter_map(|t| std::fs::read_to_string(t.ok()?.path().join("comm")).ok())
+                .filter(|name| name.trim_end().starts_with(prefix))
+                .count()
+        })
+        .unwrap_or(0)
+}
