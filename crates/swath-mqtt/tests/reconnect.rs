@@ -122,6 +122,11 @@ fn publishes_in_flight_at_a_drop_are_sent_again() {
         seen.push(String::from_utf8(payload).unwrap().parse::<u64>().unwrap());
     }
     assert_eq!(seen, (0..50).collect::<Vec<_>>(), "lost or reordered");
+    // The last acknowledgements may still be on their way.
+    let deadline = Instant::now() + Duration::from_secs(2);
+    while robot.stats().acked < 50 && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(10));
+    }
     let stats = robot.stats();
     assert_eq!(acked_before_cut, 20, "the stalled publishes were not acknowledged before the cut: {stats:?}");
     assert_eq!(stats.resent, 30, "{stats:?}");
