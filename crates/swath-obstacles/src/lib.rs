@@ -1,0 +1,1 @@
+//! swath-obstacles: see Cargo.toml description. (Skeleton: filled in by issue 10.)

@@ -1,0 +1,1 @@
+//! swath-seams: see Cargo.toml description. (Skeleton: filled in by issue 10.)

@@ -1,0 +1,1 @@
+//! swath-thickness: see Cargo.toml description. (Skeleton: filled in by issue 10.)
