@@ -21,7 +21,9 @@ use rayon::prelude::*;
 use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, Neighbourhood, NormalOptions, Orientation};
 
-use crate::degenerate::{constrained_step, free_directions, WeakDirections};
+use crate::degenerate::{
+    constrained_information, constrained_step, free_directions, normal_noise_floor, WeakDirections, NOISE_FLOOR_FACTOR,
+};
 use crate::error::{Error, Result};
 use crate::gicp::{equivalent_residual, mahalanobis};
 use crate::kernel::Kernel;
@@ -95,6 +97,17 @@ pub struct IcpOptions {
     pub weak_directions: WeakDirections,
     /// What the information matrix of the result is computed from.
     pub information: InformationFrom,
+    /// When set (rad, 0 … π) and both clouds have normals, a pair whose source normal (turned
+    /// by the current pose) and target normal differ by more than this is not matched: a point
+    /// on a face the target did not see (a flange's edge face) then finds no partner on the
+    /// neighbouring face, whose point-to-plane residual would pull every such point the same
+    /// way. Both normals must be oriented alike (toward their sensors). `None`: no check.
+    pub max_normal_angle_rad: Option<f64>,
+    /// Point-to-plane along the mean of the target normal and the source normal turned by the
+    /// current pose, when the source has normals (symmetric point-to-plane, Rusinkiewicz 2019):
+    /// two points of one circle then have a zero residual, so a curved surface (a tube) pulls
+    /// no pair off the truth, and the normals' noise is halved. `false`: the target normal.
+    pub symmetric_normals: bool,
 }
 
 impl Default for IcpOptions {
@@ -113,6 +126,8 @@ impl Default for IcpOptions {
             normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
             weak_directions: WeakDirections::Refuse,
             information: InformationFrom::PointToPoint,
+            max_normal_angle_rad: None,
+            symmetric_normals: false,
         }
     }
 }
@@ -139,6 +154,11 @@ impl IcpOptions {
         }
         if !(self.max_rms_share > 0.0 && self.max_rms_share <= 1.0) {
             return bad("max RMS share", self.max_rms_share, "must be within (0, 1]");
+        }
+        if let Some(angle) = self.max_normal_angle_rad {
+            if !(0.0..=std::f64::consts::PI).contains(&angle) {
+                return bad("max normal angle (rad)", angle, "must be within 0 … π");
+            }
         }
         self.kernel.validate()?;
         self.normals.validate()?;
@@ -203,7 +223,7 @@ pub fn icp_prepared(
         // overlap also leaves directions free, and is the better explanation then.
         let (step, effect) = match options.weak_directions {
             WeakDirections::Refuse => (sums.increment(), None),
-            WeakDirections::Constrain => match constrained_step(&sums.hessian, &sums.gradient, length) {
+            WeakDirections::Constrain => match constrained_step(&sums.hessian, &sums.gradient, length, floor(&sums, options)) {
                 // How much the step changes the residuals (RMS, mm): a slide along a weak
                 // direction changes them little, and is left to the pose graph.
                 Some(x) => (Some(isometry_from_twist(&x)), Some((x.dot(&(sums.hessian * x)) / sums.count as f64).max(0.0).sqrt())),
@@ -268,19 +288,43 @@ pub fn icp_prepared(
         rms_mm,
         inlier_share,
         correspondences: fit.count,
-        information: match options.information {
-            InformationFrom::PointToPoint => fit.information,
-            InformationFrom::PointToPlane => about_origin(&fit.geometry, &c),
+        information: match (options.information, options.weak_directions) {
+            (InformationFrom::PointToPoint, _) => fit.information,
+            (InformationFrom::PointToPlane, WeakDirections::Refuse) => about_origin(&fit.geometry, &c),
+            (InformationFrom::PointToPlane, WeakDirections::Constrain) => {
+                let floor = floor(&NormalEquations { squares: fit.squares, count: fit.count, ..NormalEquations::zero() }, options);
+                let kept = constrained_information(&fit.geometry, length, floor).unwrap_or(fit.geometry);
+                about_origin(&kept, &c)
+            }
         },
         iterations,
     })
 }
 
+/// With [`WeakDirections::Constrain`] and point-to-plane residuals, the eigenvalue below which a
+/// direction counts as unmeasured: [`NOISE_FLOOR_FACTOR`] × what the target normals' noise
+/// alone contributes ([`normal_noise_floor`], from the pairs' RMS and the neighbourhood of
+/// [`IcpOptions::normals`], which must be the one the target's normals were estimated with).
+/// Zero for point-to-point and GICP, and for a neighbourhood without a radius.
+fn floor(sums: &NormalEquations, options: &IcpOptions) -> f64 {
+    let Neighbourhood::Hybrid { radius_mm, max_nn } = options.normals else { return 0.0 };
+    if options.method != Method::PointToPlane || sums.count == 0 {
+        return 0.0;
+    }
+    let rms = (sums.squares / sums.count as f64).sqrt();
+    NOISE_FLOOR_FACTOR * normal_noise_floor(sums.count, rms, max_nn, radius_mm)
+}
+
 /// The finite source points (with a finite normal for GICP), mm, source frame.
 struct SourcePoints {
     positions: Vec<[f32; 3]>,
-    /// Unit normals, GICP only.
+    /// Unit normals: GICP's, or the source's own for the normal-angle check.
     normals: Option<Vec<[f32; 3]>>,
+    /// Cosine of [`IcpOptions::max_normal_angle_rad`] when the check applies (both clouds
+    /// have normals), else `None`.
+    min_normal_cos: Option<f64>,
+    /// Residuals along the mean of both normals ([`IcpOptions::symmetric_normals`]).
+    symmetric: bool,
     /// Finite points of the source (the denominator of the inlier share).
     finite: usize,
 }
@@ -291,9 +335,10 @@ impl SourcePoints {
         if finite == 0 {
             return Err(Error::EmptyCloud { which: "source".into() });
         }
+        let own = source.normals.as_ref().filter(|n| n.len() == source.len());
         let normals = if options.method != Method::Gicp {
-            None
-        } else if let Some(n) = source.normals.as_ref().filter(|n| n.len() == source.len()) {
+            own.filter(|_| options.max_normal_angle_rad.is_some() || options.symmetric_normals).cloned()
+        } else if let Some(n) = own {
             Some(n.clone())
         } else {
             let normal_options = NormalOptions { neighbourhood: options.normals, orientation: Orientation::SensorOr([0.0; 3]) };
@@ -302,8 +347,10 @@ impl SourcePoints {
         let ok = |i: usize| source.is_valid(i) && normals.as_ref().is_none_or(|n| n[i].iter().all(|v| v.is_finite()));
         let keep: Vec<usize> = (0..source.len()).filter(|&i| ok(i)).collect();
         let positions = keep.iter().map(|&i| source.positions[i]).collect();
-        let normals = normals.map(|n| keep.iter().map(|&i| n[i]).collect());
-        Ok(Self { positions, normals, finite })
+        let normals: Option<Vec<[f32; 3]>> = normals.map(|n| keep.iter().map(|&i| unit(n[i])).collect());
+        let min_normal_cos = options.max_normal_angle_rad.filter(|_| normals.is_some()).map(f64::cos);
+        let symmetric = options.symmetric_normals && options.method == Method::PointToPlane && normals.is_some();
+        Ok(Self { positions, normals, min_normal_cos, symmetric, finite })
     }
 }
 
@@ -315,6 +362,48 @@ fn moved(points: &SourcePoints, i: usize, pose: &Isometry3<f64>) -> (Vector3<f64
 
 fn f64v(v: [f32; 3]) -> Vector3<f64> {
     Vector3::from(v.map(f64::from))
+}
+
+/// `v` scaled to unit length (normals read from files may not be; zero stays zero).
+fn unit(v: [f32; 3]) -> [f32; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if n > 0.0 {
+        v.map(|c| c / n)
+    } else {
+        v
+    }
+}
+
+/// The normal a point-to-plane residual of source point `i` and target point `j` is taken
+/// along: the target's, or with [`IcpOptions::symmetric_normals`] the mean of it and the source
+/// normal turned by `pose`; `None` when not finite.
+fn plane_normal(points: &SourcePoints, i: usize, j: usize, pose: &Isometry3<f64>, target: &PreparedTarget) -> Option<Vector3<f64>> {
+    let nt = target.normal(j).map(f64v).filter(|n| n.iter().all(|v| v.is_finite()))?;
+    match points.normals.as_ref().filter(|_| points.symmetric) {
+        Some(normals) => (pose.rotation * f64v(normals[i]) + nt).try_normalize(1e-6),
+        None => Some(nt),
+    }
+}
+
+/// The nearest target point within `max_dist` of source point `i` (at `s32`, moved by `pose`)
+/// that passes the normal-angle check (when it applies).
+fn partner(
+    points: &SourcePoints,
+    i: usize,
+    s32: &[f32; 3],
+    pose: &Isometry3<f64>,
+    target: &PreparedTarget,
+    max_dist: f32,
+) -> Option<usize> {
+    let (j, _) = target.nearest_within(s32, max_dist)?;
+    if let (Some(min_cos), Some(normals)) = (points.min_normal_cos, points.normals.as_ref()) {
+        let ns = pose.rotation * f64v(normals[i]);
+        let nt = f64v(target.normal(j)?);
+        if ns.dot(&nt) < min_cos {
+            return None;
+        }
+    }
+    Some(j)
 }
 
 /// The normal equations of one iteration, about the target centroid `c`.
@@ -331,7 +420,7 @@ fn accumulate(
         .into_par_iter()
         .fold(NormalEquations::zero, |mut sums, i| {
             let (s, s32) = moved(points, i, pose);
-            let Some((j, _)) = target.nearest_within(&s32, max_dist) else {
+            let Some(j) = partner(points, i, &s32, pose, target, max_dist) else {
                 return sums;
             };
             let (s, q) = (s - c, f64v(target.position(j)) - c);
@@ -341,7 +430,7 @@ fn accumulate(
                     sums.add_point_to_point(&s, &q, w);
                 }
                 Method::PointToPlane => {
-                    let Some(n) = target.normal(j).map(f64v).filter(|n| n.iter().all(|v| v.is_finite())) else { return sums };
+                    let Some(n) = plane_normal(points, i, j, pose, target) else { return sums };
                     let w = kernel.weight(n.dot(&(s - q)));
                     sums.add_point_to_plane(&s, &q, &n, w);
                 }
@@ -380,15 +469,13 @@ fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64
         .into_par_iter()
         .fold(zero, |(mut info, mut geometry), i| {
             let (s, s32) = moved(points, i, pose);
-            let Some((j, _)) = target.nearest_within(&s32, max_dist) else {
+            let Some(j) = partner(points, i, &s32, pose, target, max_dist) else {
                 return (info, geometry);
             };
             let q = f64v(target.position(j));
-            match target.normal(j).map(f64v) {
-                Some(n) if options.method != Method::PointToPoint => {
-                    if !n.iter().all(|v| v.is_finite()) {
-                        return (info, geometry);
-                    }
+            match target.normal(j) {
+                Some(_) if options.method != Method::PointToPoint => {
+                    let Some(n) = plane_normal(points, i, j, pose, target) else { return (info, geometry) };
                     geometry.add_point_to_plane(&(s - c), &(q - c), &n, 1.0);
                 }
                 _ => geometry.add_point_to_point(&(s - c), &(q - c), 1.0),

@@ -17,6 +17,7 @@ pub mod icp;
 pub mod information;
 pub mod kernel;
 pub mod multiway;
+mod multiway_unmatched;
 pub mod pose_graph;
 pub mod pose_graph_optimize;
 pub mod registration;

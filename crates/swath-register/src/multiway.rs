@@ -6,9 +6,16 @@
 //! relative poses, and optimise once more (three passes by default).
 //!
 //! The steel node's overlaps are dominated by one flange plane, so the pairwise ICP runs with
-//! [`WeakDirections::Constrain`]: each pair solves only the directions its overlap constrains
-//! and reports the point-to-plane information, and the graph fixes the weak ones from the
-//! other edges; each refinement pass starts the weak directions at the graph's estimate.
+//! [`WeakDirections::Constrain`]: each pair solves only the directions its overlap measures above
+//! the noise of the normals, and reports the point-to-plane information of those alone; the
+//! graph fixes the weak ones from the other edges, and each refinement pass starts them at the
+//! graph's estimate. What biased the pairs on the twin is kept out: correspondences whose
+//! normals differ by more than 30° (a flange's edge face matched onto the top face), points whose
+//! neighbourhood is not planar (voxels and normals that blend two faces at a crease), and the
+//! tangent-plane error on curved surfaces (residuals along the mean of both normals). A scan
+//! that sees nothing but a plane keeps its input pose within that plane (no data measures it);
+//! a scan whose own surfaces fix a direction that none of its pairs measures is refused
+//! with the figures (its features matched nothing: `multiway_unmatched.rs`).
 //!
 //! Frames: every input is in one common frame (mm), with its own error; the result is
 //! `reference_from_scan` per input, mapping input i's coordinates into the frame of input 0 (the
@@ -25,6 +32,7 @@ use swath_filter::{estimate_normals, voxel_downsample, Neighbourhood, NormalOpti
 
 use crate::degenerate::WeakDirections;
 use crate::icp::{icp_prepared, IcpOptions, InformationFrom};
+use crate::multiway_unmatched::{refuse_unmatched, OwnGeometry};
 use crate::pose_graph::{EdgeKind, PoseGraph, PoseGraphEdge};
 use crate::pose_graph_optimize::{optimize_pose_graph, PoseGraphOptions};
 use crate::registration::Registration;
@@ -40,8 +48,10 @@ pub struct MultiwayOptions {
     /// point's sensor position.
     pub normals: Neighbourhood,
     /// The first ICP of each pair (default [`IcpOptions::default`]: point-to-plane, Huber 0.1 mm,
-    /// 1.0 mm correspondences, but weak directions constrained and the point-to-plane
-    /// information matrix).
+    /// 1.0 mm correspondences, but weak directions constrained, the point-to-plane information
+    /// matrix, pairs whose normals differ by more than 30° refused and residuals along the mean
+    /// of both normals). Its `normals` are replaced by [`MultiwayOptions::normals`] (they set the
+    /// normals' noise floor).
     pub coarse: IcpOptions,
     /// The second ICP of each pair and the refinement (default the same with 100 iterations).
     pub fine: IcpOptions,
@@ -50,6 +60,12 @@ pub struct MultiwayOptions {
     pub min_overlap_share: f64,
     /// The pose graph's options (its correspondence distance is set to the fine distance).
     pub pose_graph: PoseGraphOptions,
+    /// Points whose neighbourhood's surface variation `λ0 / (λ0 + λ1 + λ2)` exceeds this take
+    /// no part in the registration (their normal is left NaN): at a crease (a flange's edge, a
+    /// tube's end) the voxel centroids and the normals blend two faces, and their
+    /// point-to-plane residuals pull a pair off the truth along its weak directions. Flat and
+    /// gently curved surfaces sit near the noise floor (≈ 1e-4); default 0.003.
+    pub max_surface_variation: f64,
     /// Run the refinement pass (default true).
     pub refine: bool,
     /// How many refinement passes (≥ 1 when `refine`; default 3). The pairs' weak directions stay
@@ -62,8 +78,16 @@ impl Default for MultiwayOptions {
     fn default() -> Self {
         // Weak directions (an overlap dominated by one plane) are solved in the constrained
         // subspace and reported through the point-to-plane information: the graph fixes them.
-        let coarse =
-            IcpOptions { weak_directions: WeakDirections::Constrain, information: InformationFrom::PointToPlane, ..IcpOptions::default() };
+        // Correspondences across a crease (a point on a face the target did not see matched to
+        // the neighbouring face) are refused by their normals; residuals along the mean of both
+        // normals leave curved surfaces (the tube, the post's corners) unbiased.
+        let coarse = IcpOptions {
+            weak_directions: WeakDirections::Constrain,
+            information: InformationFrom::PointToPlane,
+            max_normal_angle_rad: Some(30f64.to_radians()),
+            symmetric_normals: true,
+            ..IcpOptions::default()
+        };
         let fine = IcpOptions { max_iterations: 100, ..coarse };
         Self {
             voxel_mm: 0.5,
@@ -71,6 +95,7 @@ impl Default for MultiwayOptions {
             coarse,
             fine,
             min_overlap_share: 0.1,
+            max_surface_variation: 0.003,
             pose_graph: PoseGraphOptions::default(),
             refine: true,
             refinement_passes: 3,
@@ -123,6 +148,10 @@ pub struct Multiway {
 /// Registers `scans` (see the module documentation).
 pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multiway> {
     check(scans, options)?;
+    // The ICPs judge the normals' noise by the neighbourhood the targets' normals come from.
+    let coarse = IcpOptions { normals: options.normals, ..options.coarse };
+    let fine = IcpOptions { normals: options.normals, ..options.fine };
+    let options = &MultiwayOptions { coarse, fine, ..options.clone() };
     let prepared: Vec<(PointCloud, PreparedTarget)> =
         scans.par_iter().enumerate().map(|(i, scan)| prepare(scan, i, options)).collect::<Result<_>>()?;
     let n = scans.len();
@@ -159,6 +188,9 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
         (poses, registrations, solution) = solve(&candidates, again, &poses, &graph_options)?;
     }
     refuse_inconsistent(&candidates, &registrations, options.min_overlap_share)?;
+    let own: Vec<OwnGeometry> = prepared.iter().map(|(cloud, _)| OwnGeometry::of(cloud)).collect();
+    let pairs: Vec<(usize, usize, f64)> = candidates.iter().map(|&(i, j, _, share)| (i, j, share)).collect();
+    refuse_unmatched(&pairs, &registrations, &own)?;
     let kept: Vec<(usize, usize)> = candidates
         .iter()
         .zip(&registrations)
@@ -277,6 +309,13 @@ fn check(scans: &[PointCloud], options: &MultiwayOptions) -> Result<()> {
     if !(options.voxel_mm.is_finite() && options.voxel_mm > 0.0) {
         return Err(Error::BadParameter { what: "voxel size (mm)", value: options.voxel_mm, why: "must be finite and > 0".into() });
     }
+    if options.max_surface_variation.is_nan() || options.max_surface_variation <= 0.0 {
+        return Err(Error::BadParameter {
+            what: "max surface variation",
+            value: options.max_surface_variation,
+            why: "must be > 0 (1/3 or more keeps every point)".into(),
+        });
+    }
     if !(0.0..=1.0).contains(&options.min_overlap_share) {
         return Err(Error::BadParameter {
             what: "min overlap share",
@@ -307,7 +346,13 @@ fn prepare(scan: &PointCloud, index: usize, options: &MultiwayOptions) -> Result
     if voxelled.valid_count() < 6 {
         return Err(Error::EmptyCloud { which: format!("voxelled scan {index} (fewer than 6 points)") });
     }
-    let features = estimate_normals(&voxelled, &NormalOptions { neighbourhood: options.normals, orientation: Orientation::Sensor })?;
+    let mut features = estimate_normals(&voxelled, &NormalOptions { neighbourhood: options.normals, orientation: Orientation::Sensor })?;
+    let limit = options.max_surface_variation;
+    for (normal, &variation) in features.normals.iter_mut().zip(&features.surface_variation) {
+        if variation.is_nan() || f64::from(variation) > limit {
+            *normal = [f32::NAN; 3];
+        }
+    }
     features.attach(&mut voxelled, false);
     let target = PreparedTarget::new(&voxelled, true, options.normals)?;
     Ok((voxelled, target))

@@ -119,6 +119,8 @@ fn bad_options_are_refused() {
         IcpOptions { max_rms_share: 0.0, ..IcpOptions::default() },
         IcpOptions { kernel: Kernel::Huber(-0.1), ..IcpOptions::default() },
         IcpOptions { kernel: Kernel::Tukey(0.0), ..IcpOptions::default() },
+        IcpOptions { max_normal_angle_rad: Some(-0.1), ..IcpOptions::default() },
+        IcpOptions { max_normal_angle_rad: Some(f64::NAN), ..IcpOptions::default() },
         IcpOptions { normals: swath_filter::Neighbourhood::Nearest { k: 2 }, ..IcpOptions::default() },
     ];
     for options in bad {
