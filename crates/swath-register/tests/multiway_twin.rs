@@ -118,8 +118,9 @@ fn sees_only_the_flange(cloud: &PointCloud) -> bool {
 /// measures what the face does fix — the tilt of the face and the offset along its normal at the
 /// centroid — and prints the rest (≈ 0.22 mm in-plane, its injected relative shift).
 ///
-/// Measured (h-multiway, 2026-12-15): worst 0.0047 mm / 0.00054° (scans 1, 3, 4, 5 in full; scan
-/// 2 tilt and normal offset), RMS 0.209 → 0.0198 mm, all 15 pairs kept: the target is met. It
+/// Measured (h-multiway, 2026-12-15): worst 0.0055 mm / 0.00054° (scan 4; scans 1, 3, 4, 5 in
+/// full, scan 2 its tilt 0.00029° and normal offset 0.00018 mm), RMS 0.209 → 0.0198 mm, all 15
+/// pairs kept: the target is met. It
 /// was 0.0228 mm / 0.0220° / 0.0251 mm (h-weak, 800 samples every 0.5 mm) because of (1)
 /// pairs matched across creases (a flange's edge face onto the top face, a normal-angle check
 /// now refuses them, and points of non-planar neighbourhoods take no part), (2) the
@@ -128,7 +129,7 @@ fn sees_only_the_flange(cloud: &PointCloud) -> bool {
 /// the in-plane directions (a direction now counts only above 4× the normals' noise floor, and
 /// the information matrix keeps only the directions solved), and (4) two points per voxel at
 /// that sampling: Cramér–Rao σ of the weakest rotations ≈ 0.007° (now ≈ 0.002°).
-/// ≈ 35 s in release on two cores at load 11.
+/// 33–45 s for this file's three ignored tests in release on two cores at load 11.
 #[test]
 #[ignore = "simulates six sweeps and registers them (minutes in debug); run: cargo test --release -p swath-register --test multiway_twin -- --ignored"]
 fn six_perturbed_sweeps_come_back_to_the_truth() {
@@ -179,12 +180,12 @@ fn six_perturbed_sweeps_come_back_to_the_truth() {
             e.source, e.target, e.kind, e.overlap_share, e.rms_mm, e.inlier_share, e.weight, e.pruned, pair_error, e.failure
         );
     }
-    // The target, and the measured 0.0047 mm / 0.00054° / 0.0198 mm pinned (slack for
+    // The target, and the measured 0.0055 mm / 0.00054° / 0.0198 mm pinned (slack for
     // other seeds and thread orders).
     assert!(worst_mm <= 0.02, "target: position error at the part's centroid {worst_mm} mm");
     assert!(worst_deg <= 0.005, "target: rotation error {worst_deg}°");
     assert!(result.rms_after_mm <= 1.2 * SIGMA_MM, "target: RMS after {} mm (1.2 σ = {} mm)", result.rms_after_mm, 1.2 * SIGMA_MM);
-    assert!(worst_mm <= 0.01, "pinned: {worst_mm} mm (measured 0.0047)");
+    assert!(worst_mm <= 0.01, "pinned: {worst_mm} mm (measured 0.0055)");
     assert!(worst_deg <= 0.002, "pinned: {worst_deg}° (measured 0.00054)");
     assert!(result.rms_after_mm <= 0.021, "pinned: RMS after {} mm (measured 0.0198)", result.rms_after_mm);
     assert!(result.rms_before_mm > 5.0 * result.rms_after_mm, "{} → {}", result.rms_before_mm, result.rms_after_mm);
