@@ -122,3 +122,72 @@ fn name(u: &Vector6<f64>) -> String {
     let (kind, axis) = if rot.norm() > tra.norm() { ("rotation about", rot.normalize()) } else { ("translation along", tra.normalize()) };
     format!("{kind} ({:.2}, {:.2}, {:.2})", axis.x, axis.y, axis.z)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Isometry3;
+
+    /// A 20 × 20 mm top face z = 0 every 0.5 mm (normals +z) and, with `post`, a face x = 10
+    /// rising 5 mm from it (normals +x): the post fixes translation along x, the face cannot.
+    fn scan(post: bool) -> PointCloud {
+        let (mut positions, mut normals) = (Vec::new(), Vec::new());
+        for i in 0..=40 {
+            for j in 0..=40 {
+                positions.push([i as f32 * 0.5, j as f32 * 0.5, 0.0]);
+                normals.push([0.0, 0.0, 1.0]);
+            }
+        }
+        if post {
+            for k in 1..=10 {
+                for j in 0..=40 {
+                    positions.push([10.0, j as f32 * 0.5, k as f32 * 0.5]);
+                    normals.push([1.0, 0.0, 0.0]);
+                }
+            }
+        }
+        let mut cloud = PointCloud::from_positions(positions);
+        cloud.normals = Some(normals);
+        cloud
+    }
+
+    /// Point-to-plane information (about the origin) of `cloud`'s points with normals.
+    fn information(cloud: &PointCloud) -> Matrix6<f64> {
+        let mut sums = NormalEquations::zero();
+        for (p, n) in cloud.positions.iter().zip(cloud.normals.as_deref().unwrap_or(&[])) {
+            let (p, n) = (Vector3::from(p.map(f64::from)), Vector3::from(n.map(f64::from)));
+            sums.add_point_to_plane(&p, &p, &n, 1.0);
+        }
+        sums.hessian
+    }
+
+    fn registration(information: Matrix6<f64>) -> Result<Registration> {
+        Ok(Registration {
+            target_from_source: Isometry3::identity(),
+            rms_mm: 0.01,
+            inlier_share: 0.9,
+            correspondences: 1000,
+            information,
+            iterations: 3,
+        })
+    }
+
+    #[test]
+    fn a_post_that_matched_nothing_refuses_its_scan() {
+        let own = [OwnGeometry::of(&scan(false)), OwnGeometry::of(&scan(true))];
+        let pairs = [(0, 1, 0.8)];
+        // The pair measured the face alone (plus the token of a dropped direction).
+        let face_only = information(&scan(false)) + Matrix6::identity() * 1e-3;
+        let error = refuse_unmatched(&pairs, &[registration(face_only)], &own).expect_err("refused");
+        let text = error.to_string();
+        assert!(matches!(&error, Error::Disconnected { unreached, .. } if unreached == &vec![1]), "{text}");
+        // The post fixes translation along x and rotation about z (its face spans y): named.
+        let named = text.contains("rotation about (0.00, 0.00, -1.00)") || text.contains("translation along (1.00, 0.00, 0.00)");
+        assert!(named && text.contains("scan 0 → 1 (sampled overlap 80.0 %"), "{text}");
+        // The post matched: the pair measured it too.
+        assert!(refuse_unmatched(&pairs, &[registration(information(&scan(true)))], &own).is_ok());
+        // A scan that sees the face alone is not refused for what no data measures.
+        let flat = [OwnGeometry::of(&scan(false)), OwnGeometry::of(&scan(false))];
+        assert!(refuse_unmatched(&pairs, &[registration(face_only)], &flat).is_ok());
+    }
+}
