@@ -120,7 +120,10 @@ fn sees_only_the_flange(cloud: &PointCloud) -> bool {
 ///
 /// Measured (h-multiway, 2026-12-15): worst 0.0055 mm / 0.00054° (scan 4; scans 1, 3, 4, 5 in
 /// full, scan 2 its tilt 0.00029° and normal offset 0.00018 mm), RMS 0.209 → 0.0198 mm, all 15
-/// pairs kept: the target is met. It
+/// pairs kept: the target is met. Other noise seeds of the same sweeps (a scratch run, sweep
+/// seeds 101… and 202…): 0.0038 mm / 0.0033° and 0.0047 mm / 0.0017°, all about the vertical —
+/// the graph's Cramér–Rao σ of that rotation is ≈ 0.002° at this sampling, so the target holds
+/// at ≈ 2.5 σ here (the demo's 0.1 mm × 3200 samples put ≈ 5× more samples in each voxel). It
 /// was 0.0228 mm / 0.0220° / 0.0251 mm (h-weak, 800 samples every 0.5 mm) because of (1)
 /// pairs matched across creases (a flange's edge face onto the top face, a normal-angle check
 /// now refuses them, and points of non-planar neighbourhoods take no part), (2) the
@@ -186,7 +189,7 @@ fn six_perturbed_sweeps_come_back_to_the_truth() {
     assert!(worst_deg <= 0.005, "target: rotation error {worst_deg}°");
     assert!(result.rms_after_mm <= 1.2 * SIGMA_MM, "target: RMS after {} mm (1.2 σ = {} mm)", result.rms_after_mm, 1.2 * SIGMA_MM);
     assert!(worst_mm <= 0.01, "pinned: {worst_mm} mm (measured 0.0055)");
-    assert!(worst_deg <= 0.002, "pinned: {worst_deg}° (measured 0.00054)");
+    assert!(worst_deg <= 0.004, "pinned: {worst_deg}° (measured 0.00054; other seeds up to 0.0033)");
     assert!(result.rms_after_mm <= 0.021, "pinned: RMS after {} mm (measured 0.0198)", result.rms_after_mm);
     assert!(result.rms_before_mm > 5.0 * result.rms_after_mm, "{} → {}", result.rms_before_mm, result.rms_after_mm);
     assert!(result.edges.iter().all(|e| e.failure.is_none() && !e.pruned));
