@@ -121,7 +121,8 @@ fn sees_only_the_flange(cloud: &PointCloud) -> bool {
 /// Measured (h-multiway, 2026-12-15): worst 0.0055 mm / 0.00054° (scan 4; scans 1, 3, 4, 5 in
 /// full, scan 2 its tilt 0.00029° and normal offset 0.00018 mm), RMS 0.209 → 0.0198 mm, all 15
 /// pairs kept: the target is met. Other noise seeds of the same sweeps (a scratch run, sweep
-/// seeds 101… and 202…): 0.0038 mm / 0.0033° and 0.0047 mm / 0.0017°, all about the vertical —
+/// seeds 101… and 202…, positions at the scan centre): 0.0038 mm / 0.0033° and 0.0047 mm /
+/// 0.0017°, all about the vertical —
 /// the graph's Cramér–Rao σ of that rotation is ≈ 0.002° at this sampling, so the target holds
 /// at ≈ 2.5 σ here (the demo's 0.1 mm × 3200 samples put ≈ 5× more samples in each voxel). It
 /// was 0.0228 mm / 0.0220° / 0.0251 mm (h-weak, 800 samples every 0.5 mm) because of (1)
