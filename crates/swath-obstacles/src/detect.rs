@@ -19,7 +19,7 @@ use crate::boxes::{obstacle_box, Obstacle};
 use crate::components::voxel_components;
 use crate::error::{Error, Result};
 use crate::merge::merge_groups;
-use crate::stiffeners::{find_stiffeners, Side, Stiffener};
+use crate::stiffeners::{find_stiffeners, Side, Stiffener, StiffenerSearch};
 
 /// Options of [`detect_obstacles`].
 #[derive(Debug, Clone, PartialEq)]
@@ -42,7 +42,15 @@ pub struct ObstacleOptions {
 
 impl Default for ObstacleOptions {
     fn default() -> Self {
-        Self { stiffener_spacing_mm: 600.0, stiffener_height_mm: 150.0, plane_threshold_mm: 30.0, voxel_mm: 50.0, min_points: 50, merge_gap_mm: 250.0, seed: 1 }
+        Self {
+            stiffener_spacing_mm: 600.0,
+            stiffener_height_mm: 150.0,
+            plane_threshold_mm: 30.0,
+            voxel_mm: 50.0,
+            min_points: 50,
+            merge_gap_mm: 250.0,
+            seed: 1,
+        }
     }
 }
 
@@ -111,9 +119,10 @@ pub fn detect_obstacles(cloud: &PointCloud, options: &ObstacleOptions) -> Result
     let floor_x: Vec<f64> = planes[enclosing[0]].inliers.iter().map(|&i| block[i].x).collect();
     let x_range = (floor_x.iter().copied().fold(f64::INFINITY, f64::min), floor_x.iter().copied().fold(f64::NEG_INFINITY, f64::max));
     let (spacing, height) = (options.stiffener_spacing_mm, options.stiffener_height_mm);
-    let mut stiffeners = find_stiffeners(&block, &mut free, Side::Floor, ceiling, x_range, spacing, height, t);
+    let search = StiffenerSearch { ceiling_z: ceiling, x_range, spacing, height, band: t };
+    let mut stiffeners = find_stiffeners(&block, &mut free, Side::Floor, &search);
     if ceiling_z_mm.is_some() {
-        stiffeners.extend(find_stiffeners(&block, &mut free, Side::Ceiling, ceiling, x_range, spacing, height, t));
+        stiffeners.extend(find_stiffeners(&block, &mut free, Side::Ceiling, &search));
     }
     let groups = voxel_components(&block, &free, options.voxel_mm);
     let kept: Vec<&Vec<usize>> = groups.iter().filter(|g| g.len() >= options.min_points).collect();
@@ -136,6 +145,6 @@ pub fn detect_obstacles(cloud: &PointCloud, options: &ObstacleOptions) -> Result
             o
         })
         .collect();
-    obstacles.sort_by(|a, b| b.points.cmp(&a.points));
+    obstacles.sort_by_key(|o| std::cmp::Reverse(o.points));
     Ok(ObstacleReport { block_from_input, ceiling_z_mm, stiffeners, obstacles, dropped, finite_points: finite })
 }

@@ -39,19 +39,25 @@ pub struct Stiffener {
 const Y_BIN: f64 = 10.0;
 const X_BIN: f64 = 100.0;
 
+/// Where and what to look for (block frame, mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffenerSearch {
+    /// Ceiling height, mm (∞ when none).
+    pub ceiling_z: f64,
+    /// The floor's extent along x, mm.
+    pub x_range: (f64, f64),
+    /// Hint: spacing, mm.
+    pub spacing: f64,
+    /// Hint: height, mm.
+    pub height: f64,
+    /// The plane inlier threshold, mm.
+    pub band: f64,
+}
+
 /// The stiffeners of one `side` among the points `block` (block frame) still `free`; marks
-/// their points as not free. `x_range` is the floor's extent along x, `ceiling_z` the
-/// ceiling height, `band` the plane inlier threshold (mm).
-pub fn find_stiffeners(
-    block: &[Vector3],
-    free: &mut [bool],
-    side: Side,
-    ceiling_z: f64,
-    x_range: (f64, f64),
-    spacing: f64,
-    height: f64,
-    band: f64,
-) -> Vec<Stiffener> {
+/// their points as not free.
+pub fn find_stiffeners(block: &[Vector3], free: &mut [bool], side: Side, search: &StiffenerSearch) -> Vec<Stiffener> {
+    let StiffenerSearch { ceiling_z, x_range, spacing, height, band } = *search;
     let u = |p: &Vector3| if side == Side::Floor { p.z } else { ceiling_z - p.z };
     let in_band: Vec<usize> = (0..block.len()).filter(|&i| free[i] && u(&block[i]) > 0.0 && u(&block[i]) <= 1.5 * height + band).collect();
     if in_band.is_empty() {
@@ -90,7 +96,8 @@ pub fn find_stiffeners(
     let Some(offset) = offsets.max_by_key(|&o| teeth(o).filter(|&y| hits(y)).count()) else { return Vec::new() };
     let mut found = Vec::new();
     for tooth in teeth(offset) {
-        let window = (bin_of(tooth - spacing / 4.0).max(0.0) as usize)..=(bin_of(tooth + spacing / 4.0).min(ny as f64 - 1.0).max(0.0) as usize);
+        let window =
+            (bin_of(tooth - spacing / 4.0).max(0.0) as usize)..=(bin_of(tooth + spacing / 4.0).min(ny as f64 - 1.0).max(0.0) as usize);
         let Some(peak) = window.filter(|&j| long[j]).max_by_key(|&j| count[j]) else { continue };
         let near = peak.saturating_sub(3)..=(peak + 3).min(ny - 1);
         let weight: usize = near.clone().map(|j| count[j]).sum();

@@ -9,6 +9,8 @@
 //! — are one obstacle), in the scene's base frame (the input frame); the reported boxes are
 //! mapped there by the reported `block_from_input` (axes along the walls either way).
 
+#![allow(clippy::unwrap_used)] // test scaffolding: a failed twin scan is a failed test
+
 use std::f64::consts::PI;
 
 use swath_cloud::PointCloud;
@@ -74,7 +76,10 @@ fn scan(noise_mm: f64) -> Scan {
                 let dir = pose.rotation * Vector3::new(a.sin(), 0.0, a.cos());
                 let Some(hit) = raycaster.cast(pose.translation.vector.into(), dir.into(), lidar.max_range_mm) else { continue };
                 let incidence_ok = -Vector3::from(hit.normal).dot(&dir) >= lidar.max_incidence_rad.cos();
-                if hit.distance_mm < lidar.min_range_mm || !incidence_ok || !part_of(hit.triangle as usize).is_some_and(|p| parts.contains(&p)) {
+                if hit.distance_mm < lidar.min_range_mm
+                    || !incidence_ok
+                    || !part_of(hit.triangle as usize).is_some_and(|p| parts.contains(&p))
+                {
                     continue;
                 }
                 let q = Vector3::from(hit.point) - corner;
@@ -97,16 +102,36 @@ fn centre(lo: &[f64; 3], hi: &[f64; 3]) -> Vector3 {
 
 #[test]
 fn every_obstacle_of_the_noisy_double_hull_is_found_within_30_mm() {
-    let Scan { cloud, truth } = scan(10.0);
+    check(10.0, 25.0); // measured 16 mm
+}
+
+#[test]
+fn every_obstacle_of_the_noise_free_double_hull_is_found_within_30_mm() {
+    check(0.0, 2.0); // measured 0.6 mm
+}
+
+fn check(noise_mm: f64, pinned_mm: f64) {
+    let Scan { cloud, truth } = scan(noise_mm);
     let report = detect_obstacles(&cloud, &ObstacleOptions::default()).unwrap();
-    println!("{} points, {} stiffeners, {} obstacles, {} dropped", cloud.len(), report.stiffeners.len(), report.obstacles.len(), report.dropped);
+    println!(
+        "{} points, {} stiffeners, {} obstacles, {} dropped",
+        cloud.len(),
+        report.stiffeners.len(),
+        report.obstacles.len(),
+        report.dropped
+    );
     for s in &report.stiffeners {
         println!("  stiffener {:?} y {:.1} h {:.1} ({} points)", s.side, s.y_mm, s.height_mm, s.points);
     }
     let t = report.block_from_input.inverse();
     for o in &report.obstacles {
         let (a, b) = (t * Point3::from(o.min), t * Point3::from(o.max));
-        println!("  box (input) {:?} {:?} {} points", a.coords.map(|v| v.round()).as_slice(), b.coords.map(|v| v.round()).as_slice(), o.points);
+        println!(
+            "  box (input) {:?} {:?} {} points",
+            a.coords.map(|v| v.round()).as_slice(),
+            b.coords.map(|v| v.round()).as_slice(),
+            o.points
+        );
     }
     // All eight stiffeners (y = ±300, ±900 on floor and ceiling) found and excluded.
     assert_eq!(report.stiffeners.len(), 8);
@@ -120,9 +145,14 @@ fn every_obstacle_of_the_noisy_double_hull_is_found_within_30_mm() {
     let mut worst: f64 = 0.0;
     for (name, lo, hi) in &truth {
         let c = centre(lo, hi);
-        let best = report.obstacles.iter().map(|o| (t * Point3::from(centre(&o.min, &o.max)) - Point3::from(c)).norm()).fold(f64::INFINITY, f64::min);
+        let best = report
+            .obstacles
+            .iter()
+            .map(|o| (t * Point3::from(centre(&o.min, &o.max)) - Point3::from(c)).norm())
+            .fold(f64::INFINITY, f64::min);
         println!("{name}: truth {:?}..{:?}, nearest box centre {best:.1} mm", lo.map(|v| v.round()), hi.map(|v| v.round()));
         worst = worst.max(best);
     }
-    assert!(worst <= 25.0, "worst centre error {worst} mm (measured 16; issue: 30)");
+    println!("σ = {noise_mm} mm: worst centre error {worst:.1} mm");
+    assert!(worst <= pinned_mm && worst <= 30.0, "worst centre error {worst} mm (pinned {pinned_mm}; issue: 30)");
 }

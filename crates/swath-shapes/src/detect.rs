@@ -135,7 +135,10 @@ pub fn detect_shapes(cloud: &PointCloud, options: &ShapeOptions) -> Result<Vec<S
         let inlier_points: Vec<Vector3> = inliers.iter().map(|&i| points[i]).collect();
         let centroid = inlier_points.iter().fold(Vector3::zeros(), |a, p| a + p) / inlier_points.len() as f64;
         let toward = match (&cloud.sensor_position, options.viewpoint) {
-            (Some(s), _) => inliers.iter().map(|&i| Vector3::new(s[i][0] as f64, s[i][1] as f64, s[i][2] as f64)).sum::<Vector3>() / inliers.len() as f64,
+            (Some(s), _) => {
+                inliers.iter().map(|&i| Vector3::new(s[i][0] as f64, s[i][1] as f64, s[i][2] as f64)).sum::<Vector3>()
+                    / inliers.len() as f64
+            }
             (None, Some(v)) => Vector3::from(v),
             (None, None) => far_above(&centroid),
         };
@@ -145,7 +148,7 @@ pub fn detect_shapes(cloud: &PointCloud, options: &ShapeOptions) -> Result<Vec<S
         remaining.retain(|&i| !in_set[i]);
         shapes.push(Shape::new(oriented, inliers, &inlier_points));
     }
-    shapes.sort_by(|a, b| b.inliers.len().cmp(&a.inliers.len()));
+    shapes.sort_by_key(|s| std::cmp::Reverse(s.inliers.len()));
     Ok(shapes)
 }
 
@@ -155,7 +158,8 @@ pub fn detect_shapes(cloud: &PointCloud, options: &ShapeOptions) -> Result<Vec<S
 fn orient(shape: Params, toward: &Vector3, centroid: &Vector3, sensors: Option<&[[f32; 3]]>, inliers: &[usize]) -> Params {
     match (shape, sensors) {
         (Params::Plane { normal, d }, Some(s)) => {
-            let ahead = inliers.iter().filter(|&&i| normal.dot(&Vector3::new(s[i][0] as f64, s[i][1] as f64, s[i][2] as f64)) + d > 0.0).count();
+            let ahead =
+                inliers.iter().filter(|&&i| normal.dot(&Vector3::new(s[i][0] as f64, s[i][1] as f64, s[i][2] as f64)) + d > 0.0).count();
             if 2 * ahead >= inliers.len() {
                 shape
             } else {

@@ -58,7 +58,9 @@ impl Shape {
                 let radial = points.iter().fold(Vector3::zeros(), |a, p| a + params.normal_at(p));
                 frame(axis_point, axis_dir, radial)
             }
-            Params::Sphere { center, .. } => frame(center, (centroid - center).try_normalize(1e-9).unwrap_or_else(Vector3::z), Vector3::x()),
+            Params::Sphere { center, .. } => {
+                frame(center, (centroid - center).try_normalize(1e-9).unwrap_or_else(Vector3::z), Vector3::x())
+            }
         };
         let inverse = input_from_surface.inverse();
         let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);

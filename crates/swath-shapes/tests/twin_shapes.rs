@@ -3,10 +3,10 @@
 
 mod common;
 
+use common::scan;
 use swath_geom::Vector3;
 use swath_shapes::{detect_shapes, Model, Params, ShapeOptions};
 use swath_twin::scenes::{nde_plate, sphere, steel_node};
-use common::scan;
 
 fn angle_deg(a: &Vector3, b: &Vector3) -> f64 {
     a.normalize().dot(&b.normalize()).clamp(-1.0, 1.0).acos().to_degrees()
@@ -31,7 +31,8 @@ fn the_steel_nodes_round_tube_is_found_as_a_cylinder() {
     let scene = steel_node::build().unwrap();
     // Two passes looking at the tube from either side of its lean (+y) plane.
     let cloud = scan(&scene, [800.0, 110.0, 240.0], &[-35.0, 35.0], &[-15.0], 120.0, 150, 4);
-    let options = ShapeOptions { model: Model::Cylinder, threshold_mm: 0.1, max_radius_mm: 100.0, max_shapes: 1, ..ShapeOptions::default() };
+    let options =
+        ShapeOptions { model: Model::Cylinder, threshold_mm: 0.1, max_radius_mm: 100.0, max_shapes: 1, ..ShapeOptions::default() };
     let shapes = detect_shapes(&cloud, &options).unwrap();
     let Params::Cylinder { axis_point, axis_dir, radius } = shapes[0].params else { panic!("not a cylinder") };
     let lean = steel_node::RO_LEAN_RAD;

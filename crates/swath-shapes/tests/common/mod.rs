@@ -1,6 +1,8 @@
 //! Test helper: a twin scan of a built-in scene, posed with the true sensor poses (as the
 //! jobs in crates/swath/src/jobs simulate the profiler along `spherical_sweeps` passes).
 
+#![allow(clippy::expect_used)] // test scaffolding: a failed twin scan is a failed test
+
 use swath_cloud::PointCloud;
 use swath_geom::Point3;
 use swath_twin::motion::{spherical_sweeps, Path};
