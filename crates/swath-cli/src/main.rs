@@ -68,6 +68,10 @@ enum Command {
     Register(cmd::register::RegisterCommand),
     /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
     Deviation(cmd::deviation::Args),
+    /// Planes, cylinders or spheres in a cloud (RANSAC + least squares), largest first.
+    Shapes(cmd::shapes::Args),
+    /// Obstacles in a double hull from a 360° LiDAR cloud: block frame, stiffeners excluded, boxes.
+    Obstacles(cmd::obstacles::Args),
 }
 
 fn main() -> ExitCode {
@@ -110,6 +114,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
         Command::Deviation(args) => cmd::deviation::run(&args, json),
+        Command::Shapes(args) => cmd::shapes::run(&args, json),
+        Command::Obstacles(args) => cmd::obstacles::run(&args, json),
     }
 }
 
