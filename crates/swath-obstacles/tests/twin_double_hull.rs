@@ -112,7 +112,9 @@ fn every_obstacle_of_the_noise_free_double_hull_is_found_within_30_mm() {
 
 fn check(noise_mm: f64, pinned_mm: f64) {
     let Scan { cloud, truth } = scan(noise_mm);
+    let started = std::time::Instant::now();
     let report = detect_obstacles(&cloud, &ObstacleOptions::default()).unwrap();
+    println!("detect_obstacles: {:.3} s", started.elapsed().as_secs_f64());
     println!(
         "{} points, {} stiffeners, {} obstacles, {} dropped",
         cloud.len(),

@@ -33,7 +33,9 @@ fn the_steel_nodes_round_tube_is_found_as_a_cylinder() {
     let cloud = scan(&scene, [800.0, 110.0, 240.0], &[-35.0, 35.0], &[-15.0], 120.0, 150, 4);
     let options =
         ShapeOptions { model: Model::Cylinder, threshold_mm: 0.1, max_radius_mm: 100.0, max_shapes: 1, ..ShapeOptions::default() };
+    let started = std::time::Instant::now();
     let shapes = detect_shapes(&cloud, &options).unwrap();
+    println!("cylinder on {} points (normals estimated): {:.3} s", cloud.len(), started.elapsed().as_secs_f64());
     let Params::Cylinder { axis_point, axis_dir, radius } = shapes[0].params else { panic!("not a cylinder") };
     let lean = steel_node::RO_LEAN_RAD;
     let true_dir = Vector3::new(0.0, lean.sin(), lean.cos());
