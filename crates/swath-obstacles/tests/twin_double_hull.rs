@@ -102,16 +102,28 @@ fn centre(lo: &[f64; 3], hi: &[f64; 3]) -> Vector3 {
 
 #[test]
 fn every_obstacle_of_the_noisy_double_hull_is_found_within_30_mm() {
-    check(10.0, 25.0); // measured 16 mm
+    check(10.0, 25.0, Iso3::identity()); // measured 16 mm
+}
+
+#[test]
+fn a_turned_and_tilted_input_frame_gives_the_same_obstacles() {
+    // The LiDAR's own frame need not be level nor along the walls: turned 30° about z,
+    // tilted 3°, shifted.
+    let input_from_base = Iso3::new(Vector3::new(250.0, -400.0, 1200.0), Vector3::new(0.05, 0.0, 0.52));
+    check(10.0, 25.0, input_from_base);
 }
 
 #[test]
 fn every_obstacle_of_the_noise_free_double_hull_is_found_within_30_mm() {
-    check(0.0, 2.0); // measured 0.6 mm
+    check(0.0, 2.0, Iso3::identity()); // measured 0.6 mm
 }
 
-fn check(noise_mm: f64, pinned_mm: f64) {
-    let Scan { cloud, truth } = scan(noise_mm);
+fn check(noise_mm: f64, pinned_mm: f64, input_from_base: Iso3) {
+    let Scan { mut cloud, truth } = scan(noise_mm);
+    for p in cloud.positions.iter_mut().chain(cloud.sensor_position.iter_mut().flatten()) {
+        let q = input_from_base * Point3::new(p[0] as f64, p[1] as f64, p[2] as f64);
+        *p = [q.x as f32, q.y as f32, q.z as f32];
+    }
     let started = std::time::Instant::now();
     let report = detect_obstacles(&cloud, &ObstacleOptions::default()).unwrap();
     println!("detect_obstacles: {:.3} s", started.elapsed().as_secs_f64());
@@ -125,7 +137,7 @@ fn check(noise_mm: f64, pinned_mm: f64) {
     for s in &report.stiffeners {
         println!("  stiffener {:?} y {:.1} h {:.1} ({} points)", s.side, s.y_mm, s.height_mm, s.points);
     }
-    let t = report.block_from_input.inverse();
+    let t = input_from_base.inverse() * report.block_from_input.inverse(); // base_from_block
     for o in &report.obstacles {
         let (a, b) = (t * Point3::from(o.min), t * Point3::from(o.max));
         println!(
