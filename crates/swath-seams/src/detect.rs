@@ -66,42 +66,35 @@ pub fn detect_seams(cloud: &PointCloud, options: &SeamOptions) -> Result<Seams> 
         grid: CellGrid::new(&surface_positions, options.patch_radius_mm as f32),
         all: CellGrid::new(&cloud.positions, options.max_gap_to_line_mm as f32),
     };
-    let per_cluster: Vec<(Vec<Junction>, Vec<Seam>)> = clusters
+    let junctions: Vec<Junction> = clusters
         .par_iter()
-        .map(|members| {
+        .flat_map_iter(|members| {
             let points: Vec<[f32; 3]> = members.iter().map(|&m| candidate_points[m]).collect();
-            let junctions: Vec<Junction> =
-                nodes(&points, options).into_iter().filter_map(|(node, tangent)| fit_junction(&surfaces, node, tangent, options)).collect();
-            let mut found = Vec::new();
-            for kind in [EdgeKind::Concave, EdgeKind::Convex] {
-                if kind == EdgeKind::Convex && !options.all_edges {
-                    continue;
-                }
-                let of_kind: Vec<Junction> = junctions.iter().filter(|j| j.concave == (kind == EdgeKind::Concave)).copied().collect();
-                if !of_kind.is_empty() {
-                    found.extend(paths(&of_kind, kind, options));
-                }
-            }
-            (junctions, found)
+            nodes(&points, options).into_iter().filter_map(|(node, tangent)| fit_junction(&surfaces, node, tangent, options)).collect::<Vec<_>>()
         })
         .collect();
-    let mut stats = SeamStats { points: cloud.len(), candidates: candidates.len(), clusters: clusters.len(), features_s, cluster_s, ..SeamStats::default() };
-    let mut result = Seams::default();
-    for (junctions, found) in per_cluster {
-        stats.junctions += junctions.len();
-        stats.concave_junctions += junctions.iter().filter(|j| j.concave).count();
-        for seam in found {
-            match seam.kind {
-                EdgeKind::Concave => result.seams.push(seam),
-                EdgeKind::Convex => result.edges.push(seam),
-            }
-        }
+    let concave_junctions = junctions.iter().filter(|j| j.concave).count();
+    let stats = SeamStats {
+        points: cloud.len(),
+        candidates: candidates.len(),
+        clusters: clusters.len(),
+        junctions: junctions.len(),
+        concave_junctions,
+        features_s,
+        cluster_s,
+        fit_s: 0.0,
+    };
+    // Paths are chained over all clusters: a stretch without candidates (a surface barely seen)
+    // splits a cluster, not the seam, when the fits on either side are within max_bridge_mm.
+    let of_kind = |concave: bool| -> Vec<Junction> { junctions.iter().filter(|j| j.concave == concave).copied().collect() };
+    let mut result = Seams { seams: paths(&of_kind(true), EdgeKind::Concave, options), ..Seams::default() };
+    if options.all_edges {
+        result.edges = paths(&of_kind(false), EdgeKind::Convex, options);
     }
     let longest_first = |a: &Seam, b: &Seam| b.length_mm.total_cmp(&a.length_mm);
     result.seams.sort_by(longest_first);
     result.edges.sort_by(longest_first);
-    stats.fit_s = started.elapsed().as_secs_f64() - features_s - cluster_s;
-    result.stats = stats;
+    result.stats = SeamStats { fit_s: started.elapsed().as_secs_f64() - features_s - cluster_s, ..stats };
     Ok(result)
 }
 

@@ -70,7 +70,7 @@ impl SeamOptions {
             viewpoint: None,
             all_edges: false,
             step_mm: (2.0 * voxel_mm).max(0.5),
-            max_bridge_mm: (10.0 * voxel_mm).max(4.0),
+            max_bridge_mm: (20.0 * voxel_mm).max(8.0),
             min_length_mm: (20.0 * voxel_mm).max(5.0),
         }
     }

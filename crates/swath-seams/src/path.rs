@@ -11,8 +11,11 @@ use crate::junction::Junction;
 use crate::options::SeamOptions;
 use crate::seam::{EdgeKind, Seam, SeamPoint};
 
-/// Paths through `junctions` (all of one kind, one cluster), each at least `min_length_mm`.
+/// Paths through `junctions` (all of one kind), each at least `min_length_mm`.
 pub fn paths(junctions: &[Junction], kind: EdgeKind, options: &SeamOptions) -> Vec<Seam> {
+    if junctions.is_empty() {
+        return Vec::new();
+    }
     let nodes = thin(junctions, options.step_mm);
     chains(&nodes, options)
         .into_iter()
