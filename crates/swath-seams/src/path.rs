@@ -68,7 +68,7 @@ fn thin(junctions: &[Junction], cell_mm: f64) -> Vec<Junction> {
 fn chains(nodes: &[Junction], options: &SeamOptions) -> Vec<(Vec<usize>, bool)> {
     let gap = options.max_bridge_mm;
     let mut visited = vec![false; nodes.len()];
-    let mut out = Vec::new();
+    let mut out: Vec<Vec<usize>> = Vec::new();
     while let Some(any) = visited.iter().position(|v| !v) {
         let start = (0..nodes.len())
             .filter(|&i| !visited[i])
@@ -85,11 +85,47 @@ fn chains(nodes: &[Junction], options: &SeamOptions) -> Vec<(Vec<usize>, bool)> 
                 *v = true;
             }
         }
-        let length: f64 = chain.windows(2).map(|w| dist(nodes, w[0], w[1])).sum();
-        let closed = chain.len() >= 4 && length > 3.0 * gap && dist(nodes, chain[0], chain[chain.len() - 1]) <= gap;
-        out.push((chain, closed));
+        out.push(chain);
     }
-    out
+    join_ends(nodes, &mut out, gap);
+    out.into_iter()
+        .map(|chain| {
+            let length: f64 = chain.windows(2).map(|w| dist(nodes, w[0], w[1])).sum();
+            let closed = chain.len() >= 4 && length > 3.0 * gap && dist(nodes, chain[0], chain[chain.len() - 1]) <= gap;
+            (chain, closed)
+        })
+        .collect()
+}
+
+/// Joins chains whose ends lie within `gap` of each other, nearest ends first, until none do
+/// (a greedy chain can stop short at a corner and leave the rest to another chain).
+fn join_ends(nodes: &[Junction], chains: &mut Vec<Vec<usize>>, gap: f64) {
+    loop {
+        let mut best: Option<(f64, usize, usize, bool, bool)> = None;
+        for a in 0..chains.len() {
+            for b in a + 1..chains.len() {
+                let (ca, cb) = (&chains[a], &chains[b]);
+                for (flip_a, flip_b) in [(false, false), (false, true), (true, false), (true, true)] {
+                    let end_a = if flip_a { ca[0] } else { ca[ca.len() - 1] };
+                    let start_b = if flip_b { cb[cb.len() - 1] } else { cb[0] };
+                    let d = dist(nodes, end_a, start_b);
+                    if d <= gap && best.is_none_or(|x| d < x.0) {
+                        best = Some((d, a, b, flip_a, flip_b));
+                    }
+                }
+            }
+        }
+        let Some((_, a, b, flip_a, flip_b)) = best else { return };
+        let mut tail = chains.swap_remove(b);
+        if flip_b {
+            tail.reverse();
+        }
+        let head = &mut chains[a];
+        if flip_a {
+            head.reverse();
+        }
+        head.extend(tail);
+    }
 }
 
 fn dist(nodes: &[Junction], a: usize, b: usize) -> f64 {
