@@ -68,6 +68,8 @@ enum Command {
     Register(cmd::register::RegisterCommand),
     /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
     Deviation(cmd::deviation::Args),
+    /// Weld seams: concave junctions of two surfaces as paths with tangents and torch normals.
+    Seams(cmd::seams::Args),
 }
 
 fn main() -> ExitCode {
@@ -110,6 +112,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
         Command::Deviation(args) => cmd::deviation::run(&args, json),
+        Command::Seams(args) => cmd::seams::run(&args, json),
     }
 }
 

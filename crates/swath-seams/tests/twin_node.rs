@@ -55,3 +55,15 @@ fn explore() {
     }
     println!("{:?}", score(&cloud, &seams, &true_junctions()));
 }
+
+#[test]
+#[ignore = "demo-size scan (3200 samples every 0.1 mm), a minute or more in release: cargo test --release -p swath-seams --test twin_node -- --ignored demo_size --nocapture"]
+fn demo_size_cost_and_scores() {
+    let cloud = node_scan(3200, 0.1, 0.5);
+    let started = Instant::now();
+    let seams = detect_seams(&cloud, &SeamOptions::for_voxel(0.5)).expect("seams");
+    println!("{} points (merged voxelled sweeps), detect_seams {:.2} s, {:?}", cloud.len(), started.elapsed().as_secs_f64(), seams.stats);
+    let sc = score(&cloud, &seams, &true_junctions());
+    println!("{sc:?}");
+    assert!(sc.false_mm <= 20.0, "false seams {} mm", sc.false_mm);
+}

@@ -17,5 +17,6 @@ pub mod register;
 pub mod register_cad;
 pub mod register_multiway;
 pub mod render;
+pub mod seams;
 pub mod simulate;
 pub mod smooth;
