@@ -87,13 +87,22 @@ fn nan_points_are_skipped() {
 fn bad_input_gets_a_clear_message() {
     let dir = tempfile::tempdir().expect("tempdir");
     let empty = dir.path().join("empty.ply");
-    std::fs::write(&empty, "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n").expect("write");
+    std::fs::write(&empty, "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+        .expect("write");
     assert!(failure(&["seams", s(&empty)]).contains("finite points"));
     let tiny = dir.path().join("tiny.ply");
-    std::fs::write(&tiny, "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n").expect("write");
+    std::fs::write(
+        &tiny,
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n",
+    )
+    .expect("write");
     assert!(failure(&["seams", s(&tiny)]).contains("at least 20"));
     let nan = dir.path().join("nan.ply");
-    std::fs::write(&nan, "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\nnan 0 0\n0 nan 0\n").expect("write");
+    std::fs::write(
+        &nan,
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\nnan 0 0\n0 nan 0\n",
+    )
+    .expect("write");
     assert!(failure(&["seams", s(&nan)]).contains("0 finite points"));
     let input = box_ply(dir.path(), 0);
     assert!(failure(&["seams", s(&input), "--voxel", "0"]).contains("voxel_mm"));

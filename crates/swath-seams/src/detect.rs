@@ -70,7 +70,10 @@ pub fn detect_seams(cloud: &PointCloud, options: &SeamOptions) -> Result<Seams> 
         .par_iter()
         .flat_map_iter(|members| {
             let points: Vec<[f32; 3]> = members.iter().map(|&m| candidate_points[m]).collect();
-            nodes(&points, options).into_iter().filter_map(|(node, tangent)| fit_junction(&surfaces, node, tangent, options)).collect::<Vec<_>>()
+            nodes(&points, options)
+                .into_iter()
+                .filter_map(|(node, tangent)| fit_junction(&surfaces, node, tangent, options))
+                .collect::<Vec<_>>()
         })
         .collect();
     let concave_junctions = junctions.iter().filter(|j| j.concave).count();

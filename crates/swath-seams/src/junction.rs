@@ -120,7 +120,8 @@ fn split_by_normal(strip: &[usize], normals: &[[f32; 3]]) -> Option<[Vec<usize>;
         }
     }
     let concentrated = |side: &[usize]| {
-        side.len() >= MIN_SIDE_POINTS && side.iter().fold(Vector3::zeros(), |s, &i| s + n(i)).norm() / side.len() as f64 >= MIN_NORMAL_CONCENTRATION
+        side.len() >= MIN_SIDE_POINTS
+            && side.iter().fold(Vector3::zeros(), |s, &i| s + n(i)).norm() / side.len() as f64 >= MIN_NORMAL_CONCENTRATION
     };
     (concentrated(&sides[0]) && concentrated(&sides[1])).then_some(sides)
 }

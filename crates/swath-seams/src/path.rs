@@ -70,10 +70,8 @@ fn chains(nodes: &[Junction], options: &SeamOptions) -> Vec<(Vec<usize>, bool)> 
     let mut visited = vec![false; nodes.len()];
     let mut out: Vec<Vec<usize>> = Vec::new();
     while let Some(any) = visited.iter().position(|v| !v) {
-        let start = (0..nodes.len())
-            .filter(|&i| !visited[i])
-            .max_by(|&a, &b| dist(nodes, a, any).total_cmp(&dist(nodes, b, any)))
-            .unwrap_or(any);
+        let start =
+            (0..nodes.len()).filter(|&i| !visited[i]).max_by(|&a, &b| dist(nodes, a, any).total_cmp(&dist(nodes, b, any))).unwrap_or(any);
         let mut chain = vec![start];
         visited[start] = true;
         extend(nodes, &mut chain, &mut visited, gap);
@@ -169,7 +167,13 @@ fn smooth(nodes: &[Junction], closed: bool) -> Vec<Junction> {
             let mut count = 1.0;
             for k in [-2isize, -1, 1, 2] {
                 let j = i + k;
-                let j = if closed { j.rem_euclid(n) } else if (0..n).contains(&j) { j } else { continue };
+                let j = if closed {
+                    j.rem_euclid(n)
+                } else if (0..n).contains(&j) {
+                    j
+                } else {
+                    continue;
+                };
                 let other = nodes[j as usize];
                 sum.point += other.point;
                 sum.normals[0] += other.normals[0];

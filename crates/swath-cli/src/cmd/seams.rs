@@ -98,7 +98,9 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     if let Some(out) = &args.out {
         match out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
             Some("csv") => std::fs::write(out, seams_csv(&seams)).with_context(|| format!("writing {}", out.display()))?,
-            Some("json") => std::fs::write(out, serde_json::to_string_pretty(&value)?).with_context(|| format!("writing {}", out.display()))?,
+            Some("json") => {
+                std::fs::write(out, serde_json::to_string_pretty(&value)?).with_context(|| format!("writing {}", out.display()))?
+            }
             _ => write_cloud(out, &seams_cloud(&seams), false, json)?,
         }
     }
@@ -114,7 +116,14 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         for (i, s) in seams.seams.iter().chain(&seams.edges).enumerate() {
             let kind = if s.kind == swath_seams::EdgeKind::Concave { "seam" } else { "edge" };
             let bridged = s.points.iter().filter(|p| p.extrapolated).count();
-            t.row(&[i.to_string(), kind.to_string(), format!("{:.1}", s.length_mm), s.points.len().to_string(), s.closed.to_string(), bridged.to_string()]);
+            t.row(&[
+                i.to_string(),
+                kind.to_string(),
+                format!("{:.1}", s.length_mm),
+                s.points.len().to_string(),
+                s.closed.to_string(),
+                bridged.to_string(),
+            ]);
         }
         t.print();
         let st = seams.stats;

@@ -35,7 +35,7 @@ fn seen(cloud: &PointCloud, p: [f64; 3], j: &Junction) -> bool {
     for q in &cloud.positions {
         let q = q.map(f64::from);
         let d2 = (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2);
-        if !(d2 <= 4.0) {
+        if d2.is_nan() || d2 > 4.0 {
             continue;
         }
         if (q[2] - FLANGE_Z).abs() < 0.25 && !inside(q, &j.polygon) && to_junction(q, j) > 0.5 {
