@@ -11,6 +11,10 @@ use crate::junction::Junction;
 use crate::options::SeamOptions;
 use crate::seam::{EdgeKind, Seam, SeamPoint};
 
+/// A step between ordered junctions longer than this many `step_mm` is a bridge: its resampled
+/// points are flagged extrapolated.
+const BRIDGE_STEPS: f64 = 3.0;
+
 /// Paths through `junctions` (all of one kind), each at least `min_length_mm`.
 pub fn paths(junctions: &[Junction], kind: EdgeKind, options: &SeamOptions) -> Vec<Seam> {
     if junctions.is_empty() {
@@ -21,7 +25,7 @@ pub fn paths(junctions: &[Junction], kind: EdgeKind, options: &SeamOptions) -> V
         .into_iter()
         .filter_map(|(order, closed)| {
             let ordered: Vec<Junction> = order.iter().map(|&i| nodes[i]).collect();
-            let smoothed = smooth(&ordered, closed);
+            let smoothed = smooth(&ordered, closed, BRIDGE_STEPS * options.step_mm);
             let seam = resample(&smoothed, closed, kind, options);
             (seam.length_mm >= options.min_length_mm).then_some(seam)
         })
@@ -158,27 +162,30 @@ fn extend(nodes: &[Junction], chain: &mut Vec<usize>, visited: &mut [bool], gap:
     }
 }
 
-/// Moving average of 5 (cyclic when closed; the ends keep shorter windows).
-fn smooth(nodes: &[Junction], closed: bool) -> Vec<Junction> {
+/// Moving average of 5 (cyclic when closed; the ends keep shorter windows), never across a
+/// bridge (a step longer than `bridge_mm`), so a bridged stretch keeps its length.
+fn smooth(nodes: &[Junction], closed: bool, bridge_mm: f64) -> Vec<Junction> {
     let n = nodes.len() as isize;
+    let index = |j: isize| if closed { Some(j.rem_euclid(n)) } else { (0..n).contains(&j).then_some(j) };
+    let long = |a: isize, b: isize| (nodes[a as usize].point - nodes[b as usize].point).norm() > bridge_mm;
     (0..n)
         .map(|i| {
             let mut sum = nodes[i as usize];
             let mut count = 1.0;
-            for k in [-2isize, -1, 1, 2] {
-                let j = i + k;
-                let j = if closed {
-                    j.rem_euclid(n)
-                } else if (0..n).contains(&j) {
-                    j
-                } else {
-                    continue;
-                };
-                let other = nodes[j as usize];
-                sum.point += other.point;
-                sum.normals[0] += other.normals[0];
-                sum.normals[1] += other.normals[1];
-                count += 1.0;
+            for direction in [-1isize, 1] {
+                let mut previous = i;
+                for k in 1..=2 {
+                    let Some(j) = index(i + direction * k) else { break };
+                    if j == i || long(previous, j) {
+                        break;
+                    }
+                    let other = nodes[j as usize];
+                    sum.point += other.point;
+                    sum.normals[0] += other.normals[0];
+                    sum.normals[1] += other.normals[1];
+                    count += 1.0;
+                    previous = j;
+                }
             }
             Junction { point: sum.point / count, normals: sum.normals.map(|v| v.normalize()), ..sum }
         })
@@ -186,7 +193,7 @@ fn smooth(nodes: &[Junction], closed: bool) -> Vec<Junction> {
 }
 
 /// Points every `step_mm` along the polyline (linear in position and normals); those in a
-/// segment longer than three steps are flagged extrapolated (bridged).
+/// segment longer than [`BRIDGE_STEPS`] steps are flagged extrapolated (bridged).
 fn resample(nodes: &[Junction], closed: bool, kind: EdgeKind, options: &SeamOptions) -> Seam {
     let step = options.step_mm;
     let mut ring: Vec<Junction> = nodes.to_vec();
@@ -223,7 +230,7 @@ fn resample(nodes: &[Junction], closed: bool, kind: EdgeKind, options: &SeamOpti
             position: array(position),
             tangent: array(tangent),
             normals: normals.map(array),
-            extrapolated: length > 3.0 * step,
+            extrapolated: length > BRIDGE_STEPS * step,
         });
     }
     let mut length_mm: f64 = points.windows(2).map(|w| distance(&w[0].position, &w[1].position)).sum();

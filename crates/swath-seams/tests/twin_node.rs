@@ -23,7 +23,7 @@ fn node_seams_recall_and_false_length() {
     let sc = score(&cloud, &seams, &true_junctions());
     println!("{sc:?}");
     // Measured: RO foot 97.4 % of 193 mm seen, SHS foot 89.2 % of 49 mm seen (its far corner,
-    // barely seen, is missed), false 0 mm.
+    // barely seen, is missed), 95.7 % over both, false 0 mm.
     let recall_of = |name: &str| sc.recall.iter().find(|r| r.0 == name).map(|r| (r.1, r.2)).expect("junction");
     let (ro_seen, ro) = recall_of("ro outer");
     let (shs_seen, shs) = recall_of("shs outer");
@@ -34,6 +34,10 @@ fn node_seams_recall_and_false_length() {
     assert!(total >= 0.90, "recall over both welds {total} (target ≥ 0.90)");
     assert!(sc.false_mm <= 5.0, "false seams {} mm (target ≤ 20)", sc.false_mm);
     assert!(seams.seams.iter().all(|s| s.kind == EdgeKind::Concave));
+    // The SHS foot has a ≈ 7 mm stretch without edge candidates: bridged, flagged (measured 9
+    // points at 1 mm).
+    let bridged = seams.seams.iter().flat_map(|s| &s.points).filter(|p| p.extrapolated).count();
+    assert!((3..=15).contains(&bridged), "bridged {bridged}");
     // Every seam point's normals: one is the flange's (+z), the other nearly horizontal or leaning.
     for p in seams.seams.iter().flat_map(|s| &s.points) {
         assert!(p.normals[0][2] > 0.99, "flange normal {:?}", p.normals[0]);
