@@ -59,7 +59,7 @@ impl SeamOptions {
             voxel_mm,
             downsample: true,
             k: 20,
-            variation_threshold: 0.015,
+            variation_threshold: 0.01,
             eps_factor: 2.1,
             min_neighbours: 4,
             min_cluster_points: 12,

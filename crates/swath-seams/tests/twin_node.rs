@@ -22,20 +22,20 @@ fn node_seams_recall_and_false_length() {
     }
     let sc = score(&cloud, &seams, &true_junctions());
     println!("{sc:?}");
-    // Measured: RO foot 97.4 % of 193 mm seen, SHS foot 89.2 % of 49 mm seen (its far corner,
-    // barely seen, is missed), 95.7 % over both, false 0 mm.
+    // Measured: RO foot 97.4 % of 193 mm seen, SHS foot 90.8 % of 49 mm seen (its far corner,
+    // barely seen, is missed), 96.1 % over both, false 0 mm.
     let recall_of = |name: &str| sc.recall.iter().find(|r| r.0 == name).map(|r| (r.1, r.2)).expect("junction");
     let (ro_seen, ro) = recall_of("ro outer");
     let (shs_seen, shs) = recall_of("shs outer");
     assert!(ro_seen > 150.0 && shs_seen > 30.0, "seen {ro_seen} {shs_seen}");
-    assert!(ro >= 0.95, "RO recall {ro}");
-    assert!(shs >= 0.85, "SHS recall {shs}");
+    assert!(ro >= 0.95, "RO recall {ro} (target ≥ 0.90)");
+    assert!(shs >= 0.90, "SHS recall {shs} (target ≥ 0.90)");
     let total = (ro * ro_seen + shs * shs_seen) / (ro_seen + shs_seen);
     assert!(total >= 0.90, "recall over both welds {total} (target ≥ 0.90)");
     assert!(sc.false_mm <= 5.0, "false seams {} mm (target ≤ 20)", sc.false_mm);
     assert!(seams.seams.iter().all(|s| s.kind == EdgeKind::Concave));
     // The SHS foot has a ≈ 7 mm stretch without edge candidates: bridged, flagged (measured 9
-    // points at 1 mm).
+    // points at 1 mm, 8 with the 0.01 threshold).
     let bridged = seams.seams.iter().flat_map(|s| &s.points).filter(|p| p.extrapolated).count();
     assert!((3..=15).contains(&bridged), "bridged {bridged}");
     // Every seam point's normals: one is the flange's (+z), the other nearly horizontal or leaning.

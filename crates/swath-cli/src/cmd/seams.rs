@@ -31,7 +31,7 @@ pub struct Args {
     /// Also report convex edges (rims, outer corners).
     #[arg(long)]
     all_edges: bool,
-    /// Surface-variation threshold of edge candidates (default 0.015).
+    /// Surface-variation threshold of edge candidates (default 0.01).
     #[arg(long)]
     threshold: Option<f32>,
     /// Neighbours of the per-point eigenvalues (default 20).
