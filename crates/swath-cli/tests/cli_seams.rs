@@ -6,7 +6,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{failure, run_json, s};
+use common::{failure, run_json, s, swath};
 
 /// Writes the box on the plate as an ASCII PLY with `sensor_x/y/z`, every `nan_every`-th
 /// point NaN (0: none).
@@ -74,6 +74,10 @@ fn the_box_foot_is_reported_as_one_seam_in_json_csv_and_ply() {
     let v = run_json(&["seams", s(&input), "--all-edges", "--out", s(&ply)]);
     assert!(!v["edges"].as_array().expect("edges").is_empty(), "{v}");
     assert!(std::fs::metadata(&ply).expect("ply").len() > 0);
+    // The table: one seam row, then the stage counts.
+    let (ok, stdout, stderr) = swath(&["seams", s(&input)]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("seam") && stdout.contains("edge candidates"), "{stdout}");
 }
 
 #[test]
