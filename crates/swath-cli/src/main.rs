@@ -72,6 +72,8 @@ enum Command {
     Shapes(cmd::shapes::Args),
     /// Obstacles in a double hull from a 360° LiDAR cloud: block frame, stiffeners excluded, boxes.
     Obstacles(cmd::obstacles::Args),
+    /// Weld seams: concave junctions of two surfaces as paths with tangents and torch normals.
+    Seams(cmd::seams::Args),
 }
 
 fn main() -> ExitCode {
@@ -116,6 +118,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Deviation(args) => cmd::deviation::run(&args, json),
         Command::Shapes(args) => cmd::shapes::run(&args, json),
         Command::Obstacles(args) => cmd::obstacles::run(&args, json),
+        Command::Seams(args) => cmd::seams::run(&args, json),
     }
 }
 

@@ -19,5 +19,6 @@ pub mod register_cad;
 pub mod register_multiway;
 pub mod render;
 pub mod shapes;
+pub mod seams;
 pub mod simulate;
 pub mod smooth;
