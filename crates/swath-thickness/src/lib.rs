@@ -1,1 +1,26 @@
-//! swath-thickness: see Cargo.toml description. (Skeleton: filled in by issue 10.)
+//! swath-thickness: ultrasonic pulse-echo thickness.
+//!
+//! | module | idea |
+//! |---|---|
+//! | [`record`] | A-scans on one uniform time base; the sampling interval read from the time column |
+//! | [`echoes`] | envelope, main-bang gate, back-wall echo detection |
+//! | [`timing`] | sub-sample delay between two echoes: cross-correlation + cosine-peak interpolation |
+//! | [`gauge`] | thickness per trace (2nd–3rd echo where present, else 1st–2nd), speed calibration |
+//! | [`simulate`] | a simulated A-scan: tone burst, echo train, noise, averaging over shots |
+//!
+//! Units: time in microseconds (µs), lengths in millimetres, wave speed in m/s;
+//! d = c · Δt / 2 with d [mm] = c [m/s] · Δt [µs] · 10⁻³ / 2.
+
+pub mod echoes;
+pub mod error;
+pub mod gauge;
+pub mod record;
+pub mod simulate;
+pub mod timing;
+
+pub use echoes::{find_echoes, Echo, EchoOptions};
+pub use error::{Error, Result};
+pub use gauge::{calibrate_velocity, check_velocity, thickness_mm, Gauge, Reading};
+pub use record::Record;
+pub use simulate::{simulate_ascan, AScanSim};
+pub use timing::echo_delay_us;
