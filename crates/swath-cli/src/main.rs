@@ -68,6 +68,9 @@ enum Command {
     Register(cmd::register::RegisterCommand),
     /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
     Deviation(cmd::deviation::Args),
+    /// Ultrasonic thickness: `ascan` per trace of a pulse-echo A-scan record.
+    #[command(subcommand)]
+    Thickness(cmd::thickness::ThicknessCommand),
 }
 
 fn main() -> ExitCode {
@@ -110,6 +113,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
         Command::Deviation(args) => cmd::deviation::run(&args, json),
+        Command::Thickness(command) => cmd::thickness::run(&command, json),
     }
 }
 

@@ -19,3 +19,4 @@ pub mod register_multiway;
 pub mod render;
 pub mod simulate;
 pub mod smooth;
+pub mod thickness;
