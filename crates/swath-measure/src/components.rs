@@ -1,0 +1,56 @@
+//! The part mask (cells whose height is at or above the threshold) split into 4-connected
+//! components.
+
+use crate::heightmap::HeightMap;
+
+/// Labels of the mask: `labels[cell]` is the component index + 1, or 0 outside the mask.
+/// Returns the labels and each component's cells (row-major indices), largest first.
+pub fn components(map: &HeightMap, threshold: f32) -> (Vec<u32>, Vec<Vec<usize>>) {
+    let n = map.z.len();
+    let mut labels = vec![0_u32; n];
+    let mut parts: Vec<Vec<usize>> = Vec::new();
+    let mut stack = Vec::new();
+    for seed in 0..n {
+        if labels[seed] != 0 || map.z[seed].is_nan() || map.z[seed] < threshold {
+            continue;
+        }
+        let label = parts.len() as u32 + 1;
+        let mut cells = Vec::new();
+        labels[seed] = label;
+        stack.push(seed);
+        while let Some(i) = stack.pop() {
+            cells.push(i);
+            let (r, c) = (i / map.cols, i % map.cols);
+            let mut visit = |j: usize| {
+                if labels[j] == 0 && map.z[j] >= threshold {
+                    labels[j] = label;
+                    stack.push(j);
+                }
+            };
+            if c > 0 {
+                visit(i - 1);
+            }
+            if c + 1 < map.cols {
+                visit(i + 1);
+            }
+            if r > 0 {
+                visit(i - map.cols);
+            }
+            if r + 1 < map.rows {
+                visit(i + map.cols);
+            }
+        }
+        parts.push(cells);
+    }
+    let mut order: Vec<usize> = (0..parts.len()).collect();
+    order.sort_by_key(|&k| std::cmp::Reverse(parts[k].len()));
+    let mut relabel = vec![0_u32; parts.len() + 1];
+    for (new, &old) in order.iter().enumerate() {
+        relabel[old + 1] = new as u32 + 1;
+    }
+    for l in &mut labels {
+        *l = relabel[*l as usize];
+    }
+    let sorted = order.into_iter().map(|k| std::mem::take(&mut parts[k])).collect();
+    (labels, sorted)
+}
