@@ -68,6 +68,9 @@ enum Command {
     Register(cmd::register::RegisterCommand),
     /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
     Deviation(cmd::deviation::Args),
+    /// Part measurement: `part` — centre, clockwise border distances, border height.
+    #[command(subcommand)]
+    Measure(cmd::measure::MeasureCommand),
     /// Ultrasonic thickness: `ascan` per trace of a pulse-echo A-scan record.
     #[command(subcommand)]
     Thickness(cmd::thickness::ThicknessCommand),
@@ -113,6 +116,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
         Command::Deviation(args) => cmd::deviation::run(&args, json),
+        Command::Measure(command) => cmd::measure::run(&command, json),
         Command::Thickness(command) => cmd::thickness::run(&command, json),
     }
 }

@@ -54,3 +54,42 @@ pub fn components(map: &HeightMap, threshold: f32) -> (Vec<u32>, Vec<Vec<usize>>
     let sorted = order.into_iter().map(|k| std::mem::take(&mut parts[k])).collect();
     (labels, sorted)
 }
+
+/// Fills the holes of component `label`: cells not in it that the grid's outside cannot
+/// reach (4-connected) without crossing it — empty cells of a sparse map, spots below the
+/// threshold — join it, so its border is its outline.
+pub fn fill_holes(map: &HeightMap, labels: &mut [u32], label: u32) {
+    let (rows, cols) = (map.rows, map.cols);
+    let mut outside = vec![false; labels.len()];
+    let mut stack: Vec<usize> = Vec::new();
+    let seed = |i: usize, outside: &mut Vec<bool>, stack: &mut Vec<usize>| {
+        if labels[i] != label && !outside[i] {
+            outside[i] = true;
+            stack.push(i);
+        }
+    };
+    for c in 0..cols {
+        seed(c, &mut outside, &mut stack);
+        seed((rows - 1) * cols + c, &mut outside, &mut stack);
+    }
+    for r in 0..rows {
+        seed(r * cols, &mut outside, &mut stack);
+        seed(r * cols + cols - 1, &mut outside, &mut stack);
+    }
+    while let Some(i) = stack.pop() {
+        let (r, c) = (i / cols, i % cols);
+        let neighbours =
+            [(c > 0).then(|| i - 1), (c + 1 < cols).then(|| i + 1), (r > 0).then(|| i - cols), (r + 1 < rows).then(|| i + cols)];
+        for j in neighbours.into_iter().flatten() {
+            if labels[j] != label && !outside[j] {
+                outside[j] = true;
+                stack.push(j);
+            }
+        }
+    }
+    for (l, out) in labels.iter_mut().zip(&outside) {
+        if !*out && *l == 0 {
+            *l = label;
+        }
+    }
+}

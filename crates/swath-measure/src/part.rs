@@ -2,7 +2,8 @@
 //!
 //! * centre — the unweighted centroid of the part's projection: the area centroid of the
 //!   polygon through its border points (the sub-cell border, not the cell centres);
-//! * border — the row crossings ([`crate::border`]), ordered clockwise as seen from above
+//! * border — the row crossings ([`crate::border`]) of the part with its holes filled (empty
+//!   cells of a sparse map would otherwise be borders too), ordered clockwise as seen from above
 //!   (looking down −z, x to the right, y up) by their angle about the cell centroid, starting
 //!   from the first row's first point, duplicates (closer than a thousandth of a cell)
 //!   removed. The angle order assumes a part whose border every ray from its centre crosses
@@ -11,7 +12,7 @@
 //!   ([`MeasureOptions::inset_cells`] inside).
 
 use crate::border::{row_crossings, BorderPoint};
-use crate::components::components;
+use crate::components::{components, fill_holes};
 use crate::error::{Error, Result};
 use crate::heightmap::HeightMap;
 
@@ -68,12 +69,13 @@ pub fn measure_parts(positions: &[[f32; 3]], options: &MeasureOptions) -> Result
     let cell = options.cell_mm.unwrap_or(spacing);
     let map = HeightMap::new(positions, cell)?;
     let threshold = options.threshold_mm as f32;
-    let (labels, parts) = components(&map, threshold);
+    let (mut labels, parts) = components(&map, threshold);
     let mut out = Vec::new();
     for (k, cells) in parts.iter().enumerate() {
         if cells.len() < options.min_cells.max(1) {
             break;
         }
+        fill_holes(&map, &mut labels, k as u32 + 1);
         let crossings = row_crossings(&map, &labels, k as u32 + 1, threshold, options.inset_cells, 0.5 * spacing);
         if let Some(m) = measure_one(&map, cells, crossings) {
             out.push(m);

@@ -9,6 +9,7 @@ pub mod deviation;
 pub mod filter;
 pub mod info;
 pub mod inputs;
+pub mod measure;
 pub mod mesh;
 pub mod mesh_tsdf;
 pub mod normals;

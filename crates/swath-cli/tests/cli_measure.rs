@@ -1,0 +1,85 @@
+//! `swath measure part` end to end on a synthetic belt with a disc and a rectangle whose
+//! geometry is known, and bad input.
+
+mod common;
+
+use std::path::Path;
+
+use common::{failure, run_json, s};
+
+/// A belt z = 0 over x ∈ [−40, 110], y ∈ [−40, 40] sampled every 0.25 mm (samples at odd
+/// multiples of 0.125 so no sample sits on an edge), a disc r = 30 mm, 20 mm high at (0, 0)
+/// and a 20 × 40 mm block 12 mm high centred at (80, 0). Every 50th point is NaN.
+fn write_belt(path: &Path) {
+    let mut text = String::new();
+    let mut k = 0;
+    for i in 0..600 {
+        for j in 0..320 {
+            let (x, y) = (-40.0 + 0.125 + 0.25 * f64::from(i), -40.0 + 0.125 + 0.25 * f64::from(j));
+            let z = if x.hypot(y) < 30.0 {
+                20.0
+            } else if (x - 80.0).abs() < 10.0 && y.abs() < 20.0 {
+                12.0
+            } else {
+                0.0
+            };
+            k += 1;
+            if k % 50 == 0 {
+                text += "nan nan nan\n";
+            } else {
+                text += &format!("{x} {y} {z}\n");
+            }
+        }
+    }
+    std::fs::write(path, text).expect("write the cloud");
+}
+
+#[test]
+fn the_largest_part_and_all_parts_are_reported() {
+    let dir = tempfile::tempdir().expect("a temp dir");
+    let cloud = dir.path().join("belt.xyz");
+    write_belt(&cloud);
+    let one = run_json(&["measure", "part", s(&cloud), "--threshold", "9"]);
+    let c = one["center"].as_array().expect("a centre");
+    let (x, y) = (c[0].as_f64().expect("x"), c[1].as_f64().expect("y"));
+    assert!(x.hypot(y) < 0.05, "disc centre ({x}, {y})");
+    let (min, max) = (one["min_distance_mm"].as_f64().expect("min"), one["max_distance_mm"].as_f64().expect("max"));
+    // a dropped sample on the border moves it by up to one spacing: the 0.3 mm
+    assert!((min - 30.0).abs() < 0.3 && (max - 30.0).abs() < 0.3, "{min} {max}");
+    assert!((one["border_height_mm"].as_f64().expect("height") - 20.0).abs() < 1e-3);
+    let n = one["border_distances_mm"].as_array().expect("distances").len();
+    assert!(n > 400, "{n} border points");
+    let all = run_json(&["measure", "part", s(&cloud), "--threshold", "9", "--all"]);
+    let parts = all["parts"].as_array().expect("parts");
+    assert_eq!(parts.len(), 2);
+    let block = &parts[1];
+    let c = block["center"].as_array().expect("a centre");
+    assert!((c[0].as_f64().expect("x") - 80.0).abs() < 0.05 && c[1].as_f64().expect("y").abs() < 0.05);
+    assert!((block["min_distance_mm"].as_f64().expect("min") - 10.0).abs() < 0.3);
+    assert!((block["max_distance_mm"].as_f64().expect("max") - 500f64.sqrt()).abs() < 0.3);
+    assert!((block["border_height_mm"].as_f64().expect("height") - 12.0).abs() < 1e-3);
+    // a threshold above the block leaves only the disc
+    let high = run_json(&["measure", "part", s(&cloud), "--threshold", "15", "--all"]);
+    assert_eq!(high["parts"].as_array().expect("parts").len(), 1);
+}
+
+#[test]
+fn bad_input_gets_a_clear_message() {
+    let dir = tempfile::tempdir().expect("a temp dir");
+    let flat = dir.path().join("flat.xyz");
+    let rows: String = (0..400).map(|i| format!("{} {} 0\n", i % 20, i / 20)).collect();
+    std::fs::write(&flat, rows).expect("write");
+    let err = failure(&["measure", "part", s(&flat), "--threshold", "9"]);
+    assert!(err.contains("nothing rises 9 mm"), "{err}");
+    let nan = dir.path().join("nan.xyz");
+    std::fs::write(&nan, "nan nan nan\nnan nan nan\n").expect("write");
+    let err = failure(&["measure", "part", s(&nan)]);
+    assert!(err.contains("finite points"), "{err}");
+    let empty = dir.path().join("empty.xyz");
+    std::fs::write(&empty, "").expect("write");
+    failure(&["measure", "part", s(&empty)]);
+    let err = failure(&["measure", "part", s(&flat), "--cell", "0"]);
+    assert!(err.contains("cell must be > 0"), "{err}");
+    let err = failure(&["measure", "part", s(&flat), "--threshold", "nan"]);
+    assert!(err.contains("threshold"), "{err}");
+}
