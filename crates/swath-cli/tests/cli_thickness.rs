@@ -57,3 +57,34 @@ fn bad_input_gets_a_clear_message() {
     let err = failure(&["thickness", "ascan", s(&flat), "--velocity", "6320"]);
     assert!(err.contains("quiet"), "{err}");
 }
+
+#[test]
+fn a_simulated_map_over_the_nde_plate_shows_its_slot() {
+    let dir = tempfile::tempdir().expect("a temp dir");
+    let out = dir.path().join("map.ply");
+    let map = run_json(&[
+        "thickness",
+        "map",
+        "--scene",
+        "nde-plate",
+        "--x",
+        "680,920",
+        "--y=-20,20",
+        "--step",
+        "4",
+        "--line",
+        "4",
+        "--out",
+        s(&out),
+    ]);
+    assert!(out.exists());
+    assert_eq!(map["readings"].as_u64(), Some(61 * 11));
+    let (lo, hi) = (map["min_thickness_mm"].as_f64().expect("min"), map["max_thickness_mm"].as_f64().expect("max"));
+    assert!((lo - 8.0).abs() < 0.08 && (hi - 10.0).abs() < 0.08, "{lo} {hi}");
+    let err = failure(&["thickness", "map", "--scene", "nde-plate", "--x", "680", "--y=-20,20"]);
+    assert!(err.contains("--x X0,X1"), "{err}");
+    let err = failure(&["thickness", "map", "--scene", "nde-plate", "--x", "680,920", "--y=-20,20", "--step", "0"]);
+    assert!(err.contains("steps > 0"), "{err}");
+    let err = failure(&["thickness", "map", "--scene", "nde-plate", "--x", "5000,5100", "--y=-20,20"]);
+    assert!(err.contains("fewer than 3"), "{err}");
+}

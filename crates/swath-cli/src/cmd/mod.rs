@@ -21,3 +21,4 @@ pub mod render;
 pub mod simulate;
 pub mod smooth;
 pub mod thickness;
+pub mod thickness_map;

@@ -14,6 +14,8 @@ use crate::output::{count_bar, print_json, Table};
 pub enum ThicknessCommand {
     /// Thickness per trace of a pulse-echo A-scan CSV (`t_us`, then one column per trace).
     Ascan(AscanArgs),
+    /// A simulated raster over a twin scene: readings fused with poses, Delaunay-meshed.
+    Map(crate::cmd::thickness_map::MapArgs),
 }
 
 /// Arguments of `swath thickness ascan`.
@@ -42,6 +44,7 @@ pub struct AscanArgs {
 pub fn run(command: &ThicknessCommand, json: bool) -> Result<()> {
     match command {
         ThicknessCommand::Ascan(args) => ascan(args, json),
+        ThicknessCommand::Map(args) => crate::cmd::thickness_map::run(args, json),
     }
 }
 
