@@ -74,6 +74,12 @@ enum Command {
     Obstacles(cmd::obstacles::Args),
     /// Weld seams: concave junctions of two surfaces as paths with tangents and torch normals.
     Seams(cmd::seams::Args),
+    /// Part measurement: `part` — centre, clockwise border distances, border height.
+    #[command(subcommand)]
+    Measure(cmd::measure::MeasureCommand),
+    /// Ultrasonic thickness: `ascan` per trace of a pulse-echo A-scan record.
+    #[command(subcommand)]
+    Thickness(cmd::thickness::ThicknessCommand),
 }
 
 fn main() -> ExitCode {
@@ -119,6 +125,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Shapes(args) => cmd::shapes::run(&args, json),
         Command::Obstacles(args) => cmd::obstacles::run(&args, json),
         Command::Seams(args) => cmd::seams::run(&args, json),
+        Command::Measure(command) => cmd::measure::run(&command, json),
+        Command::Thickness(command) => cmd::thickness::run(&command, json),
     }
 }
 
