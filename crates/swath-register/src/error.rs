@@ -38,6 +38,32 @@ pub enum Error {
         /// What was tried (e.g. the overlap figures), empty when nothing more is known.
         note: String,
     },
+    /// A scan of a multiway registration whose own surfaces fix a direction of its pose that its
+    /// registered pairs measure by too little: those surfaces matched nothing within the
+    /// correspondence distance (its start is off along that direction, or no other scan saw
+    /// them), so its pose along it would be a guess.
+    #[error(
+        "scan {scan} cannot be registered: its own surfaces fix its {direction} (information {own:.3e}), but its pairs measure \
+         {measured:.3e} of it, {:.2} % ({:.0} % required): those surfaces matched nothing within the correspondence distance \
+         (its start is off along that direction by more than --max-dist, or no other scan saw them); give a closer start, \
+         a larger --max-dist or a scan that overlaps them; its pairs: {pairs}",
+        100.0 * measured / own, 100.0 * required
+    )]
+    Unmatched {
+        /// The scan refused.
+        scan: usize,
+        /// The direction, in words ("translation along (1.00, 0.00, 0.00)", in the scan's frame).
+        direction: String,
+        /// The scan's own point-to-plane information along it (scaled: rotations × the scan's
+        /// RMS radius, mm⁻² per point with unit weight).
+        own: f64,
+        /// What its pairs' information holds along it, same units.
+        measured: f64,
+        /// The share of `own` required (`multiway_unmatched::MIN_MEASURED_SHARE`).
+        required: f64,
+        /// Each pair of the scan with its figures.
+        pairs: String,
+    },
     /// Too small a share of the source found a target point within the correspondence
     /// distance, although those that did fit well: the clouds overlap too little (or not at all).
     #[error(

@@ -17,6 +17,7 @@ pub mod icp;
 pub mod information;
 pub mod kernel;
 pub mod multiway;
+pub mod multiway_precision;
 mod multiway_unmatched;
 pub mod pose_graph;
 pub mod pose_graph_optimize;
@@ -33,6 +34,7 @@ pub use icp::{icp, icp_prepared, Convergence, IcpOptions, InformationFrom, Metho
 pub use information::{information_matrix, information_matrix_prepared};
 pub use kernel::Kernel;
 pub use multiway::{multiway, Multiway, MultiwayEdge, MultiwayOptions};
+pub use multiway_precision::{DirectionKind, PoseDirection, ScanPrecision};
 pub use pose_graph::{EdgeKind, PoseGraph, PoseGraphEdge};
 pub use pose_graph_optimize::{optimize_pose_graph, PoseGraphOptions, PoseGraphSolution};
 pub use registration::Registration;

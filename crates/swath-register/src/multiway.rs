@@ -13,9 +13,11 @@
 //! normals differ by more than 30° (a flange's edge face matched onto the top face), points whose
 //! neighbourhood is not planar (voxels and normals that blend two faces at a crease), and the
 //! tangent-plane error on curved surfaces (residuals along the mean of both normals). A scan
-//! that sees nothing but a plane keeps its input pose within that plane (no data measures it);
-//! a scan whose own surfaces fix a direction that none of its pairs measures is refused
-//! with the figures (its features matched nothing: `multiway_unmatched.rs`).
+//! that sees nothing but a plane keeps its input pose within that plane (no data measures it),
+//! and [`Multiway::precision`] says so: per scan the directions the graph left unmeasured and σ
+//! over the rest (`multiway_precision.rs`); a scan whose own surfaces fix a direction that none
+//! of its pairs measures is refused with the figures ([`Error::Unmatched`]: its features matched
+//! nothing, `multiway_unmatched.rs`).
 //!
 //! Frames: every input is in one common frame (mm), with its own error; the result is
 //! `reference_from_scan` per input, mapping input i's coordinates into the frame of input 0 (the
@@ -25,13 +27,14 @@
 //! pose. So is a scan whose pairs overlap at the start yet fail (it reached the graph through an
 //! edge that slid along a weak direction).
 
-use nalgebra::{Isometry3, Point3};
+use nalgebra::{Isometry3, Matrix6, Point3};
 use rayon::prelude::*;
 use swath_cloud::PointCloud;
 use swath_filter::{estimate_normals, voxel_downsample, Neighbourhood, NormalOptions, Orientation};
 
 use crate::degenerate::WeakDirections;
 use crate::icp::{icp_prepared, IcpOptions, InformationFrom};
+use crate::multiway_precision::{centroid_in_reference, scan_precision, ScanPrecision};
 use crate::multiway_unmatched::{refuse_unmatched, OwnGeometry};
 use crate::pose_graph::{EdgeKind, PoseGraph, PoseGraphEdge};
 use crate::pose_graph_optimize::{optimize_pose_graph, PoseGraphOptions};
@@ -143,6 +146,10 @@ pub struct Multiway {
     pub rms_after_mm: f64,
     /// Points of each voxelled scan.
     pub voxelled_points: Vec<usize>,
+    /// Per input, what the graph measured of its pose: the directions it left unmeasured (in
+    /// the reference frame; the scan keeps its input pose along them) and σ over the rest
+    /// (`multiway_precision.rs`). Entry 0, the reference, has none.
+    pub precision: Vec<ScanPrecision>,
 }
 
 /// Registers `scans` (see the module documentation).
@@ -199,6 +206,15 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
         .map(|((&(i, j, _, _), _), _)| (i, j))
         .collect();
     let rms = |poses: &[Isometry3<f64>]| pooled_rms(&prepared, &kept, poses, options.coarse.max_correspondence_mm);
+    let rms_after_mm = rms(&poses);
+    let precision = own
+        .iter()
+        .zip(&poses)
+        .zip(&solution.2)
+        .map(|((geometry, pose), covariance)| {
+            scan_precision(covariance, &centroid_in_reference(pose, &geometry.centroid()), geometry.length_mm(), rms_after_mm)
+        })
+        .collect();
     let edges = candidates
         .iter()
         .zip(&registrations)
@@ -218,15 +234,17 @@ pub fn multiway(scans: &[PointCloud], options: &MultiwayOptions) -> Result<Multi
         .collect();
     Ok(Multiway {
         rms_before_mm: rms(&identity),
-        rms_after_mm: rms(&poses),
+        rms_after_mm,
         reference_from_scan: poses,
         edges,
         voxelled_points: prepared.iter().map(|(c, _)| c.len()).collect(),
+        precision,
     })
 }
 
-/// Per candidate pair: its line-process weight and pruned flag (failed pairs: 0, false).
-type EdgeOutcome = (Vec<f64>, Vec<bool>);
+/// Per candidate pair: its line-process weight and pruned flag (failed pairs: 0, false); per
+/// node its covariance in the graph.
+type EdgeOutcome = (Vec<f64>, Vec<bool>, Vec<Matrix6<f64>>);
 
 /// Optimised poses, the pairs' registrations (as given) and their outcome in the graph.
 type Solved = (Vec<Isometry3<f64>>, Vec<Result<Registration>>, EdgeOutcome);
@@ -266,7 +284,7 @@ fn solve(
         weights[k] = solution.weights[e];
         pruned[k] = solution.pruned[e];
     }
-    Ok((solution.reference_from_scan, registrations, (weights, pruned)))
+    Ok((solution.reference_from_scan, registrations, (weights, pruned, solution.covariance)))
 }
 
 /// With weak directions constrained, a pair can register with a start far off along a weak

@@ -55,6 +55,16 @@ impl OwnGeometry {
     }
 
     /// `information` (order ω, v about this scan's frame origin) about the centroid, scaled.
+    /// Centroid of the points with normals, in the scan's own frame, mm.
+    pub(crate) fn centroid(&self) -> Vector3<f64> {
+        self.centroid
+    }
+
+    /// RMS distance of those points from the centroid, mm.
+    pub(crate) fn length_mm(&self) -> f64 {
+        self.length_mm
+    }
+
     fn rescaled(&self, information: &Matrix6<f64>) -> Matrix6<f64> {
         let mut shift = Matrix6::identity();
         shift.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-self.centroid.cross_matrix()));
@@ -69,8 +79,8 @@ fn scale(hessian: &Matrix6<f64>, length_mm: f64) -> Matrix6<f64> {
 
 /// The first scan (by index) with a direction its own surfaces fix (eigenvalue of
 /// [`OwnGeometry`] at least [`FREE_SHARE`] of its largest) that its registered pairs measure
-/// by less than [`MIN_MEASURED_SHARE`] of that, as an [`Error::Disconnected`] naming the
-/// direction and every pair of the scan with its figures.
+/// by less than [`MIN_MEASURED_SHARE`] of that, as an [`Error::Unmatched`] naming the
+/// direction (in the scan's own frame) and every pair of the scan with its figures.
 pub(crate) fn refuse_unmatched(pairs: &[(usize, usize, f64)], registrations: &[Result<Registration>], own: &[OwnGeometry]) -> Result<()> {
     for (scan, geometry) in own.iter().enumerate().skip(1) {
         let mut measured = Matrix6::zeros();
@@ -100,15 +110,13 @@ pub(crate) fn refuse_unmatched(pairs: &[(usize, usize, f64)], registrations: &[R
                         Err(e) => format!("scan {i} → {j} (sampled overlap {:.1} %): {e}", 100.0 * overlap),
                     })
                     .collect();
-                return Err(Error::Disconnected {
-                    unreached: vec![scan],
-                    note: format!(
-                        "; scan {scan}'s own surfaces fix its {} but its pairs measure {:.1e} of that: they matched nothing \
-                         within the correspondence distance (its start is off along it, or no other scan saw them); its pairs: {}",
-                        name(&u),
-                        share,
-                        list.join("; ")
-                    ),
+                return Err(Error::Unmatched {
+                    scan,
+                    direction: name(&u),
+                    own: eigen.eigenvalues[k],
+                    measured: share * eigen.eigenvalues[k],
+                    required: MIN_MEASURED_SHARE,
+                    pairs: list.join("; "),
                 });
             }
         }
@@ -180,7 +188,8 @@ mod tests {
         let face_only = information(&scan(false)) + Matrix6::identity() * 1e-3;
         let error = refuse_unmatched(&pairs, &[registration(face_only)], &own).expect_err("refused");
         let text = error.to_string();
-        assert!(matches!(&error, Error::Disconnected { unreached, .. } if unreached == &vec![1]), "{text}");
+        assert!(matches!(&error, Error::Unmatched { scan: 1, own, measured, .. } if measured < &(1e-2 * own)), "{text}");
+        assert!(text.starts_with("scan 1 cannot be registered: its own surfaces fix its") && text.contains("matched nothing"), "{text}");
         // The post fixes translation along x and rotation about z (its face spans y): named.
         let named = text.contains("rotation about (0.00, 0.00, -1.00)") || text.contains("translation along (1.00, 0.00, 0.00)");
         assert!(named && text.contains("scan 0 → 1 (sampled overlap 80.0 %"), "{text}");

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use swath_cloud::{map_profiles, MapOptions, PointCloud};
-use swath_register::{multiway, Error, MultiwayOptions};
+use swath_register::{multiway, DirectionKind, Error, MultiwayOptions};
 use swath_twin::motion::steel_node_sweeps;
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::scene::builtin_scene;
@@ -194,6 +194,29 @@ fn six_perturbed_sweeps_come_back_to_the_truth() {
     assert!(result.rms_after_mm <= 0.021, "pinned: RMS after {} mm (measured 0.0198)", result.rms_after_mm);
     assert!(result.rms_before_mm > 5.0 * result.rms_after_mm, "{} → {}", result.rms_before_mm, result.rms_after_mm);
     assert!(result.edges.iter().all(|e| e.failure.is_none() && !e.pruned));
+    // What the graph says it could not measure, against the scene: scan 2 (the flange's top face
+    // alone) its two translations within the face and its rotation about the face's normal
+    // (axes in the reference frame, input 0's), every other scan nothing.
+    for (i, p) in result.precision.iter().enumerate() {
+        let names: Vec<String> = p.unmeasured.iter().map(ToString::to_string).collect();
+        eprintln!("scan {i}: σ {:.5} mm / {:.5}°, unmeasured {names:?}", p.sigma_mm, p.sigma_deg);
+    }
+    for (i, p) in result.precision.iter().enumerate() {
+        let names: Vec<String> = p.unmeasured.iter().map(ToString::to_string).collect();
+        if flange_only.contains(&i) {
+            let translations: Vec<_> = p.unmeasured.iter().filter(|d| d.kind == DirectionKind::Translation).collect();
+            let rotations: Vec<_> = p.unmeasured.iter().filter(|d| d.kind == DirectionKind::Rotation).collect();
+            assert_eq!((translations.len(), rotations.len()), (2, 1), "scan {i}: {names:?}");
+            assert!(translations.iter().all(|d| d.axis.dot(&face_normal).abs() < 0.01), "scan {i}: within the face: {names:?}");
+            assert!(rotations[0].axis.dot(&face_normal).abs() > 0.9999, "scan {i}: about the face's normal: {names:?}");
+        } else {
+            assert!(p.unmeasured.is_empty(), "scan {i}: {names:?}");
+        }
+        if i > 0 {
+            // σ over the measured directions: the errors above are a few σ at most.
+            assert!(p.sigma_mm > 0.0 && p.sigma_mm < 0.01 && p.sigma_deg > 0.0 && p.sigma_deg < 0.005, "scan {i}: {p:?}");
+        }
+    }
 }
 
 /// A sweep moved 30 mm cannot be registered: the result is an error naming the scan and its
@@ -210,6 +233,7 @@ fn a_sweep_moved_30_mm_is_refused_with_the_figures() {
     let error = result.expect_err("refused");
     let text = error.to_string();
     match &error {
+        Error::Unmatched { scan: 3, own, measured, .. } => assert!(*measured < 1e-2 * own, "{text}"),
         Error::Disconnected { unreached, .. } => assert!(unreached.contains(&3), "{text}"),
         other => panic!("{other}"),
     }
