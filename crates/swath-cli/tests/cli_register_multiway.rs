@@ -80,3 +80,74 @@ fn a_scan_overlapping_nothing_fails_with_the_figures() {
     let (ok, _, stderr) = swath(&["register", "multiway", s(&a), s(&a), "--voxel", "0"]);
     assert!(!ok && stderr.contains("--voxel"), "{stderr}");
 }
+
+/// Writes an ASCII PLY of a flat 30 × 30 mm face z = 0 (0.15 mm spacing) and, with `post`, a
+/// face x = 15 rising 6 mm from it (normals +x), seen from (40, 15, 100); every point and the
+/// sensor shifted by `shift` (mm).
+fn face(dir: &Path, name: &str, shift: [f32; 3], post: bool) -> PathBuf {
+    let mut points = Vec::new();
+    for i in 0..200 {
+        for j in 0..200 {
+            points.push([i as f32 * 0.15, j as f32 * 0.15, 0.0]);
+        }
+    }
+    if post {
+        for k in 1..=40 {
+            for j in 0..200 {
+                points.push([15.0, j as f32 * 0.15, k as f32 * 0.15]);
+            }
+        }
+    }
+    let mut text = format!(
+        "ply\nformat ascii 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\n\
+         property float sensor_x\nproperty float sensor_y\nproperty float sensor_z\nend_header\n",
+        points.len()
+    );
+    for p in points {
+        let [x, y, z] = [p[0] + shift[0], p[1] + shift[1], p[2] + shift[2]];
+        text.push_str(&format!("{x} {y} {z} {} {} {}\n", 40.0 + shift[0], 15.0 + shift[1], 100.0 + shift[2]));
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("write ply");
+    path
+}
+
+/// Two sweeps of one flat face: the second's translations within the face and its rotation about
+/// the face's normal (z) are reported unmeasured, in the JSON and the table; the reference's none.
+#[test]
+fn a_flat_face_reports_what_it_cannot_measure() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let a = face(dir.path(), "a.ply", [0.0; 3], false);
+    let b = face(dir.path(), "b.ply", [0.0, 0.0, 0.05], false);
+    let (ok, stdout, stderr) = swath(&["register", "multiway", s(&a), s(&b), "--voxel", "0.3", "--json"]);
+    assert!(ok, "{stderr}");
+    let value = json(&stdout);
+    let inputs = value["inputs"].as_array().expect("inputs");
+    assert_eq!(inputs.len(), 2);
+    assert_eq!(inputs[0]["unmeasured"].as_array().expect("array").len(), 0, "{}", inputs[0]);
+    let unmeasured = inputs[1]["unmeasured"].as_array().expect("array");
+    let of = |kind: &str| unmeasured.iter().filter(|d| d["kind"] == kind).collect::<Vec<_>>();
+    let (translations, rotations) = (of("translation"), of("rotation"));
+    assert_eq!((translations.len(), rotations.len()), (2, 1), "{}", inputs[1]);
+    assert!(translations.iter().all(|d| d["axis"][2].as_f64().expect("z").abs() < 0.01), "{}", inputs[1]);
+    assert!(rotations[0]["axis"][2].as_f64().expect("z").abs() > 0.999, "{}", inputs[1]);
+    assert!(inputs[1]["sigma_mm"].as_f64().expect("σ") < 0.01, "{}", inputs[1]);
+    // The offset along the normal is measured.
+    assert!((value["poses"][1][2][3].as_f64().expect("tz") + 0.05).abs() < 0.005, "{}", value["poses"][1]);
+    let (ok, stdout, stderr) = swath(&["register", "multiway", s(&a), s(&b), "--voxel", "0.3"]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("unmeasured") && stdout.contains("translation along") && stdout.contains("rotation about"), "{stdout}");
+}
+
+/// A face with a post, the second sweep slid 3 mm along x (beyond --max-dist 1): the face still
+/// matches, the post matches nothing, so the slide is refused with the figures.
+#[test]
+fn a_post_that_matched_nothing_is_refused_with_the_figures() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let a = face(dir.path(), "a.ply", [0.0; 3], true);
+    let b = face(dir.path(), "b.ply", [3.0, 0.0, 0.0], true);
+    let (ok, _, stderr) = swath(&["register", "multiway", s(&a), s(&b), "--voxel", "0.3"]);
+    assert!(!ok);
+    assert!(stderr.contains("scan 1 cannot be registered: its own surfaces fix its"), "{stderr}");
+    assert!(stderr.contains("matched nothing") && stderr.contains("scan 0 → 1 (sampled overlap") && stderr.contains('%'), "{stderr}");
+}

@@ -2,7 +2,10 @@
 //! N scans (swath-register's [`multiway`]). `"poses"` holds one 4×4 per input (nested rows, mm)
 //! mapping input i into the frame of input 0 (the first is the identity); `--out DIR` writes
 //! every input aligned (full resolution, every attribute) as `aligned_<i>.ply` and their merge
-//! as `merged.ply`. A scan that cannot be registered is an error with the failed pairs' figures.
+//! as `merged.ply`. `"inputs"` holds per input what the registration could not measure
+//! (`"unmeasured"`: translations along / rotations about unit axes in the frame of input 0, e.g.
+//! a sweep of one plane) and `"sigma_mm"` / `"sigma_deg"` over the rest. A scan that cannot be
+//! registered is an error with the failed pairs' figures.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -90,6 +93,7 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
             "rms_before_mm": finite(result.rms_before_mm),
             "rms_after_mm": finite(result.rms_after_mm),
             "voxelled_points": result.voxelled_points,
+            "inputs": result.precision.iter().map(precision_json).collect::<Vec<_>>(),
             "read_seconds": read_s,
             "register_seconds": register_s,
             "seconds": seconds,
@@ -108,6 +112,13 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
             ]);
         }
         table.print();
+        let mut scans_table = Table::new(&["scan", "σ mm", "σ °", "unmeasured (reference frame)"]);
+        for (i, p) in result.precision.iter().enumerate() {
+            let unmeasured: Vec<String> = p.unmeasured.iter().map(ToString::to_string).collect();
+            let unmeasured = if unmeasured.is_empty() { "none".to_string() } else { unmeasured.join(", ") };
+            scans_table.row(&[i.to_string(), format!("{:.5}", p.sigma_mm), format!("{:.5}", p.sigma_deg), unmeasured]);
+        }
+        scans_table.print();
         println!(
             "{} scans: scan-to-scan RMS {:.4} → {:.4} mm; {:.2} s ({:.2} s reading, {:.2} s registering)",
             scans.len(),
@@ -119,6 +130,26 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// One input's precision: `"unmeasured"` directions (`"kind"`, unit `"axis"` in the frame of
+/// input 0; the scan keeps its input pose along them), `"sigma_mm"` / `"sigma_deg"` over the rest.
+fn precision_json(p: &swath_register::ScanPrecision) -> serde_json::Value {
+    let unmeasured: Vec<serde_json::Value> = p
+        .unmeasured
+        .iter()
+        .map(|d| {
+            let kind = match d.kind {
+                swath_register::DirectionKind::Translation => "translation",
+                swath_register::DirectionKind::Rotation => "rotation",
+            };
+            serde_json::json!({ "kind": kind, "axis": [d.axis.x, d.axis.y, d.axis.z] })
+        })
+        .collect();
+    serde_json::json!({
+        "unmeasured": unmeasured, "sigma_mm": finite(p.sigma_mm), "sigma_deg": finite(p.sigma_deg),
+        "centroid_mm": [p.centroid.x, p.centroid.y, p.centroid.z],
+    })
 }
 
 fn finite(v: f64) -> Option<f64> {
