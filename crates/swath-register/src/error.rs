@@ -44,10 +44,10 @@ pub enum Error {
     /// them), so its pose along it would be a guess.
     #[error(
         "scan {scan} cannot be registered: its own surfaces fix its {direction} (information {own:.3e}), but its pairs measure \
-         {measured:.3e} of it, {:.2} % ({:.0} % required): those surfaces matched nothing within the correspondence distance \
+         {measured:.3e} of it, a share of {:.1e} ({required:.0e} required): those surfaces matched nothing within the correspondence distance \
          (its start is off along that direction by more than --max-dist, or no other scan saw them); give a closer start, \
          a larger --max-dist or a scan that overlaps them; its pairs: {pairs}",
-        100.0 * measured / own, 100.0 * required
+        measured / own
     )]
     Unmatched {
         /// The scan refused.
