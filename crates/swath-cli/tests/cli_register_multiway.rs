@@ -6,7 +6,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{json, s, swath};
+use common::{json, run_json, s, swath, swath_code};
 
 /// Writes an ASCII PLY of a wavy 30 × 30 mm patch (0.15 mm spacing) seen from 100 mm above,
 /// every point shifted by `shift` (mm), sensor positions shifted alike.
@@ -77,6 +77,38 @@ fn a_scan_overlapping_nothing_fails_with_the_figures() {
     assert!(stderr.contains("not connected") && stderr.contains('%'), "{stderr}");
     let (ok, _, stderr) = swath(&["register", "multiway", s(&a)]);
     assert!(!ok, "one scan is not enough: {stderr}");
-    let (ok, _, stderr) = swath(&["register", "multiway", s(&a), s(&a), "--voxel", "0"]);
-    assert!(!ok && stderr.contains("--voxel"), "{stderr}");
+    for bad in ["-0.5", "nan", "inf", "half"] {
+        let (code, stdout, stderr) = swath_code(&["register", "multiway", s(&a), s(&a), "--voxel", bad, "--json"]);
+        assert_eq!(code, Some(2), "--voxel {bad} is a usage error: {stderr}");
+        assert_eq!(json(&stdout)["kind"], "usage", "{stdout}");
+        assert!(stderr.contains("--voxel") && stderr.contains("0 takes the scans as given"), "{stderr}");
+    }
+}
+
+/// Sweeps voxelled by `swath filter voxel` are registered as given with `--voxel 0` (every
+/// voxelled point used, `"voxel_mm": null`), voxelled again with `--voxel 0.3` (said so).
+#[test]
+fn voxel_0_takes_voxelled_scans_as_given() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shift = [0.2, -0.1, 0.05];
+    let raw = [patch(dir.path(), "a.ply", [0.0; 3]), patch(dir.path(), "b.ply", shift)];
+    let mut given = Vec::new();
+    for (i, path) in raw.iter().enumerate() {
+        let out = dir.path().join(format!("v{i}.ply"));
+        let value = run_json(&["filter", "voxel", s(path), "--size", "0.3", "--out", s(&out)]);
+        given.push((out, value["points_out"].as_u64().expect("points_out")));
+    }
+    let (va, vb) = (s(&given[0].0), s(&given[1].0));
+    let as_given = run_json(&["register", "multiway", va, vb, "--voxel", "0"]);
+    assert!(as_given["voxel_mm"].is_null(), "{as_given}");
+    let counts: Vec<u64> = as_given["voxelled_points"].as_array().expect("counts").iter().map(|c| c.as_u64().expect("count")).collect();
+    assert_eq!(counts, vec![given[0].1, given[1].1], "every voxelled point is used");
+    let t = &as_given["poses"][1];
+    for r in 0..3 {
+        assert!((t[r][3].as_f64().expect("number") + f64::from(shift[r])).abs() < 0.01, "{t}");
+    }
+    let again = run_json(&["register", "multiway", va, vb, "--voxel", "0.3"]);
+    assert_eq!(again["voxel_mm"], 0.3);
+    let (ok, stdout, stderr) = swath(&["register", "multiway", va, vb, "--voxel", "0"]);
+    assert!(ok && stdout.contains("scans taken as given"), "{stdout}{stderr}");
 }

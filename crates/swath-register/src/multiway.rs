@@ -36,6 +36,9 @@ use crate::{Error, Result};
 pub struct MultiwayOptions {
     /// Voxel edge of the downsampling before registration, mm (> 0; default 0.5).
     pub voxel_mm: f64,
+    /// Voxel each scan first (default true); false takes the scans as given (already voxelled:
+    /// only their valid points are used) and ignores `voxel_mm`.
+    pub downsample: bool,
     /// Neighbours of the normals (default the 30 nearest within 1.5 mm), oriented toward each
     /// point's sensor position.
     pub normals: Neighbourhood,
@@ -67,6 +70,7 @@ impl Default for MultiwayOptions {
         let fine = IcpOptions { max_iterations: 100, ..coarse };
         Self {
             voxel_mm: 0.5,
+            downsample: true,
             normals: Neighbourhood::Hybrid { radius_mm: 1.5, max_nn: 30 },
             coarse,
             fine,
@@ -274,7 +278,7 @@ fn check(scans: &[PointCloud], options: &MultiwayOptions) -> Result<()> {
             why: "multiway registration needs at least two".into(),
         });
     }
-    if !(options.voxel_mm.is_finite() && options.voxel_mm > 0.0) {
+    if options.downsample && !(options.voxel_mm.is_finite() && options.voxel_mm > 0.0) {
         return Err(Error::BadParameter { what: "voxel size (mm)", value: options.voxel_mm, why: "must be finite and > 0".into() });
     }
     if !(0.0..=1.0).contains(&options.min_overlap_share) {
@@ -303,7 +307,7 @@ fn check(scans: &[PointCloud], options: &MultiwayOptions) -> Result<()> {
 
 /// The voxelled scan with sensor-oriented normals, and it prepared as a target.
 fn prepare(scan: &PointCloud, index: usize, options: &MultiwayOptions) -> Result<(PointCloud, PreparedTarget)> {
-    let mut voxelled = voxel_downsample(scan, options.voxel_mm)?;
+    let mut voxelled = if options.downsample { voxel_downsample(scan, options.voxel_mm)? } else { scan.compacted() };
     if voxelled.valid_count() < 6 {
         return Err(Error::EmptyCloud { which: format!("voxelled scan {index} (fewer than 6 points)") });
     }

@@ -3,11 +3,13 @@
 //! mapping input i into the frame of input 0 (the first is the identity); `--out DIR` writes
 //! every input aligned (full resolution, every attribute) as `aligned_<i>.ply` and their merge
 //! as `merged.ply`. A scan that cannot be registered is an error with the failed pairs' figures.
+//! `--voxel 0` takes the scans as given (already voxelled); the JSON's `"voxel_mm"` (null then)
+//! and the table's last line say which was done.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use nalgebra::Isometry3;
 use swath_cloud::PointCloud;
 use swath_register::{multiway, transformed, MultiwayOptions};
@@ -22,8 +24,9 @@ pub struct MultiwayArgs {
     /// The scans (at least two; each with sensor_x/y/z), roughly in one frame already.
     #[arg(required = true, num_args = 2..)]
     scans: Vec<PathBuf>,
-    /// Voxel edge of the downsampling before registration, mm.
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    /// Voxel edge of the downsampling before registration, mm; 0 takes the scans as given
+    /// (already voxelled, e.g. by `swath filter voxel`).
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true, value_parser = voxel_mm)]
     voxel: f64,
     /// Largest correspondence distance of the pairwise ICP, mm.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
@@ -42,14 +45,12 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
     let defaults = MultiwayOptions::default();
     let options = MultiwayOptions {
         voxel_mm: args.voxel,
+        downsample: args.voxel > 0.0,
         coarse: swath_register::IcpOptions { max_correspondence_mm: args.max_dist, ..defaults.coarse },
         fine: swath_register::IcpOptions { max_correspondence_mm: args.max_dist, ..defaults.fine },
         refine: !args.no_refine,
         ..defaults
     };
-    if !(args.voxel.is_finite() && args.voxel > 0.0) {
-        bail!("--voxel {}: must be finite and > 0 (mm)", args.voxel);
-    }
     let mut scans: Vec<PointCloud> = Vec::with_capacity(args.scans.len());
     for path in &args.scans {
         let cloud = read_with_progress(path, json).with_context(|| format!("reading {}", path.display()))?.cloud;
@@ -89,6 +90,7 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
             "edges": edges,
             "rms_before_mm": finite(result.rms_before_mm),
             "rms_after_mm": finite(result.rms_after_mm),
+            "voxel_mm": options.downsample.then_some(args.voxel),
             "voxelled_points": result.voxelled_points,
             "read_seconds": read_s,
             "register_seconds": register_s,
@@ -108,6 +110,11 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
             ]);
         }
         table.print();
+        if options.downsample {
+            println!("each scan voxelled at {} mm before registering (--voxel 0 takes them as given)", args.voxel);
+        } else {
+            println!("scans taken as given (--voxel 0), not voxelled again");
+        }
         println!(
             "{} scans: scan-to-scan RMS {:.4} → {:.4} mm; {:.2} s ({:.2} s reading, {:.2} s registering)",
             scans.len(),
@@ -119,6 +126,15 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// `--voxel`: a finite voxel edge ≥ 0 mm (0: no downsampling).
+fn voxel_mm(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        Ok(_) => Err("must be a finite number of mm ≥ 0 (0 takes the scans as given)".into()),
+        Err(e) => Err(format!("{e}: expected a number of mm ≥ 0 (0 takes the scans as given)")),
+    }
 }
 
 fn finite(v: f64) -> Option<f64> {

@@ -35,3 +35,9 @@ pub fn failure(args: &[&str]) -> String {
     assert!(!ok, "{args:?} should fail");
     stderr
 }
+
+/// Runs `swath ARGS…`: (exit code, stdout, stderr).
+pub fn swath_code(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
+    (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
