@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use swath::replay::{acquire_config, build_session_cloud, BuildOverrides};
-use swath_acquire::session::{read_session, Session};
+use swath_acquire::session::Session;
 use swath_acquire::{build_cloud, build_cloud_standstill, AcquireReport};
 use swath_cell::Calibration;
 use swath_cloud::{pad_to_common_width, PointCloud, Profile};
@@ -63,7 +63,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         max_gap_ms: args.max_gap_ms,
     };
     let (cloud, report, accuracy) = if let Some(path) = &args.session {
-        let session = read_session(path).with_context(|| format!("reading session {}", path.display()))?;
+        let session = crate::cmd::inputs::read_session_file(path)?;
         let (cloud, report, _) = build_session_cloud(&session, &overrides)?;
         let accuracy = truth_accuracy(&session, &cloud)?;
         (cloud, report, accuracy)

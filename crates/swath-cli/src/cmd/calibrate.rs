@@ -7,7 +7,6 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use swath::jobs::session_sweeps::sweeps_of_session;
 use swath::jobs::twin_tcp_marker_capture::marker_passes_of_session;
-use swath_acquire::session::read_session;
 use swath_calib::{
     calibrate_plane, calibrate_scene_consistency, calibrate_sphere, calibrate_tcp_from_marker, calibrate_time_and_mount, residual_svg,
     CenterSide, ConsistencyOptions, ConsistencyStats, FitVerdict, MarkerOptions, MountCalibration, ParameterSigma, PlaneOptions,
@@ -287,7 +286,7 @@ fn load_sweeps(paths: &[PathBuf]) -> Result<(Vec<SweepData>, CellConfig, usize)>
     let mut cell = None;
     let mut orphans = 0;
     for path in paths {
-        let session = read_session(path).with_context(|| format!("reading session {}", path.display()))?;
+        let session = crate::cmd::inputs::read_session_file(path)?;
         let this_cell = if session.cell_toml.trim().is_empty() {
             CellConfig::default()
         } else {
@@ -409,7 +408,7 @@ fn from_sessions(args: &SessionArgs, with_time: bool, json: bool) -> Result<()> 
 /// `swath calibrate tcp`: the session's sweeps as marker passes → the TCP in the flange.
 fn tcp(args: &TcpArgs, json: bool) -> Result<()> {
     let path = &args.session;
-    let session = read_session(path).with_context(|| format!("reading session {}", path.display()))?;
+    let session = crate::cmd::inputs::read_session_file(path)?;
     let cell = if session.cell_toml.trim().is_empty() {
         CellConfig::default()
     } else {

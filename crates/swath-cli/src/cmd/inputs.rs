@@ -1,5 +1,7 @@
 //! Input helpers shared by commands: globs of profile files in natural order, pose files and
-//! the one rule for their convention, cells, scenes, `X,Y,Z` points, clouds read with progress.
+//! the one rule for their convention, cells, scenes, `X,Y,Z` points, clouds read with progress,
+//! and the refusals of a file of the wrong kind (a mesh where a cloud is needed, a cloud without
+//! sensor positions where rays are needed, something else where a session is needed).
 
 use std::cmp::Ordering;
 use std::path::{Path, PathBuf};
@@ -140,7 +142,9 @@ pub fn load_scene(spec: &str) -> Result<Scene> {
     if !path.exists() {
         bail!("'{spec}' is neither a built-in scene ({}) nor a mesh file", builtin_scene_names().join(", "));
     }
-    let mesh = swath_io::read_mesh_file(path)?;
+    let mesh = swath_io::read_mesh_file(path).with_context(|| {
+        format!("--scene {spec}: a mesh file (STL, OBJ, or PLY with faces) in robot-base coordinates is needed, or a built-in scene")
+    })?;
     let name = path.file_stem().map_or_else(|| spec.to_string(), |s| s.to_string_lossy().into_owned());
     Ok(Scene::from_mesh(name, mesh, Iso3::identity()))
 }
@@ -166,6 +170,52 @@ pub fn read_with_progress(path: &Path, json: bool) -> Result<Loaded> {
     });
     bar.finish_and_clear();
     Ok(loaded?)
+}
+
+/// Reads a point cloud with a progress bar; a mesh file (one with triangles) is refused with
+/// `needs`, what the command takes instead (e.g. "TSDF fusion needs point clouds …").
+pub fn read_cloud(path: &Path, json: bool, needs: &str) -> Result<swath_cloud::PointCloud> {
+    let loaded = read_with_progress(path, json)?;
+    if let Some(mesh) = &loaded.mesh {
+        bail!("{} is a mesh ({} triangles), not a point cloud: {needs}", path.display(), mesh.triangles.len());
+    }
+    Ok(loaded.cloud)
+}
+
+/// Refuses a cloud read from `path` without sensor positions (`sensor_x/y/z`), with `needs`.
+pub fn require_sensor_positions(path: &Path, cloud: &swath_cloud::PointCloud, needs: &str) -> Result<()> {
+    if cloud.sensor_position.is_none() {
+        bail!("{} has no sensor positions (sensor_x/y/z): {needs}", path.display());
+    }
+    Ok(())
+}
+
+/// What the commands that need sensor positions say: where such clouds come from.
+pub const SWEEPS_WITH_SENSOR: &str =
+    "sweeps as `swath demo` and `swath build` write them (voxelled by `swath filter voxel` if wanted) keep each point's sensor position";
+
+/// The first bytes of every MCAP file.
+const MCAP_MAGIC: &[u8] = b"\x89MCAP0\r\n";
+
+/// Reads an MCAP session; a file that is not one (a cloud, a mesh, text) is refused by name
+/// before its contents are parsed.
+pub fn read_session_file(path: &Path) -> Result<swath_acquire::session::Session> {
+    let mut head = [0u8; 8];
+    let n = std::fs::File::open(path)
+        .and_then(|mut f| std::io::Read::read(&mut f, &mut head))
+        .with_context(|| format!("reading session {}", path.display()))?;
+    if &head[..n] != MCAP_MAGIC {
+        let looks = match (swath_io::Format::from_path(path), path.extension()) {
+            (Ok(_), Some(ext)) => format!(" but a .{} cloud or mesh file", ext.to_string_lossy()),
+            _ => String::new(),
+        };
+        bail!(
+            "{} is not an MCAP session{looks}: sessions are recorded by `swath simulate` (`swath build` also takes \
+             plain-text recordings with --profiles or --lines)",
+            path.display()
+        );
+    }
+    swath_acquire::session::read_session(path).with_context(|| format!("reading session {}", path.display()))
 }
 
 #[cfg(test)]

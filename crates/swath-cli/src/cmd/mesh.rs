@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use swath_io::WriteOptions;
 use swath_reconstruct::{mesh_grid, GridMesh, GridMeshOptions};
 
-use crate::cmd::inputs::read_with_progress;
+use crate::cmd::inputs::read_cloud;
 use crate::output::{bytes_bar, print_json, Table};
 
 /// The meshing methods.
@@ -55,11 +55,12 @@ pub fn run(command: &MeshCommand, json: bool) -> Result<()> {
 
 fn grid(args: &GridArgs, json: bool) -> Result<()> {
     let started = Instant::now();
-    let loaded = read_with_progress(&args.sweep, json)?;
+    let needs = "grid meshing needs one sweep as the profiler wrote it (organised, or with row/col), as `swath demo` and `swath build` write them";
+    let cloud = read_cloud(&args.sweep, json, needs)?;
     let options =
         GridMeshOptions { max_edge_mm: args.max_edge, max_view_angle_deg: Some(args.max_angle_deg), ..GridMeshOptions::default() };
     let meshing = Instant::now();
-    let meshed = mesh_grid(&loaded.cloud, &options).with_context(|| format!("meshing {}", args.sweep.display()))?;
+    let meshed = mesh_grid(&cloud, &options).with_context(|| format!("meshing {}", args.sweep.display()))?;
     let mesh_seconds = meshing.elapsed().as_secs_f64();
     write_mesh(&args.out, &meshed.mesh, args.ascii, json)?;
     report(args, &meshed, mesh_seconds, started.elapsed().as_secs_f64(), json);

@@ -9,7 +9,7 @@ use swath_cloud::PointCloud;
 use swath_reconstruct::{fuse_tsdf, TsdfMesh, TsdfOptions};
 
 use crate::cmd::demo::peak_memory_mb;
-use crate::cmd::inputs::{expand_files, parse_xyz, read_with_progress};
+use crate::cmd::inputs::{expand_files, parse_xyz, read_cloud, require_sensor_positions, SWEEPS_WITH_SENSOR};
 use crate::cmd::mesh::write_mesh;
 use crate::output::{count_bar, print_json, Table};
 
@@ -57,7 +57,12 @@ pub fn run(args: &TsdfArgs, json: bool) -> Result<()> {
     };
     let mut clouds: Vec<PointCloud> = Vec::with_capacity(files.len());
     for file in &files {
-        clouds.push(read_with_progress(file, json)?.cloud);
+        let cloud = read_cloud(file, json, &format!("TSDF fusion needs point clouds with sensor positions: {SWEEPS_WITH_SENSOR}"))?;
+        if viewpoint.is_none() {
+            let needs = format!("TSDF fusion casts each point's ray from its sensor position: {SWEEPS_WITH_SENSOR}; or give --viewpoint X,Y,Z");
+            require_sensor_positions(file, &cloud, &needs)?;
+        }
+        clouds.push(cloud);
     }
     let refs: Vec<&PointCloud> = clouds.iter().collect();
     let bar = count_bar(files.len() as u64 + 1, "fusing", json);

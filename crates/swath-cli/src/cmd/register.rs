@@ -10,7 +10,7 @@ use nalgebra::{Isometry3, Matrix3, Matrix4, Rotation3, Translation3, UnitQuatern
 use swath_register::{icp, transformed, IcpOptions, Kernel, Method, Registration};
 
 use crate::cmd::filter::write_cloud;
-use crate::cmd::inputs::read_with_progress;
+use crate::cmd::inputs::read_cloud;
 use crate::cmd::register_multiway::{run_multiway, MultiwayArgs};
 use crate::output::{count_bar, print_json, Table};
 
@@ -84,8 +84,9 @@ fn run_icp(args: &IcpArgs, json: bool) -> Result<()> {
         Some(path) => read_transform(path)?,
         None => Isometry3::identity(),
     };
-    let source = read_with_progress(&args.source, json)?.cloud;
-    let target = read_with_progress(&args.target, json)?.cloud;
+    let needs = "`swath register icp` aligns two point clouds; to fit a scan to a mesh use `swath register cad SCAN MESH`";
+    let source = read_cloud(&args.source, json, needs)?;
+    let target = read_cloud(&args.target, json, needs)?;
     let read_s = started.elapsed().as_secs_f64();
     let bar = count_bar(0, "registering", json);
     let result = icp(&source, &target, &initial, &options)

@@ -15,7 +15,7 @@ use swath_cloud::PointCloud;
 use swath_register::{multiway, transformed, MultiwayOptions};
 
 use crate::cmd::filter::write_cloud;
-use crate::cmd::inputs::read_with_progress;
+use crate::cmd::inputs::{read_cloud, require_sensor_positions, SWEEPS_WITH_SENSOR};
 use crate::output::{count_bar, print_json, Table};
 
 /// Arguments of `swath register multiway`.
@@ -53,7 +53,9 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
     };
     let mut scans: Vec<PointCloud> = Vec::with_capacity(args.scans.len());
     for path in &args.scans {
-        let cloud = read_with_progress(path, json).with_context(|| format!("reading {}", path.display()))?.cloud;
+        let needs = format!("multiway registration turns each scan's normals toward its sensor positions: {SWEEPS_WITH_SENSOR}");
+        let cloud = read_cloud(path, json, &needs)?;
+        require_sensor_positions(path, &cloud, &needs)?;
         scans.push(cloud);
     }
     let read_s = started.elapsed().as_secs_f64();
