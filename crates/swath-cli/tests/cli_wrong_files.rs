@@ -41,7 +41,8 @@ fn mesh_stl(dir: &Path) -> PathBuf {
 /// above when `sensor`.
 fn cloud(dir: &Path, name: &str, sensor: bool) -> PathBuf {
     let extra = if sensor { "property float sensor_x\nproperty float sensor_y\nproperty float sensor_z\n" } else { "" };
-    let mut text = format!("ply\nformat ascii 1.0\nelement vertex 1600\nproperty float x\nproperty float y\nproperty float z\n{extra}end_header\n");
+    let mut text =
+        format!("ply\nformat ascii 1.0\nelement vertex 1600\nproperty float x\nproperty float y\nproperty float z\n{extra}end_header\n");
     for i in 0..40 {
         for j in 0..40 {
             let (x, y) = (i as f32 * 0.2, j as f32 * 0.2);
@@ -94,7 +95,10 @@ fn files() -> Files {
 fn mesh_tsdf_given_a_mesh_says_it_needs_clouds_with_sensor_positions_and_where_they_come_from() {
     let f = files();
     for mesh in [&f.stl, &f.mesh_ply] {
-        refused(&["mesh", "tsdf", s(mesh), "--out", s(&f.out)], &[s(mesh), "is a mesh (4 triangles), not a point cloud", "sensor positions", "swath build"]);
+        refused(
+            &["mesh", "tsdf", s(mesh), "--out", s(&f.out)],
+            &[s(mesh), "is a mesh (4 triangles), not a point cloud", "sensor positions", "swath build"],
+        );
     }
     refused(&["mesh", "tsdf", s(&f.sweep), s(&f.stl), "--out", s(&f.out)], &[s(&f.stl), "is a mesh"]);
     refused(&["mesh", "tsdf", s(&f.bare), "--out", s(&f.out)], &[s(&f.bare), "has no sensor positions", "swath build", "--viewpoint"]);
@@ -140,7 +144,10 @@ fn normals_of_a_mesh_without_sensor_positions_ask_for_a_viewpoint() {
 #[test]
 fn commands_that_need_a_session_refuse_a_cloud_before_parsing_it() {
     let f = files();
-    refused(&["build", s(&f.sweep), "--out", s(&f.out)], &[s(&f.sweep), "is not an MCAP session but a .ply cloud or mesh file", "swath simulate"]);
+    refused(
+        &["build", s(&f.sweep), "--out", s(&f.out)],
+        &[s(&f.sweep), "is not an MCAP session but a .ply cloud or mesh file", "swath simulate"],
+    );
     refused(&["calibrate", "scene", s(&f.stl), s(&f.sweep)], &["is not an MCAP session", "swath simulate"]);
     refused(&["calibrate", "time", s(&f.bare)], &["is not an MCAP session"]);
 }

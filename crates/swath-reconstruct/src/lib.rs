@@ -7,10 +7,13 @@
 //!   `row` / `col` columns first ([`regrid`]).
 //! * [`tsdf`] — all sweeps fused into one surface: a sparse TSDF along each point's sensor ray,
 //!   marching tetrahedra (welded, edge-manifold, oriented toward the sensors).
+//! * [`delaunay`] — 2.5D Delaunay (spade) of a height field seen from its sensor direction,
+//!   with an edge-length limit so gaps are not bridged.
 //! * [`taubin`] — λ/μ smoothing without shrinkage (and plain Laplacian smoothing to compare).
 //!
 //! Positions are f32 mm in the cloud's own frame; the mesh is in that same frame.
 
+pub mod delaunay;
 pub mod error;
 pub mod grid_mesh;
 mod neighbours;
@@ -19,6 +22,7 @@ pub mod spacing;
 pub mod taubin;
 pub mod tsdf;
 
+pub use delaunay::{mesh_delaunay, DelaunayMesh, DelaunayOptions};
 pub use error::{Error, Result};
 pub use grid_mesh::{mesh_grid, GridMesh, GridMeshOptions};
 pub use regrid::{organised, Organised};

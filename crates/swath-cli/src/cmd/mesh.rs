@@ -1,7 +1,7 @@
 //! `swath mesh …`: surfaces from clouds. `swath mesh grid SWEEP --out MESH.ply|.stl` meshes one
 //! profiler sweep in profile order (swath-reconstruct's grid mesher); `swath mesh tsdf IN… --out
-//! MESH` fuses every input along its sensor rays into one surface; later methods (`poisson`,
-//! `delaunay`) join this group.
+//! MESH` fuses every input along its sensor rays into one surface; `swath mesh delaunay IN --out
+//! MESH` triangulates a height field (2.5D Delaunay).
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -23,6 +23,10 @@ pub enum MeshCommand {
     /// a sparse TSDF along each point's ray from its sensor, then marching tetrahedra (welded,
     /// edge-manifold, facing the sensors, open only where no sweep saw).
     Tsdf(crate::cmd::mesh_tsdf::TsdfArgs),
+    /// Triangulate a height field seen from one direction (2.5D Delaunay, spade): the points
+    /// projected across the sensor direction, triangles longer than an edge limit dropped so
+    /// gaps are not bridged.
+    Delaunay(crate::cmd::mesh_delaunay::DelaunayArgs),
 }
 
 /// Arguments of `swath mesh grid`.
@@ -50,12 +54,14 @@ pub fn run(command: &MeshCommand, json: bool) -> Result<()> {
     match command {
         MeshCommand::Grid(args) => grid(args, json),
         MeshCommand::Tsdf(args) => crate::cmd::mesh_tsdf::run(args, json),
+        MeshCommand::Delaunay(args) => crate::cmd::mesh_delaunay::run(args, json),
     }
 }
 
 fn grid(args: &GridArgs, json: bool) -> Result<()> {
     let started = Instant::now();
-    let needs = "grid meshing needs one sweep as the profiler wrote it (organised, or with row/col), as `swath demo` and `swath build` write them";
+    let needs =
+        "grid meshing needs one sweep as the profiler wrote it (organised, or with row/col), as `swath demo` and `swath build` write them";
     let cloud = read_cloud(&args.sweep, json, needs)?;
     let options =
         GridMeshOptions { max_edge_mm: args.max_edge, max_view_angle_deg: Some(args.max_angle_deg), ..GridMeshOptions::default() };

@@ -59,7 +59,8 @@ pub fn run(args: &TsdfArgs, json: bool) -> Result<()> {
     for file in &files {
         let cloud = read_cloud(file, json, &format!("TSDF fusion needs point clouds with sensor positions: {SWEEPS_WITH_SENSOR}"))?;
         if viewpoint.is_none() {
-            let needs = format!("TSDF fusion casts each point's ray from its sensor position: {SWEEPS_WITH_SENSOR}; or give --viewpoint X,Y,Z");
+            let needs =
+                format!("TSDF fusion casts each point's ray from its sensor position: {SWEEPS_WITH_SENSOR}; or give --viewpoint X,Y,Z");
             require_sensor_positions(file, &cloud, &needs)?;
         }
         clouds.push(cloud);

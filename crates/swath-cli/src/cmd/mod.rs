@@ -10,6 +10,7 @@ pub mod filter;
 pub mod info;
 pub mod inputs;
 pub mod mesh;
+pub mod mesh_delaunay;
 pub mod mesh_tsdf;
 pub mod normals;
 pub mod pose;
