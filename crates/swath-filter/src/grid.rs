@@ -24,6 +24,25 @@ pub struct CellGrid {
     index: Vec<u32>,
     /// Cell key → the range of `sorted` it holds.
     cells: KeyMap<u64, (u32, u32)>,
+    /// The ranges of `sorted` of the occupied cells, in order.
+    ranges: Vec<(u32, u32)>,
+}
+
+/// One occupied cell of a [`CellGrid`] for batch queries ([`CellGrid::par_cells`]): its points,
+/// and every point of it and its 26 neighbours — a superset of the points within the cell side
+/// of any of its points — as caller's indices and positions (mm), plus a scratch list.
+#[derive(Debug, Default)]
+pub struct CellBatch {
+    /// Positions of the cell's points.
+    pub members: Vec<[f32; 3]>,
+    /// Caller's indices of the cell's points.
+    pub member_index: Vec<u32>,
+    /// Positions of the points in the cell and its 26 neighbours.
+    pub candidates: Vec<[f32; 3]>,
+    /// Caller's indices of the candidates.
+    pub candidate_index: Vec<u32>,
+    /// Free scratch space for the visitor, kept between cells: (squared distance mm², slot).
+    pub scratch: Vec<(f32, u32)>,
 }
 
 impl CellGrid {
@@ -36,14 +55,16 @@ impl CellGrid {
         let sorted = keyed.iter().map(|&(_, i)| positions[i as usize]).collect();
         let index = keyed.iter().map(|&(_, i)| i).collect();
         let mut cells = KeyMap::with_capacity_and_hasher(keyed.len() / 4, Default::default());
+        let mut ranges = Vec::with_capacity(keyed.len() / 4);
         let mut start = 0usize;
         for k in 1..=keyed.len() {
             if k == keyed.len() || keyed[k].0 != keyed[start].0 {
                 cells.insert(keyed[start].0, (start as u32, k as u32));
+                ranges.push((start as u32, k as u32));
                 start = k;
             }
         }
-        Self { cell, inverse, sorted, index, cells }
+        Self { cell, inverse, sorted, index, cells, ranges }
     }
 
     /// The cell side, mm.
@@ -78,6 +99,38 @@ impl CellGrid {
                 }
             },
         );
+    }
+
+    /// Batch queries, one occupied cell at a time in parallel: `visit` gets the cell's points and
+    /// their candidates (see [`CellBatch`]) and returns its results; the results of every cell,
+    /// in no particular order. 27 cell lookups per cell instead of per query, and the
+    /// candidates' positions at hand in one contiguous list.
+    pub fn par_cells<T: Send>(&self, visit: impl Fn(&mut CellBatch) -> Vec<T> + Sync + Send) -> Vec<T> {
+        self.ranges
+            .par_iter()
+            .map_init(CellBatch::default, |batch, &(start, end)| {
+                let (start, end) = (start as usize, end as usize);
+                batch.members.clear();
+                batch.members.extend_from_slice(&self.sorted[start..end]);
+                batch.member_index.clear();
+                batch.member_index.extend(self.index[start..end].iter().copied());
+                batch.candidates.clear();
+                batch.candidate_index.clear();
+                let c = coords(&self.sorted[start], self.inverse);
+                for dx in [-1, 0, 1] {
+                    for dy in [-1, 0, 1] {
+                        for dz in [-1, 0, 1] {
+                            if let Some(&(s, e)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) {
+                                batch.candidates.extend_from_slice(&self.sorted[s as usize..e as usize]);
+                                batch.candidate_index.extend(self.index[s as usize..e as usize].iter().copied());
+                            }
+                        }
+                    }
+                }
+                visit(batch)
+            })
+            .flatten_iter()
+            .collect()
     }
 
     /// Visits `(sorted place, squared distance)` of the points in the 27 cells around `p` whose

@@ -98,27 +98,39 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
         return Err(Error::InvalidParameter { name: "viewpoint", value: format!("{v:?}"), rule: "must be finite" });
     }
     let search = Search::new(cloud, options.neighbourhood)?;
-    let per_point: Vec<Option<([f32; 3], [f32; 3])>> = (0..cloud.len())
-        .into_par_iter()
-        .map_init(Vec::new, |found, i| {
-            let p = cloud.positions[i];
-            if !p.iter().all(|v| v.is_finite()) {
-                return None;
-            }
-            let toward = match (viewpoint, sensors) {
-                (Some(v), _) => v,
-                (None, Some(s)) => s[i].map(f64::from),
-                (None, None) => return None,
-            };
-            if !toward.iter().all(|v| v.is_finite()) {
-                return None;
-            }
-            let (normal, eigenvalues) = pca(cloud, &search, &p, found)?;
-            let to_sensor = Vector3::from(toward) - Vector3::from(p.map(f64::from));
-            let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
-            Some(((normal * sign).map(|v| v as f32).into(), eigenvalues))
-        })
-        .collect();
+    // The direction a point's normal is turned toward (None: not finite, no features).
+    let toward = |i: usize| -> Option<Vector3<f64>> {
+        let t = match (viewpoint, sensors) {
+            (Some(v), _) => v,
+            (None, Some(s)) => s[i].map(f64::from),
+            (None, None) => return None,
+        };
+        t.iter().all(|v| v.is_finite()).then(|| Vector3::from(t) - Vector3::from(cloud.positions[i].map(f64::from)))
+    };
+    let oriented = |normal: Vector3<f64>, to_sensor: Vector3<f64>| -> [f32; 3] {
+        let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
+        (normal * sign).map(|v| v as f32).into()
+    };
+    let per_point: Vec<Option<([f32; 3], [f32; 3])>> = if let Some((grid, index, r2)) = search.batched() {
+        let mut per_point = vec![None; cloud.len()];
+        for (i, features) in by_cells(cloud, &search, grid, index, r2, &toward, &oriented) {
+            per_point[i as usize] = features;
+        }
+        per_point
+    } else {
+        (0..cloud.len())
+            .into_par_iter()
+            .map_init(Vec::new, |found, i| {
+                let p = cloud.positions[i];
+                if !p.iter().all(|v| v.is_finite()) {
+                    return None;
+                }
+                let to_sensor = toward(i)?;
+                let (normal, eigenvalues) = pca(cloud, &search, &p, found)?;
+                Some((oriented(normal, to_sensor), eigenvalues))
+            })
+            .collect()
+    };
     let undetermined = per_point.iter().filter(|f| f.is_none()).count();
     let nan = [f32::NAN; 3];
     Ok(Features {
@@ -177,6 +189,25 @@ impl Search {
         }
     }
 
+    /// The grid, the cloud index of each grid slot and the squared search radius, when the
+    /// search runs through a grid (then [`by_cells`] answers every point).
+    fn batched(&self) -> Option<(&CellGrid, &[u32], f32)> {
+        match self {
+            Self::Grid { grid, index, r2, .. } => Some((grid, index, *r2)),
+            Self::Nearest { grid: Some(grid), index, r2, .. } => Some((grid, index, *r2)),
+            Self::Nearest { grid: None, .. } => None,
+        }
+    }
+
+    /// How many of the neighbours within the radius are kept, and whether fewer than that
+    /// means asking the tree (k nearest) or is the answer (hybrid).
+    fn cap(&self, points: usize) -> (usize, bool) {
+        match self {
+            Self::Grid { max_nn, .. } => (*max_nn, false),
+            Self::Nearest { k, .. } => ((*k).min(points).max(1), true),
+        }
+    }
+
     /// As [`PointTree::neighbours`] (hybrid: the points within the radius, cut to the `max_nn`
     /// nearest, in no particular order; k nearest through the radius hint).
     fn neighbours(&self, p: &[f32; 3], found: &mut Vec<(f32, usize)>) {
@@ -206,16 +237,68 @@ impl Search {
     }
 }
 
+/// Features `(cloud index, Some((oriented normal, eigenvalues)))` of every finite point through
+/// the grid's cell batches (the same neighbours as [`Search::neighbours`]: those within the
+/// radius, cut to the cap; k nearest with fewer than k within the radius ask the tree).
+fn by_cells(
+    cloud: &PointCloud,
+    search: &Search,
+    grid: &CellGrid,
+    index: &[u32],
+    r2: f32,
+    toward: &(impl Fn(usize) -> Option<Vector3<f64>> + Sync),
+    oriented: &(impl Fn(Vector3<f64>, Vector3<f64>) -> [f32; 3] + Sync),
+) -> Vec<(u32, Option<([f32; 3], [f32; 3])>)> {
+    let (cap, tree_below_cap) = search.cap(index.len());
+    grid.par_cells(|batch| {
+        let mut out = Vec::with_capacity(batch.members.len());
+        let mut fallback = Vec::new();
+        for m in 0..batch.members.len() {
+            let (p, i) = (batch.members[m], index[batch.member_index[m] as usize]);
+            let found = &mut batch.scratch;
+            found.clear();
+            for (slot, q) in batch.candidates.iter().enumerate() {
+                let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+                let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                if d2 <= r2 {
+                    found.push((d2, slot as u32));
+                }
+            }
+            let Some(to_sensor) = toward(i as usize) else {
+                out.push((i, None));
+                continue;
+            };
+            let features = if found.len() >= cap || !tree_below_cap {
+                if found.len() > cap {
+                    found.select_nth_unstable_by(cap - 1, |a, b| a.0.total_cmp(&b.0));
+                    found.truncate(cap);
+                }
+                pca_of(&p, found.iter().map(|&(_, slot)| batch.candidates[slot as usize]))
+            } else {
+                search.neighbours(&p, &mut fallback);
+                pca_of(&p, fallback.iter().map(|&(_, j)| cloud.positions[j]))
+            };
+            out.push((i, features.map(|(normal, values)| (oriented(normal, to_sensor), values))));
+        }
+        out
+    })
+}
+
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
 /// `p`'s neighbours (k nearest through a radius search of `radius_hint` mm first); `None` with
 /// fewer than three neighbours.
 fn pca(cloud: &PointCloud, search: &Search, p: &[f32; 3], found: &mut Vec<(f32, usize)>) -> Option<(Vector3<f64>, [f32; 3])> {
+    search.neighbours(p, found);
+    pca_of(p, found.iter().map(|&(_, j)| cloud.positions[j]))
+}
+
+/// [`pca`] of the given neighbour positions (mm).
+fn pca_of(p: &[f32; 3], neighbours: impl Iterator<Item = [f32; 3]>) -> Option<(Vector3<f64>, [f32; 3])> {
     // Accumulate about the query point (not the origin) so f64 sums stay exact far from it.
     let origin = Vector3::from(p.map(f64::from));
     let (mut n, mut sum, mut outer) = (0usize, Vector3::zeros(), Matrix3::zeros());
-    search.neighbours(p, found);
-    for &(_, j) in found.iter() {
-        let d = Vector3::from(cloud.positions[j].map(f64::from)) - origin;
+    for q in neighbours {
+        let d = Vector3::from(q.map(f64::from)) - origin;
         n += 1;
         sum += d;
         outer += d * d.transpose();
@@ -243,6 +326,40 @@ fn pca(cloud: &PointCloud, search: &Search, p: &[f32; 3], found: &mut Vec<(f32, 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The cell batches give every point the normal and eigenvalues its own search gives (k
+    /// nearest, with the tree's fallback for sparse points, and hybrid).
+    #[test]
+    fn cell_batches_match_the_per_point_search() {
+        let mut state = 11u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut points: Vec<[f32; 3]> = (0..3000).map(|_| [10.0 * next(), 10.0 * next(), 0.3 * next()]).collect();
+        points.extend((0..30).map(|_| [100.0 * next(), 100.0 * next(), 30.0 + 50.0 * next()]));
+        points.push([f32::NAN, 0.0, 0.0]);
+        let cloud = PointCloud::from_positions(points);
+        for hood in [Neighbourhood::Nearest { k: 20 }, Neighbourhood::Hybrid { radius_mm: 0.8, max_nn: 30 }] {
+            let options = NormalOptions { neighbourhood: hood, orientation: Orientation::Viewpoint([5.0, 5.0, 100.0]) };
+            let features = estimate_normals(&cloud, &options).expect("normals");
+            let search = Search::new(&cloud, hood).expect("search");
+            assert!(search.batched().is_some());
+            let mut found = Vec::new();
+            for (i, p) in cloud.positions.iter().enumerate() {
+                let Some((normal, values)) = pca(&cloud, &search, p, &mut found).filter(|_| p[0].is_finite()) else {
+                    assert!(features.normals[i][0].is_nan(), "{hood:?} {i}");
+                    continue;
+                };
+                let n = features.normals[i];
+                let dot = f64::from(n[0]) * normal[0] + f64::from(n[1]) * normal[1] + f64::from(n[2]) * normal[2];
+                assert!(dot.abs() > 0.999_999, "{hood:?} {i}: {dot}");
+                for k in 0..3 {
+                    assert!((features.eigenvalues[i][k] - values[k]).abs() <= 1e-6 * (1.0 + values[k].abs()), "{hood:?} {i}");
+                }
+            }
+        }
+    }
 
     /// The grid's k nearest are the k-d tree's, where the hinted radius holds k points (a dense
     /// patch) and where it does not (sparse outliers fall back to the tree).
