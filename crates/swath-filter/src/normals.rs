@@ -111,7 +111,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
         let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
         (normal * sign).map(|v| v as f32).into()
     };
-    let per_point: Vec<Option<([f32; 3], [f32; 3])>> = if let Some((grid, index, r2)) = search.batched() {
+    let per_point: Vec<Option<PointFeatures>> = if let Some((grid, index, r2)) = search.batched() {
         let mut per_point = vec![None; cloud.len()];
         for (i, features) in by_cells(cloud, &search, grid, index, r2, &toward, &oriented) {
             per_point[i as usize] = features;
@@ -237,6 +237,9 @@ impl Search {
     }
 }
 
+/// One point's oriented unit normal and ascending covariance eigenvalues (mm²).
+type PointFeatures = ([f32; 3], [f32; 3]);
+
 /// Features `(cloud index, Some((oriented normal, eigenvalues)))` of every finite point through
 /// the grid's cell batches (the same neighbours as [`Search::neighbours`]: those within the
 /// radius, cut to the cap; k nearest with fewer than k within the radius ask the tree).
@@ -248,7 +251,7 @@ fn by_cells(
     r2: f32,
     toward: &(impl Fn(usize) -> Option<Vector3<f64>> + Sync),
     oriented: &(impl Fn(Vector3<f64>, Vector3<f64>) -> [f32; 3] + Sync),
-) -> Vec<(u32, Option<([f32; 3], [f32; 3])>)> {
+) -> Vec<(u32, Option<PointFeatures>)> {
     let (cap, tree_below_cap) = search.cap(index.len());
     grid.par_cells(|batch| {
         let mut out = Vec::with_capacity(batch.members.len());
@@ -354,8 +357,8 @@ mod tests {
                 let n = features.normals[i];
                 let dot = f64::from(n[0]) * normal[0] + f64::from(n[1]) * normal[1] + f64::from(n[2]) * normal[2];
                 assert!(dot.abs() > 0.999_999, "{hood:?} {i}: {dot}");
-                for k in 0..3 {
-                    assert!((features.eigenvalues[i][k] - values[k]).abs() <= 1e-6 * (1.0 + values[k].abs()), "{hood:?} {i}");
+                for (got, want) in features.eigenvalues[i].iter().zip(values) {
+                    assert!((got - want).abs() <= 1e-6 * (1.0 + want.abs()), "{hood:?} {i}");
                 }
             }
         }
