@@ -38,9 +38,23 @@ const DELTA_SPREAD_MS: f64 = 0.0146;
 /// over seeds 1–40 (`twin_coverage`); seed 7 here 0.015 mm. The bound holds for every seed.
 const MOUNT_TRANSLATION_BOUND_MM: f64 = 0.065;
 
+/// The first seed in debug (each seed is a full simulation and calibration, ≈ 20 s debug under
+/// load); the others in release, below.
 #[test]
 fn twenty_ms_latency_and_the_mount_are_recovered_from_opposite_sweeps() {
-    for seed in SEEDS {
+    recovers_latency_and_mount(&SEEDS[..1]);
+}
+
+#[test]
+#[ignore = "two more full simulations and calibrations (~40 s debug): cargo test --release -p swath-calib --test twin_time_offset -- --ignored"]
+fn twenty_ms_latency_and_the_mount_are_recovered_for_every_seed() {
+    recovers_latency_and_mount(&SEEDS[1..]);
+}
+
+/// Simulates the calibration plan with a 20 ms latency for each of `seeds`, calibrates time and
+/// mount jointly, and checks δ, the mount and the reported σ against the truth.
+fn recovers_latency_and_mount(seeds: &[u64]) {
+    for &seed in seeds {
         let started = Instant::now();
         let sweeps = simulate_plan(&calibration_plan(), &CuboidCapture::new(20_000_000, seed));
         let simulated = started.elapsed();
