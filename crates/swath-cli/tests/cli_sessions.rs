@@ -152,6 +152,7 @@ fn cell_show_prints_every_frame_as_nested_rows() {
 /// README quotes (RMS to truth 0.5408 mm uncorrected, 0.0151 mm with the 20 ms offset) are
 /// pinned near their measured values (the capture is seeded, so they repeat to 1e-4 mm).
 #[test]
+#[ignore = "a full-size sweep simulated and built twice (139 s debug under load, the README's figures need that size): cargo test --release -p swath-cli --test cli_sessions -- --ignored"]
 fn the_readme_latency_example_prints_the_figures_the_readme_quotes() {
     let dir = tempfile::tempdir().expect("tempdir");
     let late = dir.path().join("late.mcap");
