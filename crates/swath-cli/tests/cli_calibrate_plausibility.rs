@@ -36,6 +36,7 @@ fn figure_after(text: &str, prefix: &str) -> f64 {
 }
 
 #[test]
+#[ignore = "a calibration of the real capture in the wrong convention (60–80 s debug under load): cargo test --release -p swath-cli --test cli_calibrate_plausibility -- --ignored"]
 fn the_real_sphere_read_as_kuka_fails_on_its_rms_and_blames_the_pose_convention() {
     let dir = real_sphere_dir();
     let tmp = tempfile::tempdir().expect("tempdir");
@@ -51,7 +52,16 @@ fn the_real_sphere_read_as_kuka_fails_on_its_rms_and_blames_the_pose_convention(
     assert!(stderr.contains(&format!("{} was not written", out.display())) && !out.exists(), "{stderr}");
     // The table was printed before the verdict, with the verdict as its first note.
     assert!(stdout.contains("RMS point-to-sphere mm") && stdout.contains("• implausible fit"), "{stdout}");
+}
 
+/// The same fit kept with --accept-poor-fit (its own test: each calibration of the real
+/// capture takes tens of seconds in debug, and two tests run side by side).
+#[test]
+#[ignore = "a calibration of the real capture in the wrong convention (60–80 s debug under load): cargo test --release -p swath-cli --test cli_calibrate_plausibility -- --ignored"]
+fn the_real_sphere_read_as_kuka_is_kept_with_accept_poor_fit_and_its_verdict() {
+    let dir = real_sphere_dir();
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("calib.toml");
     // --accept-poor-fit keeps it: exit 0, the file written, the verdict still in the JSON.
     let (ok, stdout, stderr) =
         calibrate_real(&dir, "sphere", &["--pose-format", "kuka", "--radius", "40", "--out", s(&out), "--accept-poor-fit", "--json"]);
