@@ -11,6 +11,7 @@ pub mod info;
 pub mod inputs;
 pub mod measure;
 pub mod mesh;
+pub mod mesh_delaunay;
 pub mod mesh_tsdf;
 pub mod normals;
 pub mod obstacles;

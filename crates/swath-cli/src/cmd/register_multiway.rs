@@ -6,17 +6,19 @@
 //! (`"unmeasured"`: translations along / rotations about unit axes in the frame of input 0, e.g.
 //! a sweep of one plane) and `"sigma_mm"` / `"sigma_deg"` over the rest. A scan that cannot be
 //! registered is an error with the failed pairs' figures.
+//! `--voxel 0` takes the scans as given (already voxelled); the JSON's `"voxel_mm"` (null then)
+//! and the table's last line say which was done.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use nalgebra::Isometry3;
 use swath_cloud::PointCloud;
 use swath_register::{multiway, transformed, MultiwayOptions};
 
 use crate::cmd::filter::write_cloud;
-use crate::cmd::inputs::read_with_progress;
+use crate::cmd::inputs::{read_cloud, require_sensor_positions, SWEEPS_WITH_SENSOR};
 use crate::output::{count_bar, print_json, Table};
 
 /// Arguments of `swath register multiway`.
@@ -25,8 +27,9 @@ pub struct MultiwayArgs {
     /// The scans (at least two; each with sensor_x/y/z), roughly in one frame already.
     #[arg(required = true, num_args = 2..)]
     scans: Vec<PathBuf>,
-    /// Voxel edge of the downsampling before registration, mm.
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    /// Voxel edge of the downsampling before registration, mm; 0 takes the scans as given
+    /// (already voxelled, e.g. by `swath filter voxel`).
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true, value_parser = voxel_mm)]
     voxel: f64,
     /// Largest correspondence distance of the pairwise ICP, mm.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
@@ -45,17 +48,17 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
     let defaults = MultiwayOptions::default();
     let options = MultiwayOptions {
         voxel_mm: args.voxel,
+        downsample: args.voxel > 0.0,
         coarse: swath_register::IcpOptions { max_correspondence_mm: args.max_dist, ..defaults.coarse },
         fine: swath_register::IcpOptions { max_correspondence_mm: args.max_dist, ..defaults.fine },
         refine: !args.no_refine,
         ..defaults
     };
-    if !(args.voxel.is_finite() && args.voxel > 0.0) {
-        bail!("--voxel {}: must be finite and > 0 (mm)", args.voxel);
-    }
     let mut scans: Vec<PointCloud> = Vec::with_capacity(args.scans.len());
     for path in &args.scans {
-        let cloud = read_with_progress(path, json).with_context(|| format!("reading {}", path.display()))?.cloud;
+        let needs = format!("multiway registration turns each scan's normals toward its sensor positions: {SWEEPS_WITH_SENSOR}");
+        let cloud = read_cloud(path, json, &needs)?;
+        require_sensor_positions(path, &cloud, &needs)?;
         scans.push(cloud);
     }
     let read_s = started.elapsed().as_secs_f64();
@@ -92,6 +95,7 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
             "edges": edges,
             "rms_before_mm": finite(result.rms_before_mm),
             "rms_after_mm": finite(result.rms_after_mm),
+            "voxel_mm": options.downsample.then_some(args.voxel),
             "voxelled_points": result.voxelled_points,
             "inputs": result.precision.iter().map(precision_json).collect::<Vec<_>>(),
             "read_seconds": read_s,
@@ -119,6 +123,11 @@ pub fn run_multiway(args: &MultiwayArgs, json: bool) -> Result<()> {
             scans_table.row(&[i.to_string(), format!("{:.5}", p.sigma_mm), format!("{:.5}", p.sigma_deg), unmeasured]);
         }
         scans_table.print();
+        if options.downsample {
+            println!("each scan voxelled at {} mm before registering (--voxel 0 takes them as given)", args.voxel);
+        } else {
+            println!("scans taken as given (--voxel 0), not voxelled again");
+        }
         println!(
             "{} scans: scan-to-scan RMS {:.4} → {:.4} mm; {:.2} s ({:.2} s reading, {:.2} s registering)",
             scans.len(),
@@ -150,6 +159,15 @@ fn precision_json(p: &swath_register::ScanPrecision) -> serde_json::Value {
         "unmeasured": unmeasured, "sigma_mm": finite(p.sigma_mm), "sigma_deg": finite(p.sigma_deg),
         "centroid_mm": [p.centroid.x, p.centroid.y, p.centroid.z],
     })
+}
+
+/// `--voxel`: a finite voxel edge ≥ 0 mm (0: no downsampling).
+fn voxel_mm(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        Ok(_) => Err("must be a finite number of mm ≥ 0 (0 takes the scans as given)".into()),
+        Err(e) => Err(format!("{e}: expected a number of mm ≥ 0 (0 takes the scans as given)")),
+    }
 }
 
 fn finite(v: f64) -> Option<f64> {
