@@ -1,0 +1,632 @@
+//! The scanner device's logic as a pure state machine: commands, robot states, profiles and
+//! clock ticks in; replies and device states out. No broker, no threads, no clock of its own
+//! (every input carries `now`, Unix epoch ns), so every path is unit-tested with plain values.
+//!
+//! Modes and the rules (docs/mqtt.md, "Scanner commands"):
+//! - `Idle` → `CapturePointCloud {"action":"start"}` → `Capturing`: every profile stamped at or
+//!   after the start goes into the capture, with the robot states of the second before it and
+//!   all that follow. A capture already held is **continued** (rows appended): captures
+//!   accumulate until `ClearPointCloud`, as the command's name says.
+//! - `Capturing` → `{"action":"stop"}` → `Stopping`: no more profiles; the reply waits until a
+//!   robot state at or after the last profile's time + δ has arrived (at most
+//!   `stop_wait_nanos`, default 2 s), so the last profiles get their poses; then `Idle`.
+//!   Robot states that arrive later (after a reconnect) but fall inside the capture's time span
+//!   are still added, so `ExportPointCloud` poses what they cover.
+//! - Wrong uses reply `wrong_state`: start while capturing, stop while not capturing,
+//!   `ExportPointCloud` / `ClearPointCloud` while capturing or stopping (stop first),
+//!   `ExportPointCloud` with nothing captured, a second `CaptureSingleLine` while one waits.
+//! - The disk cap reached stops the capture (mode `Idle`, `last_error` says why, the capture is
+//!   kept); a later stop replies `wrong_state` naming that reason.
+
+mod latency;
+mod state;
+mod store;
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+use serde_json::{json, Value};
+use swath_cloud::Profile;
+use swath_geom::{PoseBuffer, PoseBufferConfig};
+
+pub use latency::{LatencyWindow, SyncQuality};
+pub use state::{DeviceState, ExternalCounters, ModeName};
+pub use store::{ExportFormat, ExportSummary, PoseSample, Store, StoreError, StoreStats};
+
+use crate::wire::{args, Command, ErrorCode, Reply};
+
+/// The commands the scanner knows.
+pub const COMMANDS: [&str; 6] = ["CapturePointCloud", "ExportPointCloud", "ClearPointCloud", "CaptureSingleLine", "DetectEdge", "Status"];
+
+/// Robot states kept before a capture starts (ns): the first profiles need a pose before them.
+const LEAD_NANOS: i64 = 1_000_000_000;
+
+/// Settings of the scanner device.
+#[derive(Debug, Clone)]
+pub struct ScannerConfig {
+    /// Scanner id (topic prefix `<scanner>/`).
+    pub scanner_id: String,
+    /// Robot id whose `<robot>/state` poses the profiles.
+    pub robot_id: String,
+    /// Latency (ns) taken off the arrival time of robot states without a source stamp.
+    pub latency_nanos: i64,
+    /// The cell's clock offset δ (ns): the profile stamped t takes the pose at t + δ.
+    pub time_offset_nanos: i64,
+    /// Longest wait (ns) of a stop for the robot states that pose the last profiles.
+    pub stop_wait_nanos: i64,
+    /// Longest wait (ns) of `CaptureSingleLine` for a profile and its pose.
+    pub single_line_wait_nanos: i64,
+    /// Period (ns) of the device state.
+    pub state_period_nanos: i64,
+    /// Where each capture is saved as an MCAP session (`--record DIR`), if anywhere.
+    pub record_dir: Option<PathBuf>,
+    /// What `Status` reports as the cell configuration in force (JSON).
+    pub cell: Value,
+    /// What `Status` reports about the profile source (scene, rate, samples, or the replay).
+    pub source: Value,
+}
+
+impl ScannerConfig {
+    /// Defaults for the given ids: no latency, δ 0, stop wait 2 s, single line 1 s, state 1 s.
+    pub fn new(scanner_id: &str, robot_id: &str) -> Self {
+        ScannerConfig {
+            scanner_id: scanner_id.to_string(),
+            robot_id: robot_id.to_string(),
+            latency_nanos: 0,
+            time_offset_nanos: 0,
+            stop_wait_nanos: 2_000_000_000,
+            single_line_wait_nanos: 1_000_000_000,
+            state_period_nanos: 1_000_000_000,
+            record_dir: None,
+            cell: Value::Null,
+            source: Value::Null,
+        }
+    }
+}
+
+/// What the device wants sent.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Effect {
+    /// A reply on `<scanner>/reply`.
+    Reply(Reply),
+    /// The device state on `<scanner>/state` (retained).
+    State(Box<DeviceState>),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Mode {
+    Idle,
+    Capturing { since_nanos: i64 },
+    Stopping { id: String, deadline_nanos: i64, need_pose_at_nanos: i64 },
+}
+
+#[derive(Debug, Clone)]
+struct SingleLine {
+    id: String,
+    requested_nanos: i64,
+    deadline_nanos: i64,
+    profile: Option<Profile>,
+}
+
+/// The scanner device over a capture store `S`.
+pub struct ScannerDevice<S: Store> {
+    config: ScannerConfig,
+    store: S,
+    mode: Mode,
+    recent: VecDeque<PoseSample>,
+    poses: PoseBuffer,
+    /// Time span of the capture's profiles (first, last stamp ns) and the latest pose time pushed.
+    span: Option<(i64, i64)>,
+    last_pushed_pose: Option<i64>,
+    single: Option<SingleLine>,
+    profile_rate: crate::rate::RateMeter,
+    pose_rate: crate::rate::RateMeter,
+    last_pose_arrival: Option<i64>,
+    latency: LatencyWindow,
+    bad_states: u64,
+    last_error: Option<String>,
+    stopped_because: Option<String>,
+    last_state_nanos: Option<i64>,
+    external: ExternalCounters,
+    captures: u64,
+    recorded: Option<(PathBuf, u64, u64)>,
+    out: Vec<Effect>,
+}
+
+/// Arguments of `CapturePointCloud`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CaptureArgs {
+    action: String,
+}
+
+/// Arguments of `ExportPointCloud`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ExportArgs {
+    dir: String,
+    #[serde(default)]
+    formats: Option<Vec<String>>,
+}
+
+impl<S: Store> ScannerDevice<S> {
+    /// A device in `Idle` over an empty store.
+    pub fn new(config: ScannerConfig, store: S) -> Self {
+        let poses = PoseBuffer::new(PoseBufferConfig { capacity: 4096, ..PoseBufferConfig::default() });
+        ScannerDevice {
+            config,
+            store,
+            mode: Mode::Idle,
+            recent: VecDeque::new(),
+            poses,
+            span: None,
+            last_pushed_pose: None,
+            single: None,
+            profile_rate: Default::default(),
+            pose_rate: Default::default(),
+            last_pose_arrival: None,
+            latency: LatencyWindow::default(),
+            bad_states: 0,
+            last_error: None,
+            stopped_because: None,
+            last_state_nanos: None,
+            external: ExternalCounters::default(),
+            captures: 0,
+            recorded: None,
+            out: Vec::new(),
+        }
+    }
+
+    /// The store (for tests and the process's shutdown).
+    pub fn store(&self) -> &S {
+        &self.store
+    }
+
+    /// The current mode.
+    pub fn mode(&self) -> ModeName {
+        match self.mode {
+            Mode::Idle => ModeName::Idle,
+            Mode::Capturing { .. } => ModeName::Capturing,
+            Mode::Stopping { .. } => ModeName::Stopping,
+        }
+    }
+
+    /// Takes what the device wants sent, in order.
+    pub fn drain(&mut self) -> Vec<Effect> {
+        std::mem::take(&mut self.out)
+    }
+
+    /// Updates the counters the device reports but does not own.
+    pub fn set_external(&mut self, external: ExternalCounters) {
+        self.external = external;
+    }
+
+    /// A command read from `<scanner>/cmd`. Its reply is queued now, or later for a stop and
+    /// `CaptureSingleLine`, which reply when they have finished.
+    pub fn on_command(&mut self, command: &Command, now: i64) {
+        let reply = match command.name.as_str() {
+            "CapturePointCloud" => self.capture(command, now),
+            "ExportPointCloud" => self.export(command, now),
+            "ClearPointCloud" => self.clear(command),
+            "CaptureSingleLine" => self.request_single_line(command, now),
+            "DetectEdge" => Some(Reply::error(
+                Some(command.id.clone()),
+                ErrorCode::NotAvailable,
+                "DetectEdge is not available yet (edge detection comes with the analysis issue)",
+            )),
+            "Status" => Some(Reply::ok(command.id.clone(), self.status(now))),
+            other => Some(Reply::error(
+                Some(command.id.clone()),
+                ErrorCode::UnknownCommand,
+                format!("unknown command {other:?}; the scanner knows {}", COMMANDS.join(", ")),
+            )),
+        };
+        if let Some(reply) = reply {
+            self.out.push(Effect::Reply(reply));
+        }
+    }
+
+    /// A payload on `<scanner>/cmd` that is not a command: its ready error reply.
+    pub fn on_bad_command(&mut self, reply: Reply) {
+        self.out.push(Effect::Reply(reply));
+    }
+
+    /// A robot state that could not be read (malformed, non-finite): counted, reported.
+    pub fn on_bad_robot_state(&mut self, message: &str) {
+        self.bad_states += 1;
+        self.last_error = Some(format!("robot state refused on {}/state: {message}", self.config.robot_id));
+    }
+
+    /// A robot state from `<robot>/state`.
+    pub fn on_pose(&mut self, pose: PoseSample, now: i64) {
+        self.pose_rate.record(now);
+        self.last_pose_arrival = Some(pose.arrival_nanos);
+        if let Some(source) = pose.source_nanos {
+            self.latency.record(pose.arrival_nanos - source);
+        }
+        let t = pose.time_nanos(self.config.latency_nanos);
+        self.poses.insert(t, pose.base_from_tcp);
+        self.recent.push_back(pose);
+        while self.recent.front().is_some_and(|p| p.arrival_nanos < now - LEAD_NANOS) || self.recent.len() > 4096 {
+            self.recent.pop_front();
+        }
+        if self.wants_pose(t) {
+            self.store.push_pose(&pose);
+            self.last_pushed_pose = Some(self.last_pushed_pose.map_or(t, |l| l.max(t)));
+        }
+        if let Mode::Stopping { need_pose_at_nanos, .. } = self.mode {
+            if t >= need_pose_at_nanos {
+                self.finish_stop(now, true);
+            }
+        }
+        self.try_single_line();
+    }
+
+    /// A profile from the profiler (stamp = exposure time, Unix epoch ns).
+    pub fn on_profile(&mut self, profile: Profile, now: i64) {
+        self.profile_rate.record(now);
+        if let Some(single) = &mut self.single {
+            if single.profile.is_none() && profile.stamp_nanos >= single.requested_nanos {
+                single.profile = Some(profile.clone());
+            }
+        }
+        if let Mode::Capturing { since_nanos } = self.mode {
+            if profile.stamp_nanos >= since_nanos {
+                let stamp = profile.stamp_nanos;
+                match self.store.push_profile(profile) {
+                    Ok(()) => self.span = Some(self.span.map_or((stamp, stamp), |(a, b)| (a.min(stamp), b.max(stamp)))),
+                    Err(err) => {
+                        let why = format!("the capture stopped: {err}");
+                        self.last_error = Some(why.clone());
+                        self.stopped_because = Some(why);
+                        self.mode = Mode::Idle;
+                        self.publish_state(now);
+                    }
+                }
+            }
+        }
+        self.try_single_line();
+    }
+
+    /// The clock: finishes waits that ran out and publishes the periodic device state.
+    pub fn tick(&mut self, now: i64) {
+        if let Mode::Stopping { deadline_nanos, .. } = self.mode {
+            if now >= deadline_nanos {
+                self.finish_stop(now, false);
+            }
+        }
+        if let Some(single) = &self.single {
+            if now >= single.deadline_nanos {
+                let reply = self.single_line_timeout(now);
+                self.single = None;
+                self.out.push(Effect::Reply(reply));
+            }
+        }
+        if self.last_state_nanos.is_none_or(|last| now - last >= self.config.state_period_nanos) {
+            self.publish_state(now);
+        }
+    }
+
+    /// The device state as published now.
+    pub fn device_state(&mut self, now: i64) -> DeviceState {
+        let stats = self.store.stats();
+        DeviceState {
+            scanner_id: self.config.scanner_id.clone(),
+            robot_id: self.config.robot_id.clone(),
+            mode: self.mode(),
+            t: now,
+            profiles_held: stats.profiles,
+            points_held: stats.points,
+            poses_held: stats.poses,
+            profile_rate_hz: self.profile_rate.rate_hz(now),
+            pose_rate_hz: self.pose_rate.rate_hz(now),
+            pose_age_ms: self.last_pose_arrival.map(|a| (now - a) as f64 * 1e-6),
+            interpolation_gaps: stats.interpolation_gaps,
+            seq_gaps: stats.seq_gaps,
+            unposed_profiles: stats.unposed_profiles,
+            profiler_dropped: self.external.profiler_dropped,
+            bad_robot_states: self.bad_states,
+            bytes_in_memory: stats.bytes_in_memory,
+            bytes_on_disk: stats.bytes_on_disk,
+            sync: self.latency.quality(),
+            latency_ms: self.config.latency_nanos as f64 * 1e-6,
+            link_connected: self.external.link_connected,
+            link_reconnects: self.external.link_reconnects,
+            last_error: self.last_error.clone(),
+        }
+    }
+
+    fn publish_state(&mut self, now: i64) {
+        let state = self.device_state(now);
+        self.last_state_nanos = Some(now);
+        self.out.push(Effect::State(Box::new(state)));
+    }
+
+    /// Is a robot state at time `t` wanted by the capture? While capturing, all; while a capture
+    /// is held, those up to its last profile's pose time plus the lead (late arrivals).
+    fn wants_pose(&self, t: i64) -> bool {
+        match self.mode {
+            Mode::Capturing { .. } | Mode::Stopping { .. } => true,
+            Mode::Idle => self.span.is_some_and(|(first, last)| {
+                t >= first + self.config.time_offset_nanos - LEAD_NANOS && t <= last + self.config.time_offset_nanos + LEAD_NANOS
+            }),
+        }
+    }
+
+    fn capture(&mut self, command: &Command, now: i64) -> Option<Reply> {
+        let id = Some(command.id.clone());
+        let a: CaptureArgs = match args(command) {
+            Ok(a) => a,
+            Err(reply) => return Some(reply),
+        };
+        match (a.action.as_str(), &self.mode) {
+            ("start", Mode::Idle) => {
+                // The robot states of the last second, not yet in the store, pose the first profiles.
+                let pending: Vec<PoseSample> = self
+                    .recent
+                    .iter()
+                    .filter(|p| self.last_pushed_pose.is_none_or(|l| p.time_nanos(self.config.latency_nanos) > l))
+                    .copied()
+                    .collect();
+                for pose in &pending {
+                    let t = pose.time_nanos(self.config.latency_nanos);
+                    self.store.push_pose(pose);
+                    self.last_pushed_pose = Some(self.last_pushed_pose.map_or(t, |l| l.max(t)));
+                }
+                self.mode = Mode::Capturing { since_nanos: now };
+                self.stopped_because = None;
+                self.captures += 1;
+                let held = self.store.stats().profiles;
+                self.publish_state(now);
+                Some(Reply::ok(command.id.clone(), json!({"mode": "capturing", "since": now, "continued_profiles": held})))
+            }
+            ("start", Mode::Capturing { since_nanos }) => Some(Reply::error(
+                id,
+                ErrorCode::WrongState,
+                format!("a capture is already running (since {since_nanos} ns); stop it first"),
+            )),
+            ("start", Mode::Stopping { .. }) | ("stop", Mode::Stopping { .. }) => {
+                Some(Reply::error(id, ErrorCode::WrongState, "the capture is stopping; wait for its reply"))
+            }
+            ("stop", Mode::Capturing { .. }) => {
+                let need = self.span.map_or(now, |(_, last)| last + self.config.time_offset_nanos);
+                self.mode =
+                    Mode::Stopping { id: command.id.clone(), deadline_nanos: now + self.config.stop_wait_nanos, need_pose_at_nanos: need };
+                if self.span.is_none() || self.last_pushed_pose.is_some_and(|l| l >= need) {
+                    self.finish_stop(now, true);
+                } else {
+                    self.publish_state(now);
+                }
+                None
+            }
+            ("stop", Mode::Idle) => {
+                let why = match &self.stopped_because {
+                    Some(why) => format!("no capture is running ({why})"),
+                    None => "no capture is running; start one first".to_string(),
+                };
+                Some(Reply::error(id, ErrorCode::WrongState, why))
+            }
+            (other, _) => Some(Reply::error(
+                id,
+                ErrorCode::BadArgs,
+                format!("CapturePointCloud: action must be \"start\" or \"stop\", got {other:?}"),
+            )),
+        }
+    }
+
+    fn finish_stop(&mut self, now: i64, covered: bool) {
+        let Mode::Stopping { id, .. } = std::mem::replace(&mut self.mode, Mode::Idle) else {
+            return;
+        };
+        let stats = self.store.stats();
+        let mut result = json!({
+            "mode": "idle",
+            "profiles": stats.profiles,
+            "points": stats.points,
+            "poses": stats.poses,
+            "unposed_profiles": stats.unposed_profiles,
+            "seq_gaps": stats.seq_gaps,
+            "last_profile_posed": covered,
+        });
+        match self.record_session() {
+            Ok(Some(path)) => result["session"] = json!(path),
+            Ok(None) => {}
+            Err(message) => {
+                self.last_error = Some(message.clone());
+                result["session_error"] = json!(message);
+            }
+        }
+        self.out.push(Effect::Reply(Reply::ok(id, result)));
+        self.publish_state(now);
+    }
+
+    /// Saves the capture as `<record_dir>/<scanner>-<n>.mcap` when `--record` is on and the
+    /// capture changed since it was last saved.
+    fn record_session(&mut self) -> Result<Option<PathBuf>, String> {
+        let Some(dir) = &self.config.record_dir else {
+            return Ok(None);
+        };
+        let stats = self.store.stats();
+        if stats.profiles == 0 {
+            return Ok(None);
+        }
+        let path = dir.join(format!("{}-{}.mcap", self.config.scanner_id, self.captures));
+        if self.recorded.as_ref().is_some_and(|(p, n, m)| *p == path && *n == stats.profiles && *m == stats.poses) {
+            return Ok(Some(path));
+        }
+        self.store.record(&path).map_err(|e| format!("recording {} failed: {e}", path.display()))?;
+        self.recorded = Some((path.clone(), stats.profiles, stats.poses));
+        Ok(Some(path))
+    }
+
+    fn export(&mut self, command: &Command, _now: i64) -> Option<Reply> {
+        let id = Some(command.id.clone());
+        if !matches!(self.mode, Mode::Idle) {
+            return Some(Reply::error(id, ErrorCode::WrongState, "a capture is running; stop it before ExportPointCloud"));
+        }
+        let a: ExportArgs = match args(command) {
+            Ok(a) => a,
+            Err(reply) => return Some(reply),
+        };
+        let formats = match parse_formats(a.formats.as_deref()) {
+            Ok(f) => f,
+            Err(message) => return Some(Reply::error(id, ErrorCode::BadArgs, message)),
+        };
+        if self.store.stats().profiles == 0 {
+            return Some(Reply::error(id, ErrorCode::WrongState, "nothing captured: CapturePointCloud start, then stop, first"));
+        }
+        let dir = PathBuf::from(&a.dir);
+        if let Err(message) = writable_dir(&dir) {
+            return Some(Reply::error(id, ErrorCode::BadArgs, message));
+        }
+        match self.store.export(&dir, &formats) {
+            Ok(summary) => {
+                let mut result = json!({
+                    "dir": dir,
+                    "files": summary.files,
+                    "profiles": summary.profiles,
+                    "unposed_profiles": summary.unposed_profiles,
+                    "seq_gaps": summary.seq_gaps,
+                    "points": summary.points,
+                });
+                match self.record_session() {
+                    Ok(Some(path)) => result["session"] = json!(path),
+                    Ok(None) => {}
+                    Err(message) => result["session_error"] = json!(message),
+                }
+                Some(Reply::ok(command.id.clone(), result))
+            }
+            Err(err) => {
+                let message = format!("ExportPointCloud into {} failed: {err}", dir.display());
+                self.last_error = Some(message.clone());
+                Some(Reply::error(id, ErrorCode::Internal, message))
+            }
+        }
+    }
+
+    fn clear(&mut self, command: &Command) -> Option<Reply> {
+        if !matches!(self.mode, Mode::Idle) {
+            return Some(Reply::error(
+                Some(command.id.clone()),
+                ErrorCode::WrongState,
+                "a capture is running; stop it before ClearPointCloud",
+            ));
+        }
+        let cleared = self.store.stats().profiles;
+        self.store.clear();
+        self.span = None;
+        self.last_pushed_pose = None;
+        self.stopped_because = None;
+        self.recorded = None;
+        Some(Reply::ok(command.id.clone(), json!({"cleared_profiles": cleared})))
+    }
+
+    fn request_single_line(&mut self, command: &Command, now: i64) -> Option<Reply> {
+        if self.single.is_some() {
+            return Some(Reply::error(Some(command.id.clone()), ErrorCode::WrongState, "a CaptureSingleLine is already waiting"));
+        }
+        self.single = Some(SingleLine {
+            id: command.id.clone(),
+            requested_nanos: now,
+            deadline_nanos: now + self.config.single_line_wait_nanos,
+            profile: None,
+        });
+        None
+    }
+
+    /// Answers a waiting `CaptureSingleLine` once its profile and a pose at its time are there.
+    fn try_single_line(&mut self) {
+        let Some(SingleLine { profile: Some(profile), id, .. }) = &self.single else {
+            return;
+        };
+        let at = profile.stamp_nanos + self.config.time_offset_nanos;
+        let Ok(pose) = self.poses.query(at) else {
+            return;
+        };
+        let points = self.store.single_line(profile, &pose);
+        let reply = Reply::ok(
+            id.clone(),
+            json!({
+                "t": profile.stamp_nanos,
+                "seq": profile.seq,
+                "pose": crate::kuka::KukaPose::json(&pose),
+                "count": points.len(),
+                "points": points,
+            }),
+        );
+        self.single = None;
+        self.out.push(Effect::Reply(reply));
+    }
+
+    fn single_line_timeout(&self, now: i64) -> Reply {
+        let Some(single) = &self.single else {
+            return Reply::error(None, ErrorCode::Internal, "no CaptureSingleLine waiting");
+        };
+        let id = Some(single.id.clone());
+        let wait_ms = self.config.single_line_wait_nanos as f64 * 1e-6;
+        match &single.profile {
+            None => Reply::error(id, ErrorCode::NotAvailable, format!("no profile arrived from the profiler within {wait_ms} ms")),
+            Some(profile) => {
+                let age = self
+                    .last_pose_arrival
+                    .map_or("none ever arrived".to_string(), |a| format!("the last arrived {:.0} ms ago", (now - a) as f64 * 1e-6));
+                Reply::error(
+                    id,
+                    ErrorCode::WrongState,
+                    format!(
+                        "no robot pose at the profile's time {} ns within {wait_ms} ms ({}/state: {age})",
+                        profile.stamp_nanos + self.config.time_offset_nanos,
+                        self.config.robot_id
+                    ),
+                )
+            }
+        }
+    }
+
+    fn status(&mut self, now: i64) -> Value {
+        let state = self.device_state(now);
+        json!({
+            "state": state,
+            "commands": COMMANDS,
+            "cell": self.config.cell,
+            "source": self.config.source,
+            "time_offset_ms": self.config.time_offset_nanos as f64 * 1e-6,
+            "record_dir": self.config.record_dir,
+        })
+    }
+}
+
+/// The formats asked for (all four when absent); an unknown or empty list is a message.
+fn parse_formats(names: Option<&[String]>) -> Result<Vec<ExportFormat>, String> {
+    let Some(names) = names else {
+        return Ok(ExportFormat::ALL.to_vec());
+    };
+    if names.is_empty() {
+        return Err("ExportPointCloud: formats is empty; give some of \"txt\", \"pcd\", \"ply\", \"stl\"".to_string());
+    }
+    let mut out = Vec::new();
+    for name in names {
+        let format = ExportFormat::parse(name)
+            .ok_or_else(|| format!("ExportPointCloud: unknown format {name:?}; formats are \"txt\", \"pcd\", \"ply\", \"stl\""))?;
+        if !out.contains(&format) {
+            out.push(format);
+        }
+    }
+    Ok(out)
+}
+
+/// Creates `dir` when missing and checks a file can be written in it.
+fn writable_dir(dir: &Path) -> Result<(), String> {
+    if dir.as_os_str().is_empty() {
+        return Err("ExportPointCloud: dir is empty".to_string());
+    }
+    std::fs::create_dir_all(dir).map_err(|e| format!("ExportPointCloud: cannot create dir {}: {e}", dir.display()))?;
+    let probe = dir.join(".swath-export-probe");
+    std::fs::write(&probe, b"").map_err(|e| format!("ExportPointCloud: dir {} is not writable: {e}", dir.display()))?;
+    let _ = std::fs::remove_file(probe);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

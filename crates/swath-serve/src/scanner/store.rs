@@ -1,0 +1,129 @@
+//! What the scanner device needs of a capture store: the seam between the device's command
+//! logic and swath-capture's `Capture` (implemented for it in `capture_store.rs`; the unit
+//! tests use a plain in-memory store).
+
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+use swath_cloud::Profile;
+use swath_geom::Iso3;
+
+/// One robot state as it reached the device.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseSample {
+    /// The pose: TCP in the robot base, mm.
+    pub base_from_tcp: Iso3,
+    /// The robot's own stamp of the sample (Unix epoch ns), when it sends one (`"t"`).
+    pub source_nanos: Option<i64>,
+    /// The robot's sequence number, when it sends one (`"seq"`).
+    pub seq: Option<u64>,
+    /// When the sample reached the device (Unix epoch ns, system clock).
+    pub arrival_nanos: i64,
+}
+
+impl PoseSample {
+    /// The time the pose stands for: the source stamp when present, else the arrival less the
+    /// configured latency (ns).
+    pub fn time_nanos(&self, latency_nanos: i64) -> i64 {
+        self.source_nanos.unwrap_or(self.arrival_nanos - latency_nanos)
+    }
+}
+
+/// A file format of `ExportPointCloud`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ExportFormat {
+    /// `cloud.txt`: X Y Z per line.
+    Txt,
+    /// `cloud.pcd`.
+    Pcd,
+    /// `cloud.ply`.
+    Ply,
+    /// `mesh.stl`: the capture's organised-grid mesh.
+    Stl,
+}
+
+impl ExportFormat {
+    /// Every format, in the order files are written.
+    pub const ALL: [ExportFormat; 4] = [ExportFormat::Txt, ExportFormat::Pcd, ExportFormat::Ply, ExportFormat::Stl];
+
+    /// The format's name on the wire.
+    pub fn name(self) -> &'static str {
+        match self {
+            ExportFormat::Txt => "txt",
+            ExportFormat::Pcd => "pcd",
+            ExportFormat::Ply => "ply",
+            ExportFormat::Stl => "stl",
+        }
+    }
+
+    /// The format called `name`, if any.
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+/// What an export wrote.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ExportSummary {
+    /// The files written.
+    pub files: Vec<PathBuf>,
+    /// Profiles in the cloud (rows), posed or not.
+    pub profiles: u64,
+    /// Profiles without a robot pose at their time (kept, flagged, no points).
+    pub unposed_profiles: u64,
+    /// Robot states missing by their `seq` numbers.
+    pub seq_gaps: u64,
+    /// Valid points in the cloud.
+    pub points: u64,
+}
+
+/// The store's counters, for the device state.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct StoreStats {
+    /// Profiles held.
+    pub profiles: u64,
+    /// Valid points held.
+    pub points: u64,
+    /// Robot states held.
+    pub poses: u64,
+    /// Profiles whose time falls in a gap of the pose stream (too long to interpolate across).
+    pub interpolation_gaps: u64,
+    /// Robot states missing by their `seq` numbers.
+    pub seq_gaps: u64,
+    /// Profiles without a robot pose at their time.
+    pub unposed_profiles: u64,
+    /// Bytes of raw profiles in memory.
+    pub bytes_in_memory: u64,
+    /// Bytes of raw profiles spilled to disk.
+    pub bytes_on_disk: u64,
+}
+
+/// Why the store refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StoreError {
+    /// The spill directory reached its cap; the capture stops, what it holds is kept.
+    #[error("disk cap reached: {0}")]
+    DiskCap(String),
+    /// Anything else (writing files, the spill directory).
+    #[error("{0}")]
+    Failed(String),
+}
+
+/// A capture store as the scanner device drives it.
+pub trait Store {
+    /// Adds a robot state (out-of-order arrivals are placed by time).
+    fn push_pose(&mut self, pose: &PoseSample);
+    /// Adds a profile of the capture.
+    fn push_profile(&mut self, profile: Profile) -> Result<(), StoreError>;
+    /// The counters.
+    fn stats(&self) -> StoreStats;
+    /// Writes the capture's cloud (world frame, mm) in the given formats into `dir`.
+    fn export(&mut self, dir: &Path, formats: &[ExportFormat]) -> Result<ExportSummary, StoreError>;
+    /// Writes the capture as an MCAP session that `swath build` rebuilds into the export.
+    fn record(&mut self, path: &Path) -> Result<(), StoreError>;
+    /// Forgets the capture.
+    fn clear(&mut self);
+    /// One profile mapped with one pose (`base_from_tcp`) into world points (mm).
+    fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Vec<[f32; 3]>;
+}
