@@ -68,6 +68,10 @@ enum Command {
     Register(cmd::register::RegisterCommand),
     /// Signed deviation of a scan (or a mesh's vertices) from a reference mesh, after a best fit.
     Deviation(cmd::deviation::Args),
+    /// The scanner as an MQTT device (embedded broker by default): capture, export, state.
+    Serve(cmd::serve::Args),
+    /// A simulated robot on an MQTT broker: MoveLinear, RunPath, its state at 50 Hz.
+    RobotSim(cmd::robot_sim::Args),
 }
 
 fn main() -> ExitCode {
@@ -110,6 +114,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Normals(args) => cmd::normals::run(&args, json),
         Command::Register(command) => cmd::register::run(&command, json),
         Command::Deviation(args) => cmd::deviation::run(&args, json),
+        Command::Serve(args) => cmd::serve::run(&args, json),
+        Command::RobotSim(args) => cmd::robot_sim::run(&args, json),
     }
 }
 

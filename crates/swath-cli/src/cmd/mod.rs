@@ -17,5 +17,7 @@ pub mod register;
 pub mod register_cad;
 pub mod register_multiway;
 pub mod render;
+pub mod robot_sim;
+pub mod serve;
 pub mod simulate;
 pub mod smooth;
