@@ -7,9 +7,11 @@
 //!   after the start goes into the capture, with the robot states of the second before it and
 //!   all that follow. A capture already held is **continued** (rows appended): captures
 //!   accumulate until `ClearPointCloud`, as the command's name says.
-//! - `Capturing` → `{"action":"stop"}` → `Stopping`: no more profiles; the reply waits until a
-//!   robot state at or after the last profile's time + δ has arrived (at most
-//!   `stop_wait_nanos`, default 2 s), so the last profiles get their poses; then `Idle`.
+//! - `Capturing` → `{"action":"stop"}` → `Stopping`: no profile exposed after the stop is
+//!   taken (those exposed before it and still on their way are); the reply waits until a robot
+//!   state at or after the stop's time + δ has arrived (at most `stop_wait_nanos`, default 2 s),
+//!   so the last profiles get their poses; then `Idle`. The reply's `last_profile_posed` says
+//!   whether that state came.
 //!   Robot states that arrive later (after a reconnect) but fall inside the capture's time span
 //!   are still added, so `ExportPointCloud` poses what they cover.
 //! - Wrong uses reply `wrong_state`: start while capturing, stop while not capturing,
@@ -98,7 +100,7 @@ pub enum Effect {
 enum Mode {
     Idle,
     Capturing { since_nanos: i64 },
-    Stopping { id: String, deadline_nanos: i64, need_pose_at_nanos: i64 },
+    Stopping { id: String, since_nanos: i64, until_nanos: i64, deadline_nanos: i64, need_pose_at_nanos: i64 },
 }
 
 #[derive(Debug, Clone)]
@@ -252,8 +254,7 @@ impl<S: Store> ScannerDevice<S> {
             self.recent.pop_front();
         }
         if self.wants_pose(t) {
-            self.store.push_pose(&pose);
-            self.last_pushed_pose = Some(self.last_pushed_pose.map_or(t, |l| l.max(t)));
+            self.push_pose(&pose, t);
         }
         if let Mode::Stopping { need_pose_at_nanos, .. } = self.mode {
             if t >= need_pose_at_nanos {
@@ -271,11 +272,22 @@ impl<S: Store> ScannerDevice<S> {
                 single.profile = Some(profile.clone());
             }
         }
-        if let Mode::Capturing { since_nanos } = self.mode {
-            if profile.stamp_nanos >= since_nanos {
+        // Profiles exposed before the stop but read after it still belong to the capture.
+        let window = match self.mode {
+            Mode::Capturing { since_nanos } => Some((since_nanos, i64::MAX)),
+            Mode::Stopping { since_nanos, until_nanos, .. } => Some((since_nanos, until_nanos)),
+            Mode::Idle => None,
+        };
+        if let Some((since, until)) = window {
+            if profile.stamp_nanos >= since && profile.stamp_nanos < until {
                 let stamp = profile.stamp_nanos;
                 match self.store.push_profile(profile) {
-                    Ok(()) => self.span = Some(self.span.map_or((stamp, stamp), |(a, b)| (a.min(stamp), b.max(stamp)))),
+                    Ok(()) => {
+                        self.span = Some(self.span.map_or((stamp, stamp), |(a, b)| (a.min(stamp), b.max(stamp))));
+                        if let Mode::Stopping { need_pose_at_nanos, .. } = &mut self.mode {
+                            *need_pose_at_nanos = (*need_pose_at_nanos).max(stamp + self.config.time_offset_nanos);
+                        }
+                    }
                     Err(err) => {
                         let why = format!("the capture stopped: {err}");
                         self.last_error = Some(why.clone());
@@ -337,6 +349,16 @@ impl<S: Store> ScannerDevice<S> {
         }
     }
 
+    fn push_pose(&mut self, pose: &PoseSample, t: i64) {
+        match self.store.push_pose(pose) {
+            Ok(()) => self.last_pushed_pose = Some(self.last_pushed_pose.map_or(t, |l| l.max(t))),
+            Err(e) => {
+                self.bad_states += 1;
+                self.last_error = Some(format!("robot state refused by the capture: {e}"));
+            }
+        }
+    }
+
     fn publish_state(&mut self, now: i64) {
         let state = self.device_state(now);
         self.last_state_nanos = Some(now);
@@ -370,9 +392,7 @@ impl<S: Store> ScannerDevice<S> {
                     .copied()
                     .collect();
                 for pose in &pending {
-                    let t = pose.time_nanos(self.config.latency_nanos);
-                    self.store.push_pose(pose);
-                    self.last_pushed_pose = Some(self.last_pushed_pose.map_or(t, |l| l.max(t)));
+                    self.push_pose(pose, pose.time_nanos(self.config.latency_nanos));
                 }
                 self.mode = Mode::Capturing { since_nanos: now };
                 self.stopped_because = None;
@@ -389,10 +409,16 @@ impl<S: Store> ScannerDevice<S> {
             ("start", Mode::Stopping { .. }) | ("stop", Mode::Stopping { .. }) => {
                 Some(Reply::error(id, ErrorCode::WrongState, "the capture is stopping; wait for its reply"))
             }
-            ("stop", Mode::Capturing { .. }) => {
-                let need = self.span.map_or(now, |(_, last)| last + self.config.time_offset_nanos);
-                self.mode =
-                    Mode::Stopping { id: command.id.clone(), deadline_nanos: now + self.config.stop_wait_nanos, need_pose_at_nanos: need };
+            ("stop", &Mode::Capturing { since_nanos }) => {
+                // Every profile exposed before now is posed once a robot state at now + δ is in.
+                let need = self.span.map_or(now, |(_, last)| last.max(now)) + self.config.time_offset_nanos;
+                self.mode = Mode::Stopping {
+                    id: command.id.clone(),
+                    since_nanos,
+                    until_nanos: now,
+                    deadline_nanos: now + self.config.stop_wait_nanos,
+                    need_pose_at_nanos: need,
+                };
                 if self.span.is_none() || self.last_pushed_pose.is_some_and(|l| l >= need) {
                     self.finish_stop(now, true);
                 } else {
@@ -544,17 +570,19 @@ impl<S: Store> ScannerDevice<S> {
         let Ok(pose) = self.poses.query(at) else {
             return;
         };
-        let points = self.store.single_line(profile, &pose);
-        let reply = Reply::ok(
-            id.clone(),
-            json!({
-                "t": profile.stamp_nanos,
-                "seq": profile.seq,
-                "pose": crate::kuka::KukaPose::json(&pose),
-                "count": points.len(),
-                "points": points,
-            }),
-        );
+        let reply = match self.store.single_line(profile, &pose) {
+            Ok(points) => Reply::ok(
+                id.clone(),
+                json!({
+                    "t": profile.stamp_nanos,
+                    "seq": profile.seq,
+                    "pose": crate::kuka::KukaPose::json(&pose),
+                    "count": points.len(),
+                    "points": points,
+                }),
+            ),
+            Err(e) => Reply::error(Some(id.clone()), ErrorCode::Internal, format!("CaptureSingleLine: {e}")),
+        };
         self.single = None;
         self.out.push(Effect::Reply(reply));
     }

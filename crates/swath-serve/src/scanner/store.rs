@@ -113,7 +113,7 @@ pub enum StoreError {
 /// A capture store as the scanner device drives it.
 pub trait Store {
     /// Adds a robot state (out-of-order arrivals are placed by time).
-    fn push_pose(&mut self, pose: &PoseSample);
+    fn push_pose(&mut self, pose: &PoseSample) -> Result<(), StoreError>;
     /// Adds a profile of the capture.
     fn push_profile(&mut self, profile: Profile) -> Result<(), StoreError>;
     /// The counters.
@@ -125,5 +125,5 @@ pub trait Store {
     /// Forgets the capture.
     fn clear(&mut self);
     /// One profile mapped with one pose (`base_from_tcp`) into world points (mm).
-    fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Vec<[f32; 3]>;
+    fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Result<Vec<[f32; 3]>, StoreError>;
 }

@@ -21,8 +21,9 @@ struct CountingStore {
 }
 
 impl Store for CountingStore {
-    fn push_pose(&mut self, pose: &PoseSample) {
+    fn push_pose(&mut self, pose: &PoseSample) -> Result<(), StoreError> {
         self.poses.push(*pose);
+        Ok(())
     }
     fn push_profile(&mut self, profile: Profile) -> Result<(), StoreError> {
         if self.cap_after.is_some_and(|n| self.profiles.len() >= n) {
@@ -58,9 +59,9 @@ impl Store for CountingStore {
         self.profiles.clear();
         self.poses.clear();
     }
-    fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Vec<[f32; 3]> {
+    fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Result<Vec<[f32; 3]>, StoreError> {
         let t = base_from_tcp.translation.vector;
-        profile.x_mm.iter().zip(&profile.z_mm).map(|(x, z)| [t.x as f32 + x, t.y as f32, t.z as f32 - z]).collect()
+        Ok(profile.x_mm.iter().zip(&profile.z_mm).map(|(x, z)| [t.x as f32 + x, t.y as f32, t.z as f32 - z]).collect())
     }
 }
 
@@ -238,7 +239,11 @@ fn bad_arguments_reply_bad_args_naming_what_is_wrong() {
     d.on_profile(profile(MS, 0), MS);
     d.on_pose(pose(20 * MS, 0.0), 28 * MS);
     send(&mut d, cmd("CapturePointCloud", "t", json!({"action": "stop"})), 30 * MS);
-    assert_eq!(replies(&mut d).len(), 2, "stop covered at once");
+    d.on_profile(profile(29 * MS, 1), 31 * MS); // exposed before the stop, read after it: taken
+    d.on_profile(profile(31 * MS, 2), 32 * MS); // exposed after it: not taken
+    d.on_pose(pose(40 * MS, 0.0), 48 * MS);
+    assert_eq!(replies(&mut d).len(), 2, "start and stop");
+    assert_eq!(d.store().profiles.len(), 2);
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("a-file");
     std::fs::write(&file, b"").unwrap();
