@@ -6,6 +6,7 @@
 //! stamped by its caller (Unix epoch ns). The processes around them (the link, the profiler
 //! thread, the clock) are thin loops that feed them.
 
+pub mod cell_json;
 pub mod kuka;
 pub mod process;
 pub mod rate;

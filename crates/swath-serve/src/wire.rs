@@ -78,10 +78,25 @@ impl Reply {
         serde_json::to_vec(self).unwrap_or_else(|_| b"{\"id\":null,\"ok\":false}".to_vec())
     }
 
+    /// True for a successful reply.
+    pub fn is_ok(&self) -> bool {
+        self.ok
+    }
+
     /// The error code, when the reply is an error.
     pub fn code(&self) -> Option<ErrorCode> {
         self.error.as_ref().map(|e| e.code)
     }
+}
+
+/// The result of a successful reply (`null` for an error reply).
+pub fn result(reply: &Reply) -> Value {
+    reply.result.clone().unwrap_or(Value::Null)
+}
+
+/// The message of an error reply (empty for a success).
+pub fn message(reply: &Reply) -> String {
+    reply.error.as_ref().map(|e| e.message.clone()).unwrap_or_default()
 }
 
 /// Reads a command. The `Err` is the ready error reply: `bad_json` with a null id for anything

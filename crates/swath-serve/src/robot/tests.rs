@@ -4,7 +4,7 @@ use serde_json::{json, Value};
 use swath_geom::Iso3;
 
 use super::*;
-use crate::wire::parse_command;
+use crate::wire::{message, parse_command, result};
 
 const MS: i64 = 1_000_000;
 
@@ -70,15 +70,15 @@ fn move_linear_replies_when_the_motion_ends() {
     send(&mut d, "MoveLinear", "m2", json!({"target": target(1000.0), "speed_mm_s": 30.0}), 1000 * MS);
     let r = replies(&mut d);
     assert_eq!((r[0].id.as_deref(), r[0].code()), (Some("m2"), Some(ErrorCode::WrongState)), "busy");
-    assert!(r[0].error.as_ref().unwrap().message.contains("ends in 1000 ms"));
+    assert!(message(&r[0]).contains("ends in 1000 ms"));
     send(&mut d, "Status", "s", json!({}), 1000 * MS);
-    let status = replies(&mut d).remove(0).result.unwrap();
+    let status = result(&replies(&mut d).remove(0));
     assert_eq!(status["busy"], true);
     assert!((status["pose"]["X"].as_f64().unwrap() - 1030.0).abs() < 1e-6);
     d.tick(2000 * MS);
     let r = replies(&mut d);
     assert_eq!(r.len(), 1);
-    let result = r[0].result.as_ref().unwrap();
+    let result = result(&r[0]);
     assert_eq!((r[0].id.as_deref(), &result["t"], &result["duration_ms"]), (Some("m1"), &json!(2_000_000_000i64), &json!(2000.0)));
     assert!((result["pose"]["X"].as_f64().unwrap() - 1060.0).abs() < 1e-6);
     assert!(!d.busy());
@@ -100,7 +100,7 @@ fn run_path_and_bad_arguments() {
         send(&mut d, name, "x", args.clone(), 0);
         let r = replies(&mut d);
         assert_eq!(r[0].code(), Some(ErrorCode::BadArgs), "{args}");
-        let message = &r[0].error.as_ref().unwrap().message;
+        let message = &message(&r[0]);
         assert!(message.contains(wanted), "{args}: {message}");
     }
     send(&mut d, "Jump", "j", json!({}), 0);
@@ -110,7 +110,7 @@ fn run_path_and_bad_arguments() {
     assert!(d.busy());
     d.tick(200 * MS);
     let r = replies(&mut d);
-    assert_eq!(r[0].result.as_ref().unwrap()["command"], "RunPath");
+    assert_eq!(result(&r[0])["command"], "RunPath");
 }
 
 #[test]
@@ -119,5 +119,5 @@ fn a_zero_length_move_replies_at_once() {
     send(&mut d, "MoveLinear", "z", json!({"target": target(1000.0), "speed_mm_s": 10.0}), 5 * MS);
     let r = replies(&mut d);
     assert_eq!(r.len(), 1);
-    assert!(r[0].ok);
+    assert!(r[0].is_ok());
 }

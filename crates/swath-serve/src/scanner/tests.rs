@@ -8,7 +8,7 @@ use swath_cloud::Profile;
 use swath_geom::Iso3;
 
 use super::*;
-use crate::wire::parse_command;
+use crate::wire::{message, parse_command, result};
 
 const MS: i64 = 1_000_000;
 
@@ -119,7 +119,7 @@ fn a_capture_start_stop_export_cycle() {
     assert_eq!(d.store().profiles.len(), 0);
     send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "start"})), 1000 * MS);
     let r = one_reply(&mut d);
-    assert!(r.ok, "{r:?}");
+    assert!(r.is_ok(), "{r:?}");
     assert_eq!(d.mode(), ModeName::Capturing);
     // The states of the second before the start went into the store.
     assert!(d.store().poses.len() >= 40, "{}", d.store().poses.len());
@@ -130,23 +130,23 @@ fn a_capture_start_stop_export_cycle() {
     stream(&mut d, 1600 * MS, 1700 * MS); // profiles after the stop are not captured
     let r = one_reply(&mut d);
     assert_eq!(r.id.as_deref(), Some("2"));
-    let result = r.result.unwrap();
-    assert_eq!(result["profiles"], 120);
-    assert_eq!(result["points"], 240);
-    assert_eq!(result["last_profile_posed"], true);
+    let stopped = result(&r);
+    assert_eq!(stopped["profiles"], 120);
+    assert_eq!(stopped["points"], 240);
+    assert_eq!(stopped["last_profile_posed"], true);
     assert_eq!(d.mode(), ModeName::Idle);
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("new/sub");
     send(&mut d, cmd("ExportPointCloud", "3", json!({"dir": out, "formats": ["ply", "pcd", "txt", "stl"]})), 1800 * MS);
     let r = one_reply(&mut d);
-    assert!(r.ok, "{r:?}");
-    assert_eq!(r.result.as_ref().unwrap()["profiles"], 120);
+    assert!(r.is_ok(), "{r:?}");
+    assert_eq!(result(&r)["profiles"], 120);
     for f in ["cloud.ply", "cloud.pcd", "cloud.txt", "mesh.stl"] {
         assert!(out.join(f).exists(), "{f}");
     }
     // Exported captures stay held; ClearPointCloud forgets them.
     send(&mut d, cmd("ClearPointCloud", "4", json!({})), 1900 * MS);
-    assert_eq!(one_reply(&mut d).result.unwrap()["cleared_profiles"], 120);
+    assert_eq!(result(&one_reply(&mut d))["cleared_profiles"], 120);
     send(&mut d, cmd("ExportPointCloud", "5", json!({"dir": out})), 1900 * MS);
     assert_eq!(one_reply(&mut d).code(), Some(ErrorCode::WrongState));
 }
@@ -164,7 +164,7 @@ fn a_stop_without_the_covering_pose_replies_at_its_deadline() {
     assert!(replies(&mut d).is_empty());
     d.tick(2050 * MS);
     let r = one_reply(&mut d);
-    assert_eq!(r.result.unwrap()["last_profile_posed"], false);
+    assert_eq!(result(&r)["last_profile_posed"], false);
     // Robot states that arrive late (after a reconnect) but fall in the capture still count.
     d.on_pose(pose(40 * MS, 0.0), 3000 * MS);
     d.on_pose(pose(60 * MS, 0.0), 3000 * MS);
@@ -183,8 +183,8 @@ fn captures_accumulate_until_cleared() {
         stream(&mut d, t0 + 100 * MS, t0 + 200 * MS);
     }
     let r = replies(&mut d);
-    assert_eq!(r.last().unwrap().result.as_ref().unwrap()["profiles"], 40);
-    assert_eq!(r[2].result.as_ref().unwrap()["continued_profiles"], 20);
+    assert_eq!(result(&r.last().unwrap())["profiles"], 40);
+    assert_eq!(result(&r[2])["continued_profiles"], 20);
     // No robot state went into the store twice.
     let mut stamps: Vec<i64> = d.store().poses.iter().map(|p| p.source_nanos.unwrap()).collect();
     let n = stamps.len();
@@ -198,12 +198,12 @@ fn wrong_uses_reply_wrong_state_and_the_device_goes_on() {
     send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "stop"})), 0);
     let r = one_reply(&mut d);
     assert_eq!((r.id.as_deref(), r.code()), (Some("1"), Some(ErrorCode::WrongState)));
-    assert!(r.error.unwrap().message.contains("no capture is running"));
+    assert!(message(&r).contains("no capture is running"));
     let dir = tempfile::tempdir().unwrap();
     send(&mut d, cmd("ExportPointCloud", "2", json!({"dir": dir.path()})), 0);
     assert_eq!(one_reply(&mut d).code(), Some(ErrorCode::WrongState), "nothing captured");
     send(&mut d, cmd("CapturePointCloud", "3", json!({"action": "start"})), 0);
-    assert!(one_reply(&mut d).ok);
+    assert!(one_reply(&mut d).is_ok());
     send(&mut d, cmd("CapturePointCloud", "4", json!({"action": "start"})), 0);
     assert_eq!(one_reply(&mut d).code(), Some(ErrorCode::WrongState));
     send(&mut d, cmd("ExportPointCloud", "5", json!({"dir": dir.path()})), 0);
@@ -216,9 +216,9 @@ fn wrong_uses_reply_wrong_state_and_the_device_goes_on() {
     let r = one_reply(&mut d);
     assert_eq!((r.id.as_deref(), r.code()), (Some("8"), Some(ErrorCode::WrongState)), "start while stopping");
     d.tick(3000 * MS);
-    assert!(one_reply(&mut d).ok);
+    assert!(one_reply(&mut d).is_ok());
     send(&mut d, cmd("Status", "9", json!({})), 3000 * MS);
-    assert_eq!(one_reply(&mut d).result.unwrap()["state"]["mode"], "idle");
+    assert_eq!(result(&one_reply(&mut d))["state"]["mode"], "idle");
 }
 
 #[test]
@@ -259,7 +259,7 @@ fn bad_arguments_reply_bad_args_naming_what_is_wrong() {
         send(&mut d, cmd("ExportPointCloud", "e", args.clone()), 40 * MS);
         let r = one_reply(&mut d);
         assert_eq!(r.code(), Some(ErrorCode::BadArgs), "{args}: {r:?}");
-        let message = r.error.unwrap().message;
+        let message = message(&r);
         assert!(message.contains(wanted), "{args}: {message}");
     }
 }
@@ -270,7 +270,7 @@ fn unknown_commands_detect_edge_and_bad_json() {
     send(&mut d, cmd("Fly", "1", json!({})), 0);
     let r = one_reply(&mut d);
     assert_eq!(r.code(), Some(ErrorCode::UnknownCommand));
-    assert!(r.error.unwrap().message.contains("CapturePointCloud"), "lists the known commands");
+    assert!(message(&r).contains("CapturePointCloud"), "lists the known commands");
     send(&mut d, cmd("DetectEdge", "2", json!({})), 0);
     assert_eq!(one_reply(&mut d).code(), Some(ErrorCode::NotAvailable));
     d.on_bad_command(parse_command(b"{\"command\": ").unwrap_err());
@@ -290,7 +290,7 @@ fn single_line_waits_for_its_profile_and_pose() {
     assert!(replies(&mut d).is_empty(), "no pose after the profile yet");
     d.on_pose(pose(120 * MS, 12.0), 128 * MS);
     let r = one_reply(&mut d);
-    let result = r.result.unwrap();
+    let result = result(&r);
     assert_eq!(result["seq"], 1);
     assert_eq!(result["count"], 3);
     // The pose interpolated at 105 ms: X = 10.5 mm.
@@ -306,13 +306,13 @@ fn single_line_timeouts_name_what_is_missing() {
     d.tick(1000 * MS);
     let r = one_reply(&mut d);
     assert_eq!(r.code(), Some(ErrorCode::NotAvailable));
-    assert!(r.error.unwrap().message.contains("no profile"));
+    assert!(message(&r).contains("no profile"));
     send(&mut d, cmd("CaptureSingleLine", "2", json!({})), 2000 * MS);
     d.on_profile(profile(2001 * MS, 0), 2001 * MS);
     d.tick(3001 * MS);
     let r = one_reply(&mut d);
     assert_eq!(r.code(), Some(ErrorCode::WrongState));
-    let message = r.error.unwrap().message;
+    let message = message(&r);
     assert!(message.contains("robot1/state") && message.contains("none ever arrived"), "{message}");
 }
 
@@ -329,10 +329,10 @@ fn the_disk_cap_stops_the_capture_and_keeps_it() {
     send(&mut d, cmd("CapturePointCloud", "2", json!({"action": "stop"})), 100 * MS);
     let r = one_reply(&mut d);
     assert_eq!(r.code(), Some(ErrorCode::WrongState));
-    assert!(r.error.unwrap().message.contains("disk cap reached"));
+    assert!(message(&r).contains("disk cap reached"));
     let dir = tempfile::tempdir().unwrap();
     send(&mut d, cmd("ExportPointCloud", "3", json!({"dir": dir.path(), "formats": ["ply"]})), 100 * MS);
-    assert_eq!(one_reply(&mut d).result.unwrap()["profiles"], 5);
+    assert_eq!(result(&one_reply(&mut d))["profiles"], 5);
 }
 
 #[test]
@@ -377,12 +377,12 @@ fn record_saves_each_capture_once() {
     send(&mut d, cmd("CapturePointCloud", "2", json!({"action": "stop"})), 100 * MS);
     stream(&mut d, 100 * MS, 200 * MS);
     let r = replies(&mut d);
-    assert_eq!(r[1].result.as_ref().unwrap()["session"], json!(dir.path().join("s-1.mcap")));
+    assert_eq!(result(&r[1])["session"], json!(dir.path().join("s-1.mcap")));
     // Robot states after the stop that still fall in the capture changed it: saved again.
     send(&mut d, cmd("ExportPointCloud", "3", json!({"dir": dir.path(), "formats": ["ply"]})), 300 * MS);
-    assert_eq!(one_reply(&mut d).result.unwrap()["session"], json!(dir.path().join("s-1.mcap")));
+    assert_eq!(result(&one_reply(&mut d))["session"], json!(dir.path().join("s-1.mcap")));
     assert_eq!(d.store().recorded.len(), 2);
     send(&mut d, cmd("ExportPointCloud", "4", json!({"dir": dir.path(), "formats": ["ply"]})), 400 * MS);
-    assert!(one_reply(&mut d).ok);
+    assert!(one_reply(&mut d).is_ok());
     assert_eq!(d.store().recorded.len(), 2, "unchanged since: not written again");
 }
