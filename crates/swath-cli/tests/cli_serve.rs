@@ -208,7 +208,12 @@ fn capture_a_sweep_export_it_and_rebuild_the_recorded_session() {
     assert!(points.len() > 20_000, "{} points", points.len());
     let d = swath_mesh::distance::distances_to_mesh(&truth.mesh, &points).unwrap();
     let stats = swath_mesh::distance::stats(&d);
-    eprintln!("e2e capture: {profiles} profiles, {} points, RMS {:.4} mm, P99 {:.4} mm to the true surface", points.len(), stats.rms_mm, stats.p99_mm);
+    eprintln!(
+        "e2e capture: {profiles} profiles, {} points, RMS {:.4} mm, P99 {:.4} mm to the true surface",
+        points.len(),
+        stats.rms_mm,
+        stats.p99_mm
+    );
     assert!(stats.rms_mm < 0.2 && stats.p99_mm < 0.5, "{stats:?}");
 
     // The recorded session, rebuilt by `swath build`, is the exported cloud.
@@ -217,7 +222,11 @@ fn capture_a_sweep_export_it_and_rebuild_the_recorded_session() {
     assert!(built, "{stderr}");
     let again = swath_io::read_cloud_file(&rebuilt).unwrap();
     assert_eq!(again.positions.len(), cloud.positions.len());
-    let same = again.positions.iter().zip(&cloud.positions).all(|(a, b)| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan())));
+    let same = again
+        .positions
+        .iter()
+        .zip(&cloud.positions)
+        .all(|(a, b)| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan())));
     assert!(same, "the rebuilt session differs from the export");
 }
 
@@ -244,7 +253,10 @@ fn every_error_path_gets_its_reply_and_the_devices_go_on() {
     assert_eq!(code(&c.call(robot, "MoveLinear", json!({"target": home, "speed_mm_s": 1e9}), T)), "bad_args");
     let mut far = home.clone();
     far["X"] = json!(home["X"].as_f64().unwrap() + 30.0);
-    c.send_raw(&format!("{robot}/cmd"), json!({"command": "MoveLinear", "id": "m1", "args": {"target": far, "speed_mm_s": 30.0}}).to_string().as_bytes());
+    c.send_raw(
+        &format!("{robot}/cmd"),
+        json!({"command": "MoveLinear", "id": "m1", "args": {"target": far, "speed_mm_s": 30.0}}).to_string().as_bytes(),
+    );
     std::thread::sleep(Duration::from_millis(200));
     assert_eq!(code(&c.call(robot, "MoveLinear", json!({"target": home, "speed_mm_s": 30.0}), T)), "wrong_state");
     ok(&c.wait_reply(robot, &json!("m1"), T));

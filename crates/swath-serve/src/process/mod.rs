@@ -2,9 +2,16 @@
 //! robot). Each is a thin loop around its device's state machine: link events, profiles and a
 //! clock in; replies, states and plans out.
 
+mod connect;
 mod options;
+mod robot_sim;
+mod serve;
+mod source;
 
+pub use connect::START_WAIT;
 pub use options::{Announcement, BrokerChoice, Credentials, RobotSimOptions, ServeOptions, SourceChoice};
+pub use robot_sim::{robot_sim, RESEND_DELAY};
+pub use serve::serve;
 
 /// Errors of the processes (a broker that cannot be reached, a bad cell or session file).
 #[derive(Debug, thiserror::Error)]
@@ -20,17 +27,4 @@ pub enum ProcessError {
     /// Anything else, with its reason.
     #[error("{0}")]
     Failed(String),
-}
-
-/// Runs the scanner device until the process is stopped; `announce` gets the start-up line
-/// once the device is on the broker.
-pub fn serve(options: &ServeOptions, announce: &mut dyn FnMut(&Announcement)) -> Result<(), ProcessError> {
-    let _ = (options, announce);
-    Err(ProcessError::Failed("swath serve: not wired yet".to_string()))
-}
-
-/// Runs the simulated robot until the process is stopped.
-pub fn robot_sim(options: &RobotSimOptions, announce: &mut dyn FnMut(&Announcement)) -> Result<(), ProcessError> {
-    let _ = (options, announce);
-    Err(ProcessError::Failed("swath robot-sim: not wired yet".to_string()))
 }

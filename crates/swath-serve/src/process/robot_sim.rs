@@ -38,10 +38,10 @@ pub fn robot_sim(options: &RobotSimOptions, announce: &mut dyn FnMut(&Announceme
         Some(cell) => cell.clone(),
         None => swath_simcell::steel_node_cell().map_err(|e| ProcessError::Failed(format!("cells/steel-node.toml: {e}")))?,
     };
-    let engine =
-        RobotEngine::new(cell.home_base_from_tcp).map_err(|e| ProcessError::Failed(format!("home pose of the cell: {e}")))?;
+    let engine = RobotEngine::new(cell.home_base_from_tcp).map_err(|e| ProcessError::Failed(format!("home pose of the cell: {e}")))?;
     let cmd_topic = topics::cmd(robot);
-    let (link, events) = join(&options.url, &format!("swath-robot-sim-{robot}"), &[(cmd_topic.clone(), QoS::AtLeastOnce)], &options.credentials)?;
+    let (link, events) =
+        join(&options.url, &format!("swath-robot-sim-{robot}"), &[(cmd_topic.clone(), QoS::AtLeastOnce)], &options.credentials)?;
     let reply_topic = topics::reply(robot);
     let state_topic = topics::state(robot);
     let motion_topic = topics::sim_motion(robot);

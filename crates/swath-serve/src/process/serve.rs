@@ -58,9 +58,8 @@ pub fn serve(options: &ServeOptions, announce: &mut dyn FnMut(&Announcement)) ->
     let by_bytes = (64 << 20) / (options.samples.max(1) * 12);
     let capacity = ((options.profile_rate_hz * 0.5) as usize).min(by_bytes).clamp(16, 65_536);
     let (sink, profiles) = sync_channel::<Profile>(capacity);
-    let truth = SharedPlan::new(
-        MotionPlan::standstill(cell.home_base_from_tcp, 0).map_err(|e| ProcessError::Failed(format!("home pose: {e}")))?,
-    );
+    let truth =
+        SharedPlan::new(MotionPlan::standstill(cell.home_base_from_tcp, 0).map_err(|e| ProcessError::Failed(format!("home pose: {e}")))?);
     let (source, source_json) = match (&options.source, replay) {
         (SourceChoice::Replay(path), Some((profiles, _))) => {
             let samples = profiles.first().map_or(0, |p| p.len());

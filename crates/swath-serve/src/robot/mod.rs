@@ -6,11 +6,13 @@
 //! "speed_mm_s"}` reply when the motion ends (`tick` at or after its end); a motion command while
 //! one runs replies `wrong_state`; bad targets or speeds `bad_args`; `Status` at once.
 
+mod engine;
 mod motion;
 
 use serde::Deserialize;
 use serde_json::{json, Value};
 
+pub use engine::{SimulatedRobot, MOTION_LEAD_NANOS};
 pub use motion::{Motion, MotionRefused, Started};
 
 use crate::kuka::KukaPose;

@@ -20,6 +20,7 @@
 //! - The disk cap reached stops the capture (mode `Idle`, `last_error` says why, the capture is
 //!   kept); a later stop replies `wrong_state` naming that reason.
 
+mod capture_store;
 mod latency;
 mod state;
 mod store;
@@ -33,8 +34,9 @@ use swath_cloud::Profile;
 use swath_geom::{PoseBuffer, PoseBufferConfig};
 
 pub use latency::{LatencyWindow, SyncQuality};
-pub use state::{DeviceState, ExternalCounters, ModeName};
+pub use state::{ExternalCounters, ModeName};
 pub use store::{ExportFormat, ExportSummary, PoseSample, Store, StoreError, StoreStats};
+pub use swath_mqtt::protocol::{DeviceMode, DeviceState, SyncSource, SyncState};
 
 use crate::wire::{args, Command, ErrorCode, Reply};
 
@@ -320,31 +322,34 @@ impl<S: Store> ScannerDevice<S> {
         }
     }
 
-    /// The device state as published now.
+    /// The device state as published now (`<scanner>/state`).
     pub fn device_state(&mut self, now: i64) -> DeviceState {
         let stats = self.store.stats();
+        let sync = match self.latency.quality() {
+            Some(q) => SyncState { source: SyncSource::RobotTime, latency_ms: q.latency_mean_ms, sigma_ms: Some(q.latency_sigma_ms) },
+            None => SyncState { source: SyncSource::Arrival, latency_ms: self.config.latency_nanos as f64 * 1e-6, sigma_ms: None },
+        };
+        let mode = match self.mode {
+            Mode::Idle if self.stopped_because.is_some() => DeviceMode::Error,
+            Mode::Idle => DeviceMode::Idle,
+            Mode::Capturing { .. } | Mode::Stopping { .. } => DeviceMode::Capturing,
+        };
         DeviceState {
-            scanner_id: self.config.scanner_id.clone(),
-            robot_id: self.config.robot_id.clone(),
-            mode: self.mode(),
-            t: now,
-            profiles_held: stats.profiles,
-            points_held: stats.points,
-            poses_held: stats.poses,
+            t_nanos: now,
+            mode,
+            profiles: stats.profiles,
+            points: stats.points,
             profile_rate_hz: self.profile_rate.rate_hz(now),
             pose_rate_hz: self.pose_rate.rate_hz(now),
             pose_age_ms: self.last_pose_arrival.map(|a| (now - a) as f64 * 1e-6),
             interpolation_gaps: stats.interpolation_gaps,
             seq_gaps: stats.seq_gaps,
             unposed_profiles: stats.unposed_profiles,
-            profiler_dropped: self.external.profiler_dropped,
-            bad_robot_states: self.bad_states,
-            bytes_in_memory: stats.bytes_in_memory,
-            bytes_on_disk: stats.bytes_on_disk,
-            sync: self.latency.quality(),
-            latency_ms: self.config.latency_nanos as f64 * 1e-6,
-            link_connected: self.external.link_connected,
-            link_reconnects: self.external.link_reconnects,
+            dropped_profiles: self.external.profiler_dropped,
+            sync,
+            memory_bytes: stats.bytes_in_memory,
+            spill_bytes: stats.bytes_on_disk,
+            reconnects: self.external.link_reconnects,
             last_error: self.last_error.clone(),
         }
     }
@@ -614,8 +619,15 @@ impl<S: Store> ScannerDevice<S> {
 
     fn status(&mut self, now: i64) -> Value {
         let state = self.device_state(now);
+        let stats = self.store.stats();
         json!({
+            "scanner_id": self.config.scanner_id,
+            "robot_id": self.config.robot_id,
+            "mode": self.mode(),
             "state": state,
+            "poses_held": stats.poses,
+            "bad_robot_states": self.bad_states,
+            "link_connected": self.external.link_connected,
             "commands": COMMANDS,
             "cell": self.config.cell,
             "source": self.config.source,

@@ -348,20 +348,21 @@ fn the_device_state_is_periodic_and_on_mode_changes() {
     let states: Vec<DeviceState> = d.drain().into_iter().filter_map(|e| if let Effect::State(s) = e { Some(*s) } else { None }).collect();
     assert_eq!(states.len(), 1);
     let s = &states[0];
-    assert_eq!((s.mode, s.profile_rate_hz, s.pose_rate_hz), (ModeName::Idle, 200.0, 50.0));
-    assert_eq!((s.profiler_dropped, s.bad_robot_states, s.link_reconnects), (3, 1, 1));
+    assert_eq!((s.mode, s.profile_rate_hz, s.pose_rate_hz), (DeviceMode::Idle, 200.0, 50.0));
+    assert_eq!((s.dropped_profiles, s.reconnects), (3, 1));
     assert!((s.pose_age_ms.unwrap() - 12.0).abs() < 1e-9, "{s:?}"); // last state arrived at 1980 + 8 ms
-    let sync = s.sync.unwrap();
-    assert!((sync.latency_mean_ms - 8.0).abs() < 1e-9 && sync.latency_sigma_ms < 1e-9);
+    let sync = s.sync;
+    assert_eq!(sync.source, SyncSource::RobotTime);
+    assert!((sync.latency_ms - 8.0).abs() < 1e-9 && sync.sigma_ms.unwrap() < 1e-9);
     assert!(s.last_error.as_deref().unwrap().contains("NaN"));
     send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "start"})), 2600 * MS);
     let effects = d.drain();
-    assert!(matches!(&effects[0], Effect::State(s) if s.mode == ModeName::Capturing), "{effects:?}");
+    assert!(matches!(&effects[0], Effect::State(s) if s.mode == DeviceMode::Capturing), "{effects:?}");
     d.tick(3000 * MS);
     d.tick(3600 * MS);
     assert_eq!(d.drain().len(), 1, "periodic after the mode change");
     let json = serde_json::to_value(d.device_state(3600 * MS)).unwrap();
-    for key in ["mode", "points_held", "profile_rate_hz", "pose_rate_hz", "pose_age_ms", "interpolation_gaps", "last_error", "sync"] {
+    for key in ["mode", "points", "profile_rate_hz", "pose_rate_hz", "pose_age_ms", "interpolation_gaps", "last_error", "sync"] {
         assert!(json.get(key).is_some(), "{key}");
     }
 }
