@@ -218,16 +218,10 @@ fn capture_a_sweep_export_it_and_rebuild_the_recorded_session() {
 
     // The recorded session, rebuilt by `swath build`, is the exported cloud.
     let rebuilt = out.path().join("rebuilt.ply");
-    let (built, _, stderr) = swath(&["build", &session, "--out", s(&rebuilt)]);
+    let (built, _, stderr) = swath(&["build", &session, "--organised", "--out", s(&rebuilt)]);
     assert!(built, "{stderr}");
-    let again = swath_io::read_cloud_file(&rebuilt).unwrap();
-    assert_eq!(again.positions.len(), cloud.positions.len());
-    let same = again
-        .positions
-        .iter()
-        .zip(&cloud.positions)
-        .all(|(a, b)| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan())));
-    assert!(same, "the rebuilt session differs from the export");
+    let same = std::fs::read(&rebuilt).unwrap() == std::fs::read(dir.join("cloud.ply")).unwrap();
+    assert!(same, "the rebuilt session differs from the export, byte for byte");
 }
 
 #[test]
