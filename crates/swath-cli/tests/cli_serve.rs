@@ -124,6 +124,23 @@ impl TestClient {
         self.wait_reply(device, &json!(id), timeout)
     }
 
+    /// As [`TestClient::call`], sent again (with a new id) every 2 s until a reply comes
+    /// (≤ 30 s): after a broker restart a command may reach a device that has not re-subscribed.
+    fn call_until_replied(&mut self, device: &str, command: &str, args: Value) -> Value {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        loop {
+            self.next_id += 1;
+            let id = format!("t{}", self.next_id);
+            let payload = json!({"command": command, "id": id, "args": args});
+            self.send_raw(&format!("{device}/cmd"), payload.to_string().as_bytes());
+            let topic = format!("{device}/reply");
+            if let Some(reply) = self.wait(&topic, Duration::from_secs(2), |v| v["id"] == json!(id)) {
+                return reply;
+            }
+            assert!(Instant::now() < deadline, "no reply to {command} on {topic} within 30 s");
+        }
+    }
+
     /// The next reply on `<device>/reply` whose id is `id` (JSON, null for bad_json).
     fn wait_reply(&self, device: &str, id: &Value, timeout: Duration) -> Value {
         let topic = format!("{device}/reply");
@@ -142,6 +159,48 @@ impl TestClient {
                     return Some(v);
                 }
             }
+        }
+    }
+}
+
+/// A Mosquitto broker of the test on a free port of 127.0.0.1, without persistence (a restart
+/// forgets every session and subscription: the hard case). Killed on drop.
+/// (swath-testdata's harness replaces this once it is in main.)
+struct TestMosquitto {
+    port: u16,
+    conf: tempfile::NamedTempFile,
+    child: Option<Proc>,
+}
+
+impl TestMosquitto {
+    fn start() -> TestMosquitto {
+        let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+        let conf = tempfile::NamedTempFile::new().unwrap();
+        std::fs::write(conf.path(), format!("listener {port} 127.0.0.1\nallow_anonymous true\npersistence false\n")).unwrap();
+        let mut m = TestMosquitto { port, conf, child: None };
+        m.resume();
+        m
+    }
+
+    fn url(&self) -> String {
+        format!("mqtt://127.0.0.1:{}", self.port)
+    }
+
+    /// Kills the broker (sessions, subscriptions and retained messages are lost).
+    fn stop(&mut self) {
+        self.child = None;
+    }
+
+    /// Starts it again on the same port; returns once the port accepts connections (≤ 10 s).
+    fn resume(&mut self) {
+        let binary = ["/usr/sbin/mosquitto", "/usr/bin/mosquitto"].into_iter().find(|p| std::path::Path::new(p).exists());
+        let binary = binary.expect("mosquitto is not installed (apt-get install mosquitto)");
+        let child = Command::new(binary).arg("-c").arg(self.conf.path()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        self.child = Some(Proc(child));
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while std::net::TcpStream::connect(("127.0.0.1", self.port)).is_err() {
+            assert!(Instant::now() < deadline, "mosquitto did not listen on {} within 10 s", self.port);
+            std::thread::sleep(Duration::from_millis(20));
         }
     }
 }
@@ -275,4 +334,59 @@ fn an_unreachable_broker_stops_the_process_with_its_url() {
     assert!(started.elapsed() < Duration::from_secs(15));
     let (ok, _, stderr) = swath(&["serve", "--broker", &url]);
     assert!(!ok && stderr.contains(&url), "{stderr}");
+}
+
+#[test]
+fn a_broker_restart_mid_capture_loses_no_profile_and_no_pose() {
+    let mut broker = TestMosquitto::start();
+    let url = broker.url();
+    let (scanner, robot) = ("scan-restart", "robot-restart");
+    let (_serve, _) = start(&["serve", "--broker", &url, "--scanner-id", scanner, "--robot-id", robot, "--scene", "steel-node"]);
+    let (_robot, _) = start(&["robot-sim", "--broker", &url, "--robot-id", robot]);
+    let mut c = TestClient::connect(&url, &topics(scanner, robot));
+    let home = home(&mut c, robot);
+    c.wait(&format!("{scanner}/state"), T, |v| v["pose_rate_hz"].as_f64().unwrap_or(0.0) > 20.0).expect("pose stream");
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    let mut target = home.clone();
+    target["X"] = json!(home["X"].as_f64().unwrap() + 60.0);
+    // 60 mm at 20 mm/s: 3 s of motion; the broker is away for 1.5 s of it.
+    ok(&c.call(robot, "Status", json!({}), T));
+    c.send_raw(
+        &format!("{robot}/cmd"),
+        json!({"command": "MoveLinear", "id": "sweep", "args": {"target": target, "speed_mm_s": 20.0}}).to_string().as_bytes(),
+    );
+    std::thread::sleep(Duration::from_millis(800));
+    broker.stop();
+    std::thread::sleep(Duration::from_millis(1500));
+    broker.resume();
+    // Wait for the motion's end (the reply itself may have gone out before this client
+    // re-subscribed), then for the robot's resend of the outage.
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let status = c.call_until_replied(robot, "Status", json!({}));
+        if ok(&status)["busy"] == false {
+            break;
+        }
+        assert!(Instant::now() < deadline, "the robot is still moving: {status}");
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    std::thread::sleep(Duration::from_secs(3));
+    ok(&c.call_until_replied(scanner, "Status", json!({})));
+    let stopped = c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T);
+    ok(&stopped);
+    let out = tempfile::tempdir().unwrap();
+    let exported = c.call(scanner, "ExportPointCloud", json!({"dir": out.path(), "formats": ["ply"]}), T);
+    let exported = ok(&exported).clone();
+    eprintln!("broker restart: {exported}");
+    assert!(exported["profiles"].as_u64().unwrap() > 400, "{exported}");
+    assert_eq!(exported["unposed_profiles"], 0, "{exported}");
+    assert_eq!(exported["seq_gaps"], 0, "{exported}");
+    let status = c.call(scanner, "Status", json!({}), T);
+    assert!(ok(&status)["state"]["reconnects"].as_u64().unwrap() >= 1, "{status}");
+    let truth = swath_simcell::steel_node_scene(&swath_simcell::steel_node_cell().unwrap()).unwrap();
+    let cloud = swath_io::read_cloud_file(&out.path().join("cloud.ply")).unwrap();
+    let points: Vec<[f32; 3]> = cloud.positions.iter().copied().filter(|p| p.iter().all(|v| v.is_finite())).collect();
+    let stats = swath_mesh::distance::stats(&swath_mesh::distance::distances_to_mesh(&truth.mesh, &points).unwrap());
+    eprintln!("broker restart: {} points, RMS {:.4} mm, P99 {:.4} mm", points.len(), stats.rms_mm, stats.p99_mm);
+    assert!(stats.rms_mm < 0.2 && stats.p99_mm < 0.5, "{stats:?}");
 }
