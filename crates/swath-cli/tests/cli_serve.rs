@@ -390,3 +390,112 @@ fn a_broker_restart_mid_capture_loses_no_profile_and_no_pose() {
     eprintln!("broker restart: {} points, RMS {:.4} mm, P99 {:.4} mm", points.len(), stats.rms_mm, stats.p99_mm);
     assert!(stats.rms_mm < 0.2 && stats.p99_mm < 0.5, "{stats:?}");
 }
+
+/// Resident memory of a child process, MB (Linux /proc).
+fn rss_mb(proc: &Proc) -> f64 {
+    let status = std::fs::read_to_string(format!("/proc/{}/status", proc.0.id())).expect("/proc status");
+    let kb: f64 = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .expect("VmRSS");
+    kb / 1024.0
+}
+
+/// 16 kHz × 3200-sample synthetic profiles with capture off: memory stays flat for `secs`.
+fn memory_stays_bounded_with_capture_off(secs: u64) {
+    let (serve, line) = start(&[
+        "serve",
+        "--listen",
+        "127.0.0.1:0",
+        "--scanner-id",
+        "scan-mem",
+        "--robot-id",
+        "robot-mem",
+        "--scene",
+        "synthetic",
+        "--profile-rate",
+        "16000",
+        "--samples",
+        "3200",
+    ]);
+    let url = line["broker"].as_str().unwrap().to_string();
+    let c = TestClient::connect(&url, &["scan-mem/state".to_string()]);
+    std::thread::sleep(Duration::from_secs(3));
+    let start_mb = rss_mb(&serve);
+    let mut peak = start_mb;
+    let began = Instant::now();
+    while began.elapsed() < Duration::from_secs(secs) {
+        std::thread::sleep(Duration::from_millis(500));
+        peak = peak.max(rss_mb(&serve));
+    }
+    // The newest states (older ones wait in the channel): the rate the device reports now.
+    let mut state = c.wait("scan-mem/state", T, |_| true).expect("state");
+    while let Some(newer) = c.wait("scan-mem/state", Duration::from_millis(50), |_| true) {
+        state = newer;
+    }
+    let rate = state["profile_rate_hz"].as_f64().unwrap();
+    eprintln!("capture off, 16 kHz x 3200 for {secs} s: RSS {start_mb:.0} MB after 3 s, peak {peak:.0} MB; state: {rate:.0} profiles/s, {} dropped", state["dropped_profiles"]);
+    assert!(peak - start_mb < 64.0 && peak < 400.0, "memory grew: {start_mb:.0} → {peak:.0} MB");
+    assert!(rate > 1000.0, "{state}");
+}
+
+#[test]
+fn memory_stays_bounded_at_16_khz_with_capture_off_10_s() {
+    memory_stays_bounded_with_capture_off(10);
+}
+
+#[test]
+#[ignore = "60 s: cargo test --release -p swath-cli --test cli_serve -- --ignored memory_stays_bounded_at_16_khz_with_capture_off_60_s"]
+fn memory_stays_bounded_at_16_khz_with_capture_off_60_s() {
+    memory_stays_bounded_with_capture_off(60);
+}
+
+#[test]
+fn a_capture_spills_to_disk_and_stops_at_the_cap_keeping_what_it_holds() {
+    let spill = tempfile::tempdir().unwrap();
+    let (serve, line) = start(&[
+        "serve",
+        "--listen",
+        "127.0.0.1:0",
+        "--scanner-id",
+        "scan-cap",
+        "--robot-id",
+        "robot-cap",
+        "--scene",
+        "synthetic",
+        "--profile-rate",
+        "2000",
+        "--samples",
+        "3200",
+        "--spill-dir",
+        s(spill.path()),
+        "--disk-cap-gb",
+        "0.5",
+    ]);
+    let url = line["broker"].as_str().unwrap().to_string();
+    let (_robot, _) = start(&["robot-sim", "--broker", &url, "--robot-id", "robot-cap"]);
+    let mut c = TestClient::connect(&url, &topics("scan-cap", "robot-cap"));
+    ok(&c.call("scan-cap", "CapturePointCloud", json!({"action": "start"}), T));
+    let began = Instant::now();
+    let capped =
+        c.wait("scan-cap/state", Duration::from_secs(60), |v| v["mode"] == "error").expect("the disk cap stops the capture within 60 s");
+    let peak = rss_mb(&serve);
+    eprintln!(
+        "capture on, 2 kHz x 3200, cap 0.5 GB (memory 256 MiB, then spilled): stopped after {:.1} s, RSS {peak:.0} MB: {capped}",
+        began.elapsed().as_secs_f64()
+    );
+    assert!(capped["last_error"].as_str().unwrap().contains("disk cap"), "{capped}");
+    assert!(capped["spill_bytes"].as_u64().unwrap() > 200_000_000, "{capped}");
+    assert!(peak < 700.0, "RSS {peak:.0} MB");
+    let r = c.call("scan-cap", "CapturePointCloud", json!({"action": "stop"}), T);
+    assert_eq!(code(&r), "wrong_state");
+    assert!(r["error"]["message"].as_str().unwrap().contains("disk cap"), "{r}");
+    let held = c.call("scan-cap", "Status", json!({}), T);
+    assert!(ok(&held)["state"]["profiles"].as_u64().unwrap() > 5000, "{held}");
+    let cleared = c.call("scan-cap", "ClearPointCloud", json!({}), T);
+    ok(&cleared);
+    let state = c.wait("scan-cap/state", T, |v| v["mode"] == "idle").expect("idle after clear");
+    assert_eq!(state["spill_bytes"], 0, "{state}");
+}
