@@ -2,6 +2,7 @@
 //! child processes of the built binary, driven by an independent MQTT client (rumqttc, not
 //! Swath's link). Ground truth: the twin's steel-node mesh, placed by cells/steel-node.toml.
 //! Every wait has a timeout; the children are killed when a test ends, pass or fail.
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
 mod common;
 

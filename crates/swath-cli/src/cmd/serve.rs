@@ -84,7 +84,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     if !(args.profile_rate > 0.0 && args.profile_rate.is_finite()) || args.samples == 0 {
         bail!("--profile-rate must be > 0 and --samples ≥ 1 (got {} and {})", args.profile_rate, args.samples);
     }
-    if !(args.disk_cap_gb > 0.0) || !(args.latency_ms.is_finite()) {
+    if !(args.disk_cap_gb.is_finite() && args.disk_cap_gb > 0.0 && args.latency_ms.is_finite()) {
         bail!("--disk-cap-gb must be > 0 and --latency-ms finite");
     }
     let cell = match &args.cell {

@@ -183,7 +183,7 @@ fn captures_accumulate_until_cleared() {
         stream(&mut d, t0 + 100 * MS, t0 + 200 * MS);
     }
     let r = replies(&mut d);
-    assert_eq!(result(&r.last().unwrap())["profiles"], 40);
+    assert_eq!(result(r.last().unwrap())["profiles"], 40);
     assert_eq!(result(&r[2])["continued_profiles"], 20);
     // No robot state went into the store twice.
     let mut stamps: Vec<i64> = d.store().poses.iter().map(|p| p.source_nanos.unwrap()).collect();
