@@ -500,3 +500,27 @@ fn a_capture_spills_to_disk_and_stops_at_the_cap_keeping_what_it_holds() {
     let state = c.wait("scan-cap/state", T, |v| v["mode"] == "idle").expect("idle after clear");
     assert_eq!(state["spill_bytes"], 0, "{state}");
 }
+
+#[test]
+fn a_recorded_session_is_served_in_place_of_the_simulated_profiler() {
+    let out = tempfile::tempdir().unwrap();
+    let session = out.path().join("sweep.mcap");
+    let (ok_sim, _, stderr) = swath(&["simulate", "--out", s(&session), "--sweeps", "0", "--samples", "200", "--spacing-mm", "2"]);
+    assert!(ok_sim, "{stderr}");
+    let (scanner, robot) = ("scan-replay", "robot-replay");
+    let (_serve, line) =
+        start(&["serve", "--listen", "127.0.0.1:0", "--scanner-id", scanner, "--robot-id", robot, "--replay", s(&session)]);
+    let url = line["broker"].as_str().unwrap().to_string();
+    let (_robot, _) = start(&["robot-sim", "--broker", &url, "--robot-id", robot]);
+    let mut c = TestClient::connect(&url, &topics(scanner, robot));
+    let status = c.call(scanner, "Status", json!({}), T);
+    assert_eq!(ok(&status)["source"]["kind"], "replay", "{status}");
+    c.wait(&format!("{scanner}/state"), T, |v| v["pose_rate_hz"].as_f64().unwrap_or(0.0) > 20.0).expect("pose stream");
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    std::thread::sleep(Duration::from_millis(1500));
+    let stopped = c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T);
+    let held = ok(&stopped)["profiles"].as_u64().unwrap();
+    // The session's profiles come at their recorded pace (100 mm/s, 2 mm apart: 50 a second).
+    assert!((50..=110).contains(&held), "{stopped}");
+    assert_eq!(ok(&stopped)["unposed_profiles"], 0, "{stopped}");
+}

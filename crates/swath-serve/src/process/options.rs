@@ -41,7 +41,7 @@ pub enum SourceChoice {
     SteelNode,
     /// The synthetic profiler (no ray casting; a flat line at the stand-off), for load tests.
     Synthetic,
-    /// A recorded session's profiles, restamped to now and served at their recorded pace.
+    /// A recorded session's profiles, restamped to now and served at their recorded pace, in a loop.
     Replay(PathBuf),
 }
 

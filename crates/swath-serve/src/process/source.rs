@@ -57,7 +57,9 @@ pub fn synthetic(rate_hz: f64, samples: usize, sink: SyncSender<Profile>) -> Res
     Ok(ProfileSource::Synthetic(p))
 }
 
-/// A session's profiles replayed once, restamped so the first is now, at the recorded pace.
+/// A session's profiles replayed in a loop, like a sensor that keeps measuring: restamped so the
+/// first is now, at the recorded pace, each round after the last (one mean period later), and
+/// renumbered so `seq` keeps counting up.
 pub struct Replay {
     dropped: Arc<AtomicU64>,
     stop: Arc<AtomicBool>,
@@ -69,7 +71,7 @@ impl Drop for Replay {
     }
 }
 
-/// Replays `profiles` (a session's, in order) into `sink`.
+/// Replays `profiles` (a session's, in order) into `sink`, round after round.
 pub fn replay(profiles: Vec<Profile>, sink: SyncSender<Profile>) -> Result<ProfileSource, ProcessError> {
     let dropped = Arc::new(AtomicU64::new(0));
     let stop = Arc::new(AtomicBool::new(false));
@@ -77,24 +79,33 @@ pub fn replay(profiles: Vec<Profile>, sink: SyncSender<Profile>) -> Result<Profi
     std::thread::Builder::new()
         .name("swath-replay".to_string())
         .spawn(move || {
-            let Some(first) = profiles.first().map(|p| p.stamp_nanos) else { return };
+            let (Some(first), Some(last)) = (profiles.first().map(|p| p.stamp_nanos), profiles.last().map(|p| p.stamp_nanos)) else {
+                return;
+            };
+            let n = profiles.len() as i64;
+            let period = if n > 1 { (last - first) / (n - 1) } else { 10_000_000 };
+            let round_nanos = last - first + period.max(1);
             let start = swath_mqtt::now_nanos();
-            for mut p in profiles {
-                if s.load(Ordering::Relaxed) {
-                    return;
-                }
-                let at = start + (p.stamp_nanos - first);
-                let wait = at - swath_mqtt::now_nanos();
-                if wait > 0 {
-                    std::thread::sleep(Duration::from_nanos(wait as u64));
-                }
-                p.stamp_nanos = at;
-                match sink.try_send(p) {
-                    Ok(()) => {}
-                    Err(TrySendError::Full(_)) => {
-                        d.fetch_add(1, Ordering::Relaxed);
+            for round in 0i64.. {
+                for (i, p) in profiles.iter().enumerate() {
+                    if s.load(Ordering::Relaxed) {
+                        return;
                     }
-                    Err(TrySendError::Disconnected(_)) => return,
+                    let at = start + round * round_nanos + (p.stamp_nanos - first);
+                    let wait = at - swath_mqtt::now_nanos();
+                    if wait > 0 {
+                        std::thread::sleep(Duration::from_nanos(wait as u64));
+                    }
+                    let mut p = p.clone();
+                    p.stamp_nanos = at;
+                    p.seq = (round * n) as u64 + i as u64;
+                    match sink.try_send(p) {
+                        Ok(()) => {}
+                        Err(TrySendError::Full(_)) => {
+                            d.fetch_add(1, Ordering::Relaxed);
+                        }
+                        Err(TrySendError::Disconnected(_)) => return,
+                    }
                 }
             }
         })

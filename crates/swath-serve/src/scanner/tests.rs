@@ -326,6 +326,7 @@ fn the_disk_cap_stops_the_capture_and_keeps_it() {
     let states: Vec<DeviceState> = d.drain().into_iter().filter_map(|e| if let Effect::State(s) = e { Some(*s) } else { None }).collect();
     let last = states.last().unwrap();
     assert!(last.last_error.as_deref().unwrap().contains("disk cap reached"), "{last:?}");
+    assert_eq!(last.mode, DeviceMode::Error, "published at once, as an error mode");
     send(&mut d, cmd("CapturePointCloud", "2", json!({"action": "stop"})), 100 * MS);
     let r = one_reply(&mut d);
     assert_eq!(r.code(), Some(ErrorCode::WrongState));
@@ -333,6 +334,8 @@ fn the_disk_cap_stops_the_capture_and_keeps_it() {
     let dir = tempfile::tempdir().unwrap();
     send(&mut d, cmd("ExportPointCloud", "3", json!({"dir": dir.path(), "formats": ["ply"]})), 100 * MS);
     assert_eq!(result(&one_reply(&mut d))["profiles"], 5);
+    send(&mut d, cmd("ClearPointCloud", "4", json!({})), 100 * MS);
+    assert_eq!(d.device_state(100 * MS).mode, DeviceMode::Idle, "a clear ends the error mode");
 }
 
 #[test]
