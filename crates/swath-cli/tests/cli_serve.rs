@@ -70,6 +70,7 @@ fn cell(scanner: &str, robot: &str, serve_extra: &[&str]) -> Cell {
 struct TestClient {
     client: Client,
     rx: Receiver<(String, Vec<u8>)>,
+    backlog: std::cell::RefCell<std::collections::VecDeque<(String, Vec<u8>)>>,
     next_id: u32,
 }
 
@@ -84,6 +85,9 @@ impl TestClient {
         options.set_keep_alive(Duration::from_secs(5));
         options.set_max_packet_size(4 << 20, 4 << 20);
         let (client, mut connection) = Client::new(options, 1000);
+        let mut network = rumqttc::NetworkOptions::new();
+        network.set_tcp_nodelay(true);
+        connection.eventloop.set_network_options(network);
         let (tx, rx) = channel();
         let (ready_tx, ready) = channel();
         let (subscriber, topics) = (client.clone(), topics.to_vec());
@@ -109,7 +113,7 @@ impl TestClient {
             }
         });
         ready.recv_timeout(Duration::from_secs(20)).expect("the test client did not subscribe within 20 s");
-        TestClient { client, rx, next_id: 0 }
+        TestClient { client, rx, backlog: Default::default(), next_id: 0 }
     }
 
     fn send_raw(&self, topic: &str, payload: &[u8]) {
@@ -148,18 +152,27 @@ impl TestClient {
         self.wait(&topic, timeout, |v| v["id"] == *id).unwrap_or_else(|| panic!("no reply {id} on {topic} within {timeout:?}"))
     }
 
-    /// The next message on `topic` that `pred` accepts.
+    /// The next message on `topic` that `pred` accepts; messages it passes over are kept for
+    /// later waits (replies of several devices may come in any order).
     fn wait(&self, topic: &str, timeout: Duration, pred: impl Fn(&Value) -> bool) -> Option<Value> {
+        let parse =
+            |t: &str, payload: &[u8]| -> Value { serde_json::from_slice(payload).unwrap_or_else(|e| panic!("{t}: not JSON ({e})")) };
+        let mut backlog = self.backlog.borrow_mut();
+        if let Some(i) = backlog.iter().position(|(t, p)| t == topic && pred(&parse(t, p))) {
+            let (t, p) = backlog.remove(i).expect("index from position");
+            return Some(parse(&t, &p));
+        }
         let deadline = Instant::now() + timeout;
         loop {
             let left = deadline.checked_duration_since(Instant::now())?;
             let (t, payload) = self.rx.recv_timeout(left).ok()?;
-            if t == topic {
-                let v: Value = serde_json::from_slice(&payload).unwrap_or_else(|e| panic!("{t}: not JSON ({e})"));
-                if pred(&v) {
-                    return Some(v);
-                }
+            if t == topic && pred(&parse(&t, &payload)) {
+                return Some(parse(&t, &payload));
             }
+            if backlog.len() == 10_000 {
+                backlog.pop_front();
+            }
+            backlog.push_back((t, payload));
         }
     }
 }
@@ -177,7 +190,8 @@ impl TestMosquitto {
     fn start() -> TestMosquitto {
         let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
         let conf = tempfile::NamedTempFile::new().unwrap();
-        std::fs::write(conf.path(), format!("listener {port} 127.0.0.1\nallow_anonymous true\npersistence false\n")).unwrap();
+        std::fs::write(conf.path(), format!("listener {port} 127.0.0.1\nallow_anonymous true\npersistence false\nset_tcp_nodelay true\n"))
+            .unwrap();
         let mut m = TestMosquitto { port, conf, child: None };
         m.resume();
         m
@@ -523,4 +537,89 @@ fn a_recorded_session_is_served_in_place_of_the_simulated_profiler() {
     // The session's profiles come at their recorded pace (100 mm/s, 2 mm apart: 50 a second).
     assert!((50..=110).contains(&held), "{stopped}");
     assert_eq!(ok(&stopped)["unposed_profiles"], 0, "{stopped}");
+}
+
+/// Eight robots and eight scanners on one Mosquitto, every pair capturing at once.
+fn eight_cells(profile_rate: &str, samples: &str) {
+    let broker = TestMosquitto::start();
+    let url = broker.url();
+    let ids: Vec<(String, String)> = (1..=8).map(|k| (format!("scanner{k}"), format!("robot{k}"))).collect();
+    let mut procs = Vec::new();
+    for (scanner, robot) in &ids {
+        let args = [
+            "serve",
+            "--broker",
+            &url,
+            "--scanner-id",
+            scanner,
+            "--robot-id",
+            robot,
+            "--scene",
+            "steel-node",
+            "--profile-rate",
+            profile_rate,
+            "--samples",
+            samples,
+        ];
+        procs.push(start(&args).0);
+        procs.push(start(&["robot-sim", "--broker", &url, "--robot-id", robot]).0);
+    }
+    let topics: Vec<String> = ids.iter().flat_map(|(s, r)| topics(s, r)).collect();
+    let mut c = TestClient::connect(&url, &topics);
+    // Command latency: a Status round trip to each device.
+    let mut latencies_ms = Vec::new();
+    for (scanner, robot) in &ids {
+        for device in [scanner, robot] {
+            let t0 = Instant::now();
+            ok(&c.call(device, "Status", json!({}), T));
+            latencies_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    let home = home(&mut c, &ids[0].1);
+    for (scanner, _) in &ids {
+        ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    }
+    let mut target = home.clone();
+    target["X"] = json!(home["X"].as_f64().unwrap() + 60.0);
+    let began = Instant::now();
+    for (k, (_, robot)) in ids.iter().enumerate() {
+        let payload = json!({"command": "MoveLinear", "id": format!("sweep{k}"), "args": {"target": target, "speed_mm_s": 60.0}});
+        c.send_raw(&format!("{robot}/cmd"), payload.to_string().as_bytes());
+    }
+    for (k, (_, robot)) in ids.iter().enumerate() {
+        ok(&c.wait_reply(robot, &json!(format!("sweep{k}")), T));
+    }
+    let sweep_s = began.elapsed().as_secs_f64();
+    let out = tempfile::tempdir().unwrap();
+    let mut total_profiles = 0;
+    for (scanner, _) in &ids {
+        let stopped = c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T);
+        ok(&stopped);
+        let dir = out.path().join(scanner);
+        let exported = c.call(scanner, "ExportPointCloud", json!({"dir": dir, "formats": ["ply"]}), T);
+        let e = ok(&exported);
+        assert!(e["profiles"].as_u64().unwrap() > 0, "{scanner}: {exported}");
+        assert_eq!(e["unposed_profiles"], 0, "{scanner}: {exported}");
+        assert_eq!(e["seq_gaps"], 0, "{scanner}: {exported}");
+        total_profiles += e["profiles"].as_u64().unwrap();
+    }
+    latencies_ms.sort_by(f64::total_cmp);
+    let median = latencies_ms[latencies_ms.len() / 2];
+    let max = latencies_ms[latencies_ms.len() - 1];
+    eprintln!(
+        "eight cells on one Mosquitto: Status round trip median {median:.1} ms, max {max:.1} ms (16 devices); \
+         8 sweeps at once in {sweep_s:.2} s, {total_profiles} profiles captured, 8 x 50 robot states/s, 0 unposed, 0 seq gaps"
+    );
+    drop(procs);
+}
+
+#[test]
+fn eight_cells_capture_at_once_on_one_broker_light() {
+    eight_cells("50", "200");
+}
+
+#[test]
+#[ignore = "16 processes ray casting 200 Hz x 800 on one machine: cargo test --release -p swath-cli --test cli_serve -- --ignored eight_cells_capture_at_once_on_one_broker_full"]
+fn eight_cells_capture_at_once_on_one_broker_full() {
+    eight_cells("200", "800");
 }

@@ -216,6 +216,8 @@ impl Link {
         let (client, mut connection) = Client::new(options, config.queue_capacity);
         let mut network = NetworkOptions::new();
         network.set_connection_timeout(config.connect_timeout.as_secs().max(1));
+        // Small messages at once: without it Nagle and delayed ACKs add ~40 ms a hop to a command's round trip.
+        network.set_tcp_nodelay(true);
         connection.eventloop.set_network_options(network);
         let (events, receiver) = sync_channel(config.incoming_capacity);
         let shared = Arc::new(Shared::default());
