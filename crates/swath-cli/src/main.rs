@@ -80,6 +80,10 @@ enum Command {
     /// Ultrasonic thickness: `ascan` per trace of a pulse-echo A-scan record.
     #[command(subcommand)]
     Thickness(cmd::thickness::ThicknessCommand),
+    /// The scanner as an MQTT device (embedded broker by default): capture, export, state.
+    Serve(cmd::serve::Args),
+    /// A simulated robot on an MQTT broker: MoveLinear, RunPath, its state at 50 Hz.
+    RobotSim(cmd::robot_sim::Args),
 }
 
 fn main() -> ExitCode {
@@ -127,6 +131,8 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Seams(args) => cmd::seams::run(&args, json),
         Command::Measure(command) => cmd::measure::run(&command, json),
         Command::Thickness(command) => cmd::thickness::run(&command, json),
+        Command::Serve(args) => cmd::serve::run(&args, json),
+        Command::RobotSim(args) => cmd::robot_sim::run(&args, json),
     }
 }
 

@@ -22,6 +22,8 @@ pub mod register_multiway;
 pub mod render;
 pub mod shapes;
 pub mod seams;
+pub mod robot_sim;
+pub mod serve;
 pub mod simulate;
 pub mod smooth;
 pub mod thickness;
