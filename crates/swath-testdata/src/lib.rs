@@ -6,12 +6,48 @@
 //!
 //! * the real captures beside the project root, `../shared/data/real/<name>/` ([`real_data`]);
 //! * a Python with Open3D 0.20, the independent reader of the file-format checks, named by
-//!   `SWATH_PYTHON` ([`open3d_python`]).
+//!   `SWATH_PYTHON` ([`open3d_python`]);
+//! * the networked cell's test infrastructure: a real Mosquitto broker per test ([`mosquitto`]:
+//!   ACL, passwords, TLS with a throw-away CA from [`tls`], restart on the same port) and an
+//!   independent MQTT client, paho-mqtt 2.x in the same Python ([`paho`]).
 
 use std::path::PathBuf;
 
+pub mod mosquitto;
+pub mod paho;
+pub mod tls;
+
+pub use mosquitto::{Mosquitto, MosquittoConfig, MosquittoTls};
+pub use paho::Paho;
+pub use tls::TestCa;
+
+/// Why test infrastructure could not be set up or used: a missing program (with the command that
+/// installs it), a broker that would not start (with its log), a client that failed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SupportError(String);
+
+impl SupportError {
+    /// An error with this message.
+    pub fn new(message: impl Into<String>) -> SupportError {
+        SupportError(message.into())
+    }
+
+    /// The message.
+    pub fn message(&self) -> &str {
+        &self.0
+    }
+}
+
+impl std::fmt::Display for SupportError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SupportError {}
+
 /// The workspace root (two levels above this crate).
-fn workspace_root() -> PathBuf {
+pub fn workspace_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
