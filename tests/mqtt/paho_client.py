@@ -16,9 +16,10 @@ exit 0 when it did what was asked, 2 when the broker refused the connection or i
   sub --topic T [--topic T2 ...] [--count N] [--listen S]
       subscribe, print {"granted": [reason codes], "messages": [{"topic", "payload"}]} after N
       messages or S seconds.
-  pub --topic T --payload BYTES [--retain]
-      publish at QoS 1, print {"published": true, "reason_code": n} (n is the PUBACK reason code,
-      MQTT 5 only; 0 means accepted, 135 not authorised).
+  pub --topic T [--topic T2 ...] --payload BYTES [--retain]
+      publish at QoS 1 on each topic in turn, print {"published": true, "reason_code": n} (n is
+      the last PUBACK's reason code, MQTT 5 only: 0 accepted, 16 accepted but nobody subscribed,
+      135 not authorised; always 0 in 3.1.1).
 
 Connection options (all sub-commands): --host --port --username --password --ca FILE (TLS,
 verifying the broker against that CA) --protocol 311|5 --client-id --timeout S.
@@ -204,7 +205,8 @@ def run(opts):
                 "messages": [{"topic": t, "payload": text(p), "retain": r} for t, p, r in msgs],
             }
         if opts.action == "pub":
-            rc = s.publish(opts.topic, opts.payload.encode(), retain=opts.retain)
+            for topic in opts.topic:
+                rc = s.publish(topic, opts.payload.encode(), retain=opts.retain)
             return {"published": True, "reason_code": rc}
     finally:
         s.close()
@@ -238,7 +240,7 @@ def parser():
     b.add_argument("--count", type=int, default=1)
     b.add_argument("--listen", type=float, default=2.0, help="seconds to listen at most")
     u = sub.add_parser("pub")
-    u.add_argument("--topic", required=True)
+    u.add_argument("--topic", action="append", required=True)
     u.add_argument("--payload", required=True)
     u.add_argument("--retain", action="store_true")
     return p

@@ -66,12 +66,9 @@ pub struct Mosquitto {
 /// # Errors
 /// When 127.0.0.1 cannot be bound.
 pub fn free_port() -> Result<u16, SupportError> {
-    let listener = TcpListener::bind("127.0.0.1:0")
-        .map_err(|e| SupportError::new(format!("cannot bind 127.0.0.1:0 for a free port: {e}")))?;
-    let port = listener
-        .local_addr()
-        .map_err(|e| SupportError::new(format!("no local address: {e}")))?
-        .port();
+    let listener =
+        TcpListener::bind("127.0.0.1:0").map_err(|e| SupportError::new(format!("cannot bind 127.0.0.1:0 for a free port: {e}")))?;
+    let port = listener.local_addr().map_err(|e| SupportError::new(format!("no local address: {e}")))?.port();
     Ok(port)
 }
 
@@ -102,13 +99,8 @@ fn mosquitto_passwd() -> Result<PathBuf, SupportError> {
 
 /// A program by name on `PATH`, else the first existing fallback.
 pub(crate) fn find_program(name: &str, fallbacks: &[&str]) -> Option<PathBuf> {
-    let on_path = std::env::var_os("PATH")
-        .map(|p| std::env::split_paths(&p).map(|d| d.join(name)).collect::<Vec<_>>())
-        .unwrap_or_default();
-    on_path
-        .into_iter()
-        .chain(fallbacks.iter().map(PathBuf::from))
-        .find(|p| p.is_file())
+    let on_path = std::env::var_os("PATH").map(|p| std::env::split_paths(&p).map(|d| d.join(name)).collect::<Vec<_>>()).unwrap_or_default();
+    on_path.into_iter().chain(fallbacks.iter().map(PathBuf::from)).find(|p| p.is_file())
 }
 
 impl Mosquitto {
@@ -194,9 +186,7 @@ impl Mosquitto {
     pub fn stop(&mut self) -> Result<(), SupportError> {
         if let Some(mut child) = self.child.take() {
             let _ = child.kill();
-            child
-                .wait()
-                .map_err(|e| SupportError::new(format!("mosquitto would not die: {e}")))?;
+            child.wait().map_err(|e| SupportError::new(format!("mosquitto would not die: {e}")))?;
         }
         Ok(())
     }
@@ -264,8 +254,7 @@ impl Mosquitto {
         for line in &self.config.extra {
             let _ = writeln!(conf, "{line}");
         }
-        fs::write(self.conf_path(), conf)
-            .map_err(|e| SupportError::new(format!("cannot write the mosquitto conf: {e}")))
+        fs::write(self.conf_path(), conf).map_err(|e| SupportError::new(format!("cannot write the mosquitto conf: {e}")))
     }
 
     fn spawn(&mut self) -> Result<(), SupportError> {
@@ -284,9 +273,7 @@ impl Mosquitto {
             .append(true)
             .open(self.log_path())
             .map_err(|e| SupportError::new(format!("cannot open the mosquitto log: {e}")))?;
-        let log_err = log
-            .try_clone()
-            .map_err(|e| SupportError::new(format!("cannot share the mosquitto log: {e}")))?;
+        let log_err = log.try_clone().map_err(|e| SupportError::new(format!("cannot share the mosquitto log: {e}")))?;
         let child = Command::new(&binary)
             .arg("-c")
             .arg(self.conf_path())
@@ -294,9 +281,7 @@ impl Mosquitto {
             .stdout(log)
             .stderr(log_err)
             .spawn()
-            .map_err(|e| {
-                SupportError::new(format!("cannot run {} ({e}): {APT_HINT}", binary.display()))
-            })?;
+            .map_err(|e| SupportError::new(format!("cannot run {} ({e}): {APT_HINT}", binary.display())))?;
         self.child = Some(child);
         self.starts += 1;
         self.wait_accepting()

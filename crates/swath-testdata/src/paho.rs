@@ -61,14 +61,7 @@ pub type Output = Value;
 impl Paho {
     /// An anonymous plain-TCP client of 127.0.0.1:`port`, 10 s per exchange.
     pub fn new(port: u16) -> Paho {
-        Paho {
-            host: "127.0.0.1".into(),
-            port,
-            login: None,
-            ca: None,
-            mqtt5: false,
-            timeout: Duration::from_secs(10),
-        }
+        Paho { host: "127.0.0.1".into(), port, login: None, ca: None, mqtt5: false, timeout: Duration::from_secs(10) }
     }
 
     /// The same client logging in as `user` with `password`.
@@ -142,12 +135,24 @@ impl Paho {
     }
 
     /// Publishes at QoS 1: `{"published": true, "reason_code": n}` (n from the PUBACK, MQTT 5
-    /// only: 0 accepted, 135 not authorised).
+    /// only: 0 accepted, 16 accepted with no subscriber, 135 not authorised; 0 in 3.1.1).
     ///
     /// # Errors
     /// As [`Paho::command`].
     pub fn publish(&self, topic: &str, payload: &str, retain: bool) -> Result<Value, SupportError> {
-        let mut args = vec!["pub", "--topic", topic, "--payload", payload];
+        self.publish_all(&[topic], payload, retain)
+    }
+
+    /// Publishes the same payload on each topic in turn (one connection); the reason code is the
+    /// last PUBACK's.
+    ///
+    /// # Errors
+    /// As [`Paho::command`].
+    pub fn publish_all(&self, topics: &[&str], payload: &str, retain: bool) -> Result<Value, SupportError> {
+        let mut args = vec!["pub", "--payload", payload];
+        for t in topics {
+            args.extend(["--topic", t]);
+        }
         if retain {
             args.push("--retain");
         }
@@ -184,10 +189,7 @@ impl Paho {
         if self.mqtt5 {
             cmd.args(["--protocol", "5"]);
         }
-        let out = cmd
-            .args(action)
-            .output()
-            .map_err(|e| SupportError::new(format!("cannot run {python}: {e}")))?;
+        let out = cmd.args(action).output().map_err(|e| SupportError::new(format!("cannot run {python}: {e}")))?;
         let stdout = String::from_utf8_lossy(&out.stdout);
         let stderr = String::from_utf8_lossy(&out.stderr);
         if stderr.contains("No module named 'paho'") {

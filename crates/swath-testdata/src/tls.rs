@@ -27,13 +27,11 @@ impl TestCa {
     /// `openssl` missing (with the apt command) or failing (with its output).
     pub fn generate(dir: &Path) -> Result<TestCa, SupportError> {
         let openssl = find_program("openssl", &["/usr/bin/openssl"]).ok_or_else(|| {
-            SupportError::new("the openssl CLI is not installed: the TLS tests make their certificates with it (apt-get install -y openssl)")
+            SupportError::new(
+                "the openssl CLI is not installed: the TLS tests make their certificates with it (apt-get install -y openssl)",
+            )
         })?;
-        let ca = TestCa {
-            ca_cert: dir.join("ca.crt"),
-            server_cert: dir.join("server.crt"),
-            server_key: dir.join("server.key"),
-        };
+        let ca = TestCa { ca_cert: dir.join("ca.crt"), server_cert: dir.join("server.crt"), server_key: dir.join("server.key") };
         let ca_key = dir.join("ca.key");
         let csr = dir.join("server.csr");
         let ext = dir.join("server.ext");
@@ -44,15 +42,31 @@ impl TestCa {
         )
         .map_err(|e| SupportError::new(format!("cannot write {}: {e}", ext.display())))?;
         let ec = ["-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes"];
-        run(&openssl, &[&["req", "-x509"][..], &ec, &["-days", "2", "-subj", "/CN=Swath test CA",
-            "-addext", "basicConstraints=critical,CA:TRUE",
-            "-addext", "keyUsage=critical,keyCertSign,cRLSign"]]
-            .concat(), &[("-keyout", &ca_key), ("-out", &ca.ca_cert)])?;
-        run(&openssl, &[&["req"][..], &ec, &["-subj", "/CN=localhost"]].concat(),
-            &[("-keyout", &ca.server_key), ("-out", &csr)])?;
-        run(&openssl, &["x509", "-req", "-days", "2", "-set_serial", "2"],
-            &[("-in", &csr), ("-CA", &ca.ca_cert), ("-CAkey", &ca_key), ("-extfile", &ext),
-              ("-out", &ca.server_cert)])?;
+        run(
+            &openssl,
+            &[
+                &["req", "-x509"][..],
+                &ec,
+                &[
+                    "-days",
+                    "2",
+                    "-subj",
+                    "/CN=Swath test CA",
+                    "-addext",
+                    "basicConstraints=critical,CA:TRUE",
+                    "-addext",
+                    "keyUsage=critical,keyCertSign,cRLSign",
+                ],
+            ]
+            .concat(),
+            &[("-keyout", &ca_key), ("-out", &ca.ca_cert)],
+        )?;
+        run(&openssl, &[&["req"][..], &ec, &["-subj", "/CN=localhost"]].concat(), &[("-keyout", &ca.server_key), ("-out", &csr)])?;
+        run(
+            &openssl,
+            &["x509", "-req", "-days", "2", "-set_serial", "2"],
+            &[("-in", &csr), ("-CA", &ca.ca_cert), ("-CAkey", &ca_key), ("-extfile", &ext), ("-out", &ca.server_cert)],
+        )?;
         Ok(ca)
     }
 }
@@ -64,16 +78,10 @@ fn run(openssl: &Path, args: &[&str], paths: &[(&str, &Path)]) -> Result<(), Sup
     for (flag, path) in paths {
         cmd.arg(flag).arg(path);
     }
-    let out = cmd
-        .output()
-        .map_err(|e| SupportError::new(format!("cannot run {}: {e}", openssl.display())))?;
+    let out = cmd.output().map_err(|e| SupportError::new(format!("cannot run {}: {e}", openssl.display())))?;
     if out.status.success() {
         Ok(())
     } else {
-        Err(SupportError::new(format!(
-            "openssl {} failed: {}",
-            args.join(" "),
-            String::from_utf8_lossy(&out.stderr)
-        )))
+        Err(SupportError::new(format!("openssl {} failed: {}", args.join(" "), String::from_utf8_lossy(&out.stderr))))
     }
 }

@@ -56,14 +56,11 @@ fn paho_command_waits_for_the_reply_with_its_own_id() {
     // A stand-in device: a second paho collects the first `cmd` it sees. The command is sent
     // until the device (a Python starting in parallel) has seen one; nobody replies.
     let port = m.port();
-    let device = std::thread::spawn(move || {
-        Paho::new(port).timeout(Duration::from_secs(20)).subscribe(&["dev/cmd"], 1, Duration::from_secs(20))
-    });
+    let device =
+        std::thread::spawn(move || Paho::new(port).timeout(Duration::from_secs(20)).subscribe(&["dev/cmd"], 1, Duration::from_secs(20)));
     let quick = paho.timeout(Duration::from_millis(700));
     for _ in 0..20 {
-        let (code, out) = quick
-            .run(&["command", "--topic-prefix", "dev", "--command", "Status", "--id", "abc"])
-            .expect("script ran");
+        let (code, out) = quick.run(&["command", "--topic-prefix", "dev", "--command", "Status", "--id", "abc"]).expect("script ran");
         // No device answers: a timeout, with exit code 2, not a hang.
         assert_eq!(code, 2, "{out}");
         assert_eq!(out["error"], "timeout");
@@ -72,8 +69,7 @@ fn paho_command_waits_for_the_reply_with_its_own_id() {
         }
     }
     let seen = device.join().expect("device thread").expect("device subscribe");
-    let cmd: serde_json::Value =
-        serde_json::from_str(seen["messages"][0]["payload"].as_str().expect("a payload")).expect("JSON");
+    let cmd: serde_json::Value = serde_json::from_str(seen["messages"][0]["payload"].as_str().expect("a payload")).expect("JSON");
     assert_eq!(cmd, json!({"command": "Status", "id": "abc", "args": {}}));
 }
 
@@ -90,20 +86,14 @@ fn raw_publishes_bytes_as_they_are_and_waits_on_another_topic() {
 
 #[test]
 fn a_missing_broker_binary_fails_with_the_apt_command() {
-    let err = Mosquitto::start(MosquittoConfig {
-        binary: Some(PathBuf::from("/nonexistent/mosquitto")),
-        ..MosquittoConfig::default()
-    })
-    .expect_err("no broker there");
+    let err = Mosquitto::start(MosquittoConfig { binary: Some(PathBuf::from("/nonexistent/mosquitto")), ..MosquittoConfig::default() })
+        .expect_err("no broker there");
     assert!(err.message().contains("apt-get install -y mosquitto"), "{err}");
 }
 
 #[test]
 fn a_configuration_mosquitto_rejects_fails_with_its_log() {
-    let err = Mosquitto::start(MosquittoConfig {
-        extra: vec!["no_such_option 1".into()],
-        ..MosquittoConfig::default()
-    })
-    .expect_err("a bad conf");
+    let err =
+        Mosquitto::start(MosquittoConfig { extra: vec!["no_such_option 1".into()], ..MosquittoConfig::default() }).expect_err("a bad conf");
     assert!(err.message().contains("no_such_option"), "{err}");
 }
