@@ -9,10 +9,13 @@
 //!   `SWATH_PYTHON` ([`open3d_python`]);
 //! * the networked cell's test infrastructure: a real Mosquitto broker per test ([`mosquitto`]:
 //!   ACL, passwords, TLS with a throw-away CA from [`tls`], restart on the same port) and an
-//!   independent MQTT client, paho-mqtt 2.x in the same Python ([`paho`]).
+//!   independent MQTT client, paho-mqtt 2.x in the same Python ([`paho`]); a whole cell —
+//!   `swath serve` + `swath robot-sim` in the background on one broker ([`cell`]).
 
 use std::path::PathBuf;
 
+pub mod background;
+pub mod cell;
 pub mod mosquitto;
 pub mod paho;
 pub mod tls;
