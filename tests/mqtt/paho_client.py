@@ -5,17 +5,21 @@ Every sub-command connects, does one thing, prints ONE line of JSON on stdout an
 exit 0 when it did what was asked, 2 when the broker refused the connection or it timed out
 (the JSON then says why: {"error": ..., "detail": ...}), 1 on bad usage.
 
-  command --topic-prefix ID --command NAME [--args JSON] [--id ID]
+  command --topic-prefix ID --command NAME [--args JSON] [--id ID] [--repeat N]
       publish {"command", "id", "args"} on <ID>/cmd (QoS 1), print the reply with that id from
-      <ID>/reply.
+      <ID>/reply. With --repeat N: N commands one after the other (ids <id>-0 ...), printing
+      {"replies": [...], "latency_ms": {"min", "median", "p95", "max", "mean"}} — each latency from
+      just before the publish to the reply's arrival, measured here.
   state --topic-prefix ID
       print the retained <ID>/state (the first message on that topic).
   raw --topic T --payload BYTES [--wait-topic W]
       publish BYTES as they are (malformed JSON tests); with --wait-topic print the first message
       on W (subscribed before publishing), else {"published": true, "reason_code": n}.
-  sub --topic T [--topic T2 ...] [--count N] [--listen S]
+  sub --topic T [--topic T2 ...] [--count N] [--listen S] [--summary]
       subscribe, print {"granted": [reason codes], "messages": [{"topic", "payload"}]} after N
-      messages or S seconds.
+      messages or S seconds. With --summary, instead of the messages: {"granted", "seconds",
+      "topics": {topic: {"count", "bytes", "rate_hz"}}, "count", "rate_hz"} (the time counted
+      from the SUBACK, retained messages included).
   pub --topic T [--topic T2 ...] --payload BYTES [--retain]
       publish at QoS 1 on each topic in turn, print {"published": true, "reason_code": n} (n is
       the last PUBACK's reason code, MQTT 5 only: 0 accepted, 16 accepted but nobody subscribed,
@@ -173,12 +177,30 @@ def run(opts):
     s.connect()
     try:
         if opts.action == "command":
-            cid = opts.id or uuid.uuid4().hex
+            base = opts.id or uuid.uuid4().hex
             s.subscribe([f"{opts.topic_prefix}/reply"])
-            body = {"command": opts.command, "id": cid, "args": json.loads(opts.args)}
-            s.publish(f"{opts.topic_prefix}/cmd", json.dumps(body).encode())
-            reply = s.first_on(f"{opts.topic_prefix}/reply", reply_with_id(cid))
-            return json.loads(reply)
+            replies, latencies = [], []
+            for i in range(opts.repeat or 1):
+                cid = base if not opts.repeat else f"{base}-{i}"
+                body = {"command": opts.command, "id": cid, "args": json.loads(opts.args)}
+                t0 = time.perf_counter()
+                s.publish(f"{opts.topic_prefix}/cmd", json.dumps(body).encode())
+                reply = s.first_on(f"{opts.topic_prefix}/reply", reply_with_id(cid))
+                latencies.append((time.perf_counter() - t0) * 1e3)
+                replies.append(json.loads(reply))
+            if not opts.repeat:
+                return replies[0]
+            ordered = sorted(latencies)
+            return {
+                "replies": replies,
+                "latency_ms": {
+                    "min": ordered[0],
+                    "median": ordered[len(ordered) // 2],
+                    "p95": ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))],
+                    "max": ordered[-1],
+                    "mean": sum(ordered) / len(ordered),
+                },
+            }
         if opts.action == "state":
             s.subscribe([f"{opts.topic_prefix}/state"])
             return json.loads(s.first_on(f"{opts.topic_prefix}/state"))
@@ -195,11 +217,28 @@ def run(opts):
                 return {"topic": opts.wait_topic, "payload": text(got)}
         if opts.action == "sub":
             granted = s.subscribe(opts.topic)
-            end = time.monotonic() + opts.listen
+            t0 = time.monotonic()
+            end = t0 + opts.listen
             with s.cond:
                 while len(s.messages) < opts.count and time.monotonic() < end:
                     s.cond.wait(max(0.0, end - time.monotonic()))
                 msgs = list(s.messages)
+            if opts.summary:
+                seconds = time.monotonic() - t0
+                topics = {}
+                for t, p, _r in msgs:
+                    entry = topics.setdefault(t, {"count": 0, "bytes": 0})
+                    entry["count"] += 1
+                    entry["bytes"] += len(p)
+                for entry in topics.values():
+                    entry["rate_hz"] = entry["count"] / seconds
+                return {
+                    "granted": granted,
+                    "seconds": seconds,
+                    "topics": topics,
+                    "count": len(msgs),
+                    "rate_hz": len(msgs) / seconds,
+                }
             return {
                 "granted": granted,
                 "messages": [{"topic": t, "payload": text(p), "retain": r} for t, p, r in msgs],
@@ -229,6 +268,7 @@ def parser():
     c.add_argument("--command", required=True)
     c.add_argument("--args", default="{}")
     c.add_argument("--id")
+    c.add_argument("--repeat", type=int, help="send N commands in turn and time each")
     s = sub.add_parser("state")
     s.add_argument("--topic-prefix", required=True)
     r = sub.add_parser("raw")
@@ -239,6 +279,7 @@ def parser():
     b.add_argument("--topic", action="append", required=True)
     b.add_argument("--count", type=int, default=1)
     b.add_argument("--listen", type=float, default=2.0, help="seconds to listen at most")
+    b.add_argument("--summary", action="store_true", help="counts and rates per topic, not the messages")
     u = sub.add_parser("pub")
     u.add_argument("--topic", action="append", required=True)
     u.add_argument("--payload", required=True)

@@ -98,6 +98,31 @@ impl Paho {
         self.ok(&["command", "--topic-prefix", prefix, "--command", name, "--args", &args.to_string()])
     }
 
+    /// `n` commands one after the other on one connection, each timed by the client from just
+    /// before its publish to its reply: `{"replies": [...], "latency_ms": {"min", "median", "p95",
+    /// "max", "mean"}}`. The time limit is for all `n`.
+    ///
+    /// # Errors
+    /// As [`Paho::command`].
+    pub fn command_repeat(&self, prefix: &str, name: &str, args: &Value, n: usize) -> Result<Value, SupportError> {
+        let n = n.to_string();
+        self.ok(&["command", "--topic-prefix", prefix, "--command", name, "--args", &args.to_string(), "--repeat", &n])
+    }
+
+    /// Listens to `topics` for `listen` and counts: `{"seconds", "count", "rate_hz", "topics":
+    /// {topic: {"count", "bytes", "rate_hz"}}, "granted"}` (retained messages included).
+    ///
+    /// # Errors
+    /// As [`Paho::command`].
+    pub fn summary(&self, topics: &[&str], listen: Duration) -> Result<Value, SupportError> {
+        let listen = format!("{:.3}", listen.as_secs_f64());
+        let mut args = vec!["sub", "--summary", "--count", "1000000000", "--listen", &listen];
+        for t in topics {
+            args.extend(["--topic", t]);
+        }
+        self.ok(&args)
+    }
+
     /// The retained `<prefix>/state` (the first message there).
     ///
     /// # Errors

@@ -60,3 +60,20 @@ fn eight_fake_cells_share_one_mosquitto_without_crosstalk() {
         }
     });
 }
+
+#[test]
+fn paho_times_repeated_commands_and_counts_message_rates() {
+    let m = Mosquitto::start(MosquittoConfig::default()).unwrap_or_else(|e| panic!("{e}"));
+    let cell = Cell::on_mosquitto(fake_spec("scanner-9", "robot-9"), &m).unwrap_or_else(|e| panic!("{e}"));
+    let timed = cell.client().command_repeat("scanner-9", "Status", &json!({}), 20).expect("20 commands");
+    let replies = timed["replies"].as_array().expect("replies");
+    assert_eq!(replies.len(), 20);
+    assert!(replies.iter().all(|r| r["ok"] == true), "{timed}");
+    let lat = &timed["latency_ms"];
+    let (min, median, max) = (lat["min"].as_f64(), lat["median"].as_f64(), lat["max"].as_f64());
+    assert!(matches!((min, median, max), (Some(a), Some(b), Some(c)) if 0.0 < a && a <= b && b <= c), "{lat}");
+    // fake_cell.py's robot publishes at 50 Hz (a sleep loop: a little under).
+    let counted = cell.client().summary(&["robot-9/state"], Duration::from_secs(2)).expect("summary");
+    let rate = counted["topics"]["robot-9/state"]["rate_hz"].as_f64().expect("a rate");
+    assert!((30.0..=52.0).contains(&rate), "{counted}");
+}
