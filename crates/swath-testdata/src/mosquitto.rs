@@ -125,10 +125,21 @@ impl Mosquitto {
                 )))
             }
         };
+        let chosen_by_os = broker_port_is_free_to_change(&config);
         let mut broker = Mosquitto { config, port, dir, child: None, starts: 0 };
         broker.write_files()?;
-        broker.spawn()?;
-        Ok(broker)
+        // A port the OS handed out can be taken again before the broker binds it (by a parallel
+        // test's client); then try another.
+        for _ in 0..3 {
+            match broker.spawn() {
+                Err(e) if chosen_by_os && e.message().contains("Address already in use") => {
+                    broker.port = free_port()?;
+                    broker.write_files()?;
+                }
+                other => return other.map(|()| broker),
+            }
+        }
+        broker.spawn().map(|()| broker)
     }
 
     /// The TCP port on 127.0.0.1.
@@ -173,7 +184,7 @@ impl Mosquitto {
         text
     }
 
-    /// How many times the broker was started (1 after [`Mosquitto::start`]).
+    /// How many times the broker came up (1 after [`Mosquitto::start`], 2 after a restart).
     pub fn starts(&self) -> u32 {
         self.starts
     }
@@ -283,11 +294,19 @@ impl Mosquitto {
             .spawn()
             .map_err(|e| SupportError::new(format!("cannot run {} ({e}): {APT_HINT}", binary.display())))?;
         self.child = Some(child);
+        self.wait_accepting()?;
         self.starts += 1;
-        self.wait_accepting()
+        Ok(())
     }
 
-    /// Polls the port until a TCP connect succeeds; fails early when the broker exits.
+    /// How many times the log says a broker came up (`mosquitto version … running`).
+    fn running_lines(&self) -> u32 {
+        let n = self.log().lines().filter(|l| l.contains("mosquitto version") && l.ends_with(" running")).count();
+        u32::try_from(n).unwrap_or(u32::MAX)
+    }
+
+    /// Polls until the broker logs that it runs and its port accepts a TCP connect; fails early
+    /// when the broker exits.
     fn wait_accepting(&mut self) -> Result<(), SupportError> {
         let start = Instant::now();
         loop {
@@ -301,7 +320,9 @@ impl Mosquitto {
                     )));
                 }
             }
-            if TcpStream::connect_timeout(&self.addr(), Duration::from_millis(200)).is_ok() {
+            // "running" is logged once the listeners are open; a bare TCP connect could reach
+            // whatever else holds the port while this broker is failing to bind it.
+            if self.running_lines() > self.starts && TcpStream::connect_timeout(&self.addr(), Duration::from_millis(200)).is_ok() {
                 return Ok(());
             }
             if start.elapsed() > START_TIMEOUT {
@@ -321,6 +342,11 @@ impl Drop for Mosquitto {
     fn drop(&mut self) {
         let _ = self.stop();
     }
+}
+
+/// Whether [`Mosquitto::start`] picked the port itself (and so may pick another).
+fn broker_port_is_free_to_change(config: &MosquittoConfig) -> bool {
+    config.port.is_none() && config.conf_file.is_none()
 }
 
 /// Writes a Mosquitto password file (hashed entries) with `mosquitto_passwd -b`.

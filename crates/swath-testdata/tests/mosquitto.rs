@@ -97,3 +97,11 @@ fn a_configuration_mosquitto_rejects_fails_with_its_log() {
         Mosquitto::start(MosquittoConfig { extra: vec!["no_such_option 1".into()], ..MosquittoConfig::default() }).expect_err("a bad conf");
     assert!(err.message().contains("no_such_option"), "{err}");
 }
+
+#[test]
+fn a_taken_port_fails_with_the_reason() {
+    let holder = std::net::TcpListener::bind("127.0.0.1:0").expect("bind");
+    let port = holder.local_addr().expect("addr").port();
+    let err = Mosquitto::start(MosquittoConfig { port: Some(port), ..MosquittoConfig::default() }).expect_err("the port is taken");
+    assert!(err.message().contains("Address already in use"), "{err}");
+}
