@@ -26,7 +26,9 @@ exit 0 when it did what was asked, 2 when the broker refused the connection or i
       135 not authorised; always 0 in 3.1.1).
 
 Connection options (all sub-commands): --host --port --username --password --ca FILE (TLS,
-verifying the broker against that CA) --protocol 311|5 --client-id --timeout S.
+verifying the broker against that CA) --protocol 311|5 --client-id --timeout S; --session NAME
+connects as client NAME with a persistent session (clean session off, MQTT 3.1.1): the broker
+keeps its subscriptions and queues QoS 1 messages for it while it is away.
 Payloads are printed as text when they are UTF-8, else as {"hex": ...}.
 """
 
@@ -63,11 +65,16 @@ class Session:
     def __init__(self, opts):
         self.opts = opts
         protocol = mqtt.MQTTv5 if opts.protocol == "5" else mqtt.MQTTv311
-        self.client = mqtt.Client(
-            CallbackAPIVersion.VERSION2,
-            client_id=opts.client_id or f"paho-{uuid.uuid4().hex[:12]}",
-            protocol=protocol,
-        )
+        if opts.session:
+            self.client = mqtt.Client(
+                CallbackAPIVersion.VERSION2, client_id=opts.session, protocol=mqtt.MQTTv311, clean_session=False
+            )
+        else:
+            self.client = mqtt.Client(
+                CallbackAPIVersion.VERSION2,
+                client_id=opts.client_id or f"paho-{uuid.uuid4().hex[:12]}",
+                protocol=protocol,
+            )
         if opts.username is not None:
             self.client.username_pw_set(opts.username, opts.password)
         if opts.ca is not None:
@@ -261,6 +268,7 @@ def parser():
     p.add_argument("--ca", help="CA file: connect with TLS and verify the broker against it")
     p.add_argument("--protocol", choices=["311", "5"], default="311")
     p.add_argument("--client-id")
+    p.add_argument("--session", help="client id of a persistent session (clean session off)")
     p.add_argument("--timeout", type=float, default=10.0, help="seconds for the whole exchange")
     sub = p.add_subparsers(dest="action", required=True)
     c = sub.add_parser("command")

@@ -44,6 +44,10 @@ pub struct MosquittoConfig {
     pub tls: Option<MosquittoTls>,
     /// Extra lines appended to the generated configuration (e.g. `max_queued_messages 5000`).
     pub extra: Vec<String>,
+    /// Keep sessions (subscriptions and queued QoS 1 messages of clients that connected with a
+    /// clean session off) in `mosquitto.db`, written by [`Mosquitto::save`] and read at every
+    /// start. Off by default: a restart then loses everything, as a broker that keeps no session.
+    pub persistence: bool,
     /// A complete configuration file to run as it is instead of the generated one (`port` must be
     /// set to the port it listens on; `acl`, `passwords`, `tls`, `extra` are then ignored).
     pub conf_file: Option<PathBuf>,
@@ -223,6 +227,37 @@ impl Mosquitto {
         self.resume()
     }
 
+    /// Writes the broker's in-memory database to `mosquitto.db` now (SIGUSR1 to this broker's
+    /// process) and waits until the file is there, so a following [`Mosquitto::restart`] (SIGKILL)
+    /// keeps the sessions saved. Needs `persistence`.
+    ///
+    /// # Errors
+    /// Persistence off, the broker down, or no database written within 5 s.
+    pub fn save(&mut self) -> Result<(), SupportError> {
+        if !self.config.persistence || self.config.conf_file.is_some() {
+            return Err(SupportError::new("Mosquitto::save needs MosquittoConfig.persistence"));
+        }
+        let pid = self.child.as_ref().map(Child::id).ok_or_else(|| SupportError::new("the broker is down"))?;
+        let db = self.dir.path().join("mosquitto.db");
+        let _ = fs::remove_file(&db);
+        let status = Command::new("kill")
+            .args(["-USR1", &pid.to_string()])
+            .status()
+            .map_err(|e| SupportError::new(format!("cannot run kill -USR1 {pid}: {e}")))?;
+        if !status.success() {
+            return Err(SupportError::new(format!("kill -USR1 {pid} failed: {status}")));
+        }
+        let start = Instant::now();
+        // Mosquitto writes mosquitto.db.new and renames it: the name appears complete.
+        while !db.is_file() {
+            if start.elapsed() > Duration::from_secs(5) {
+                return Err(SupportError::new(format!("no {} within 5 s; log:\n{}", db.display(), self.log())));
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        Ok(())
+    }
+
     fn log_path(&self) -> PathBuf {
         self.dir.path().join("mosquitto.log")
     }
@@ -237,7 +272,13 @@ impl Mosquitto {
         // temp dir; for any other user this line has no effect.
         conf.push_str("user root\n");
         let _ = writeln!(conf, "listener {} 127.0.0.1", self.port);
-        conf.push_str("per_listener_settings false\npersistence false\nlog_dest stderr\n");
+        conf.push_str("per_listener_settings false\nlog_dest stderr\n");
+        if self.config.persistence {
+            let _ =
+                writeln!(conf, "persistence true\npersistence_location {}/\nautosave_interval 0\nmax_queued_messages 100000", d.display());
+        } else {
+            conf.push_str("persistence false\n");
+        }
         conf.push_str("log_type error\nlog_type warning\nlog_type notice\nlog_type information\n");
         conf.push_str("connection_messages true\nlog_timestamp_format %H:%M:%S\n");
         if let Some(users) = &self.config.passwords {

@@ -53,6 +53,9 @@ pub struct Paho {
     pub mqtt5: bool,
     /// The time one exchange may take.
     pub timeout: Duration,
+    /// A persistent session's client id (clean session off): the broker keeps its subscriptions
+    /// and queues QoS 1 messages for it between runs.
+    pub session: Option<String>,
 }
 
 /// What `raw`, `sub` and `pub` report (the JSON the script printed).
@@ -61,7 +64,7 @@ pub type Output = Value;
 impl Paho {
     /// An anonymous plain-TCP client of 127.0.0.1:`port`, 10 s per exchange.
     pub fn new(port: u16) -> Paho {
-        Paho { host: "127.0.0.1".into(), port, login: None, ca: None, mqtt5: false, timeout: Duration::from_secs(10) }
+        Paho { host: "127.0.0.1".into(), port, login: None, ca: None, mqtt5: false, timeout: Duration::from_secs(10), session: None }
     }
 
     /// The same client logging in as `user` with `password`.
@@ -74,6 +77,12 @@ impl Paho {
     pub fn tls(mut self, ca: PathBuf) -> Paho {
         self.host = "localhost".into();
         self.ca = Some(ca);
+        self
+    }
+
+    /// The same client with the persistent session `name` (MQTT 3.1.1, clean session off).
+    pub fn session(mut self, name: &str) -> Paho {
+        self.session = Some(name.into());
         self
     }
 
@@ -210,6 +219,9 @@ impl Paho {
         }
         if let Some(ca) = &self.ca {
             cmd.arg("--ca").arg(ca);
+        }
+        if let Some(name) = &self.session {
+            cmd.args(["--session", name]);
         }
         if self.mqtt5 {
             cmd.args(["--protocol", "5"]);

@@ -105,3 +105,38 @@ fn a_taken_port_fails_with_the_reason() {
     let err = Mosquitto::start(MosquittoConfig { port: Some(port), ..MosquittoConfig::default() }).expect_err("the port is taken");
     assert!(err.message().contains("Address already in use"), "{err}");
 }
+
+#[test]
+fn a_saved_persistent_session_survives_a_kill_restart_and_gets_what_was_queued_in_order() {
+    let mut m = Mosquitto::start(MosquittoConfig { persistence: true, ..MosquittoConfig::default() }).unwrap_or_else(|e| panic!("{e}"));
+    let observer = Paho::new(m.port()).session("observer");
+    observer.subscribe(&["robot-1/state"], 1, Duration::from_millis(100)).expect("make the session");
+    m.save().expect("save");
+    m.restart().expect("restart");
+    // Published while the observer is away, after the restart: queued for its session.
+    let topics = vec!["robot-1/state"; 50];
+    let publisher = Paho::new(m.port());
+    for i in 0..5 {
+        publisher.publish_all(&topics[..10], &format!("{{\"batch\":{i}}}"), false).expect("publish");
+    }
+    let got = observer.subscribe(&["robot-1/state"], 50, Duration::from_secs(5)).expect("come back");
+    let batches: Vec<i64> = got["messages"]
+        .as_array()
+        .expect("messages")
+        .iter()
+        .map(|msg| {
+            let v: serde_json::Value = serde_json::from_str(msg["payload"].as_str().expect("text")).expect("json");
+            v["batch"].as_i64().expect("batch")
+        })
+        .collect();
+    let want: Vec<i64> = (0..5).flat_map(|i| [i; 10]).collect();
+    assert_eq!(batches, want, "log:\n{}", m.log());
+    // Without persistence the same steps lose the session.
+    let mut plain = broker();
+    let observer = Paho::new(plain.port()).session("observer");
+    observer.subscribe(&["t"], 1, Duration::from_millis(100)).expect("make the session");
+    plain.restart().expect("restart");
+    Paho::new(plain.port()).publish("t", "lost", false).expect("publish");
+    let got = observer.subscribe(&["u"], 1, Duration::from_millis(500)).expect("come back");
+    assert_eq!(got["messages"], json!([]));
+}
