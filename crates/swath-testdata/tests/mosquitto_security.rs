@@ -80,11 +80,12 @@ fn the_scanner_user_receives_only_its_own_topics() {
     let got = scanner.subscribe(&allowed, 3, Duration::from_secs(3)).expect("subscribe");
     assert_eq!(got["granted"], json!([1, 1, 1]), "{got}");
     assert_eq!(topics_of(&got), set(&allowed), "{got}");
-    // Another cell's topics, the robot's command topic, its own reply topic (write only): refused
-    // (SUBACK 0x80) or never delivered — nothing arrives.
+    // Another cell's topics, the robot's command topic, its own reply topic (write only): the
+    // subscriptions are granted (Mosquitto 2.0.11 does not refuse them) and deliver nothing.
     let denied = ["robot-2/state", "scanner-2/cmd", "robot-1/cmd", "scanner-1/reply", "other/topic"];
     let got = scanner.subscribe(&denied, 1, Duration::from_millis(1000)).expect("subscribe");
     assert_eq!(got["messages"], json!([]), "{got}");
+    assert_eq!(got["granted"], json!([1, 1, 1, 1, 1]), "this Mosquitto refuses denied subscriptions: update docs/mosquitto");
 }
 
 #[test]
