@@ -45,6 +45,21 @@ impl ExportFormat {
     /// All four, in the order files are written.
     pub const ALL: [ExportFormat; 4] = [ExportFormat::Ply, ExportFormat::Pcd, ExportFormat::Txt, ExportFormat::Stl];
 
+    /// The format's name on the wire and on the command line (`"txt"`, `"pcd"`, `"ply"`, `"stl"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ExportFormat::Txt => "txt",
+            ExportFormat::Pcd => "pcd",
+            ExportFormat::Ply => "ply",
+            ExportFormat::Stl => "stl",
+        }
+    }
+
+    /// The format called exactly `name` (lower case, as [`ExportFormat::name`] gives it), if any.
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+
     /// The file the format is written to in the export directory.
     pub fn file_name(self) -> &'static str {
         match self {

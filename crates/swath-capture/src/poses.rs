@@ -21,6 +21,14 @@ pub struct PoseSample {
     pub arrival_nanos: i64,
 }
 
+impl PoseSample {
+    /// The time the pose stands for (Unix-epoch ns): the source stamp when present, else the
+    /// arrival less `latency_nanos`.
+    pub fn time_nanos(&self, latency_nanos: i64) -> i64 {
+        self.source_nanos.unwrap_or(self.arrival_nanos - latency_nanos)
+    }
+}
+
 /// Running mean and variance (Welford).
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Running {

@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 
 use anyhow::{bail, Result};
-use swath_serve::process::{Credentials, RobotSimOptions};
+use swath_serve::process::RobotSimOptions;
+
+use crate::cmd::serve::BrokerAuth;
 
 use crate::cmd::inputs::load_cell;
 
@@ -32,15 +34,9 @@ pub struct Args {
     /// Leave `t` out of the states (the scanner then times them by arrival − its --latency-ms).
     #[arg(long)]
     no_source_time: bool,
-    /// Username toward the broker.
-    #[arg(long)]
-    username: Option<String>,
-    /// Password toward the broker.
-    #[arg(long)]
-    password: Option<String>,
-    /// CA certificate (PEM) of an mqtts:// broker.
-    #[arg(long)]
-    ca: Option<PathBuf>,
+    /// Credentials toward the broker.
+    #[command(flatten)]
+    auth: BrokerAuth,
     /// Seed of the jitter.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -60,7 +56,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     };
     let options = RobotSimOptions {
         url: args.broker.clone(),
-        credentials: Credentials { username: args.username.clone(), password: args.password.clone(), ca: args.ca.clone() },
+        credentials: args.auth.credentials(),
         robot_id: args.robot_id.clone(),
         cell,
         rate_hz: args.rate_hz,

@@ -55,18 +55,33 @@ pub struct Args {
     /// Cap of the spilled profiles, GB; reaching it stops the capture with an error.
     #[arg(long, default_value_t = 4.0)]
     disk_cap_gb: f64,
-    /// Username toward an external broker.
+    /// Credentials toward the broker.
+    #[command(flatten)]
+    auth: BrokerAuth,
+    /// Seed of the simulated profiler's noise.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+/// Username, password and CA toward a broker (`swath serve` and `swath robot-sim`).
+#[derive(Debug, clap::Args)]
+pub struct BrokerAuth {
+    /// Username toward the broker.
     #[arg(long)]
     username: Option<String>,
-    /// Password toward an external broker.
+    /// Password toward the broker.
     #[arg(long)]
     password: Option<String>,
     /// CA certificate (PEM) of an mqtts:// broker.
     #[arg(long)]
     ca: Option<PathBuf>,
-    /// Seed of the simulated profiler's noise.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+}
+
+impl BrokerAuth {
+    /// The credentials the device's link uses.
+    pub fn credentials(&self) -> Credentials {
+        Credentials { username: self.username.clone(), password: self.password.clone(), ca: self.ca.clone() }
+    }
 }
 
 /// Runs `swath serve` until the process is stopped.
@@ -93,7 +108,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     };
     let options = ServeOptions {
         broker,
-        credentials: Credentials { username: args.username.clone(), password: args.password.clone(), ca: args.ca.clone() },
+        credentials: args.auth.credentials(),
         scanner_id: args.scanner_id.clone(),
         robot_id: args.robot_id.clone(),
         source,

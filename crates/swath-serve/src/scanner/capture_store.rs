@@ -15,27 +15,9 @@ fn failed(e: CaptureError) -> StoreError {
     }
 }
 
-fn format(f: ExportFormat) -> swath_capture::ExportFormat {
-    match f {
-        ExportFormat::Txt => swath_capture::ExportFormat::Txt,
-        ExportFormat::Pcd => swath_capture::ExportFormat::Pcd,
-        ExportFormat::Ply => swath_capture::ExportFormat::Ply,
-        ExportFormat::Stl => swath_capture::ExportFormat::Stl,
-    }
-}
-
 impl Store for Capture {
     fn push_pose(&mut self, pose: &PoseSample) -> Result<(), StoreError> {
-        Capture::push_pose(
-            self,
-            swath_capture::PoseSample {
-                base_from_tcp: pose.base_from_tcp,
-                source_nanos: pose.source_nanos,
-                seq: pose.seq,
-                arrival_nanos: pose.arrival_nanos,
-            },
-        )
-        .map_err(failed)
+        Capture::push_pose(self, *pose).map_err(failed)
     }
 
     fn push_profile(&mut self, profile: Profile) -> Result<(), StoreError> {
@@ -57,8 +39,7 @@ impl Store for Capture {
     }
 
     fn export(&mut self, dir: &Path, formats: &[ExportFormat]) -> Result<ExportSummary, StoreError> {
-        let formats: Vec<_> = formats.iter().map(|&f| format(f)).collect();
-        let r = Capture::export(self, dir, &formats).map_err(failed)?;
+        let r = Capture::export(self, dir, formats).map_err(failed)?;
         Ok(ExportSummary {
             files: r.files,
             profiles: r.profiles as u64,

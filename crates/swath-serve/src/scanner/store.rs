@@ -8,60 +8,9 @@ use serde::Serialize;
 use swath_cloud::Profile;
 use swath_geom::Iso3;
 
-/// One robot state as it reached the device.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PoseSample {
-    /// The pose: TCP in the robot base, mm.
-    pub base_from_tcp: Iso3,
-    /// The robot's own stamp of the sample (Unix epoch ns), when it sends one (`"t"`).
-    pub source_nanos: Option<i64>,
-    /// The robot's sequence number, when it sends one (`"seq"`).
-    pub seq: Option<u64>,
-    /// When the sample reached the device (Unix epoch ns, system clock).
-    pub arrival_nanos: i64,
-}
-
-impl PoseSample {
-    /// The time the pose stands for: the source stamp when present, else the arrival less the
-    /// configured latency (ns).
-    pub fn time_nanos(&self, latency_nanos: i64) -> i64 {
-        self.source_nanos.unwrap_or(self.arrival_nanos - latency_nanos)
-    }
-}
-
-/// A file format of `ExportPointCloud`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ExportFormat {
-    /// `cloud.txt`: X Y Z per line.
-    Txt,
-    /// `cloud.pcd`.
-    Pcd,
-    /// `cloud.ply`.
-    Ply,
-    /// `mesh.stl`: the capture's organised-grid mesh.
-    Stl,
-}
-
-impl ExportFormat {
-    /// Every format, in the order files are written.
-    pub const ALL: [ExportFormat; 4] = [ExportFormat::Txt, ExportFormat::Pcd, ExportFormat::Ply, ExportFormat::Stl];
-
-    /// The format's name on the wire.
-    pub fn name(self) -> &'static str {
-        match self {
-            ExportFormat::Txt => "txt",
-            ExportFormat::Pcd => "pcd",
-            ExportFormat::Ply => "ply",
-            ExportFormat::Stl => "stl",
-        }
-    }
-
-    /// The format called `name`, if any.
-    pub fn parse(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|f| f.name() == name)
-    }
-}
+/// One robot state as it reached the device, and a file format of `ExportPointCloud`: the
+/// capture store's own types.
+pub use swath_capture::{ExportFormat, PoseSample};
 
 /// What an export wrote.
 #[derive(Debug, Clone, PartialEq, Serialize)]
