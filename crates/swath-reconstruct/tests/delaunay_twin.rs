@@ -8,14 +8,13 @@
 
 use std::sync::OnceLock;
 
-use swath_cloud::{map_profiles, MapOptions, PointCloud};
-use swath_geom::Point3;
+mod common;
+
+use swath_cloud::PointCloud;
 use swath_mesh::{crease_edges, distances_to_surface, stats, topology, Creases, Raycaster, TriMesh};
 use swath_reconstruct::{mesh_delaunay, DelaunayOptions};
-use swath_twin::motion::{steel_node_sweeps, LinearPath, Path};
 use swath_twin::profiler::ProfilerModel;
-use swath_twin::scene::builtin_scene;
-use swath_twin::sweep::{simulate_sweep, SweepConfig};
+use swath_twin::sweep::SweepConfig;
 
 struct Fixture {
     truth: Raycaster,
@@ -27,21 +26,15 @@ struct Fixture {
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
-        let scene = builtin_scene("steel-node").expect("scene");
-        let truth = scene.raycaster().expect("raycaster");
+        let profiler = ProfilerModel { samples: 800, ..ProfilerModel::lj_x8400() };
+        let config = SweepConfig { profile_spacing_mm: 0.2, ..SweepConfig::default() };
+        let (scene, truth, cloud) = common::steel_node_sweep_end(&profiler, &config);
         let mut segments = Vec::new();
         for part in &scene.parts {
             segments.extend(crease_edges(&scene.part_mesh(&part.name).expect("part"), 20.0));
         }
         let creases = Creases::from_segments(segments).expect("creases");
-        let sweeps = steel_node_sweeps(Point3::from(scene.center())).expect("sweeps");
-        let pass = LinearPath::new(sweeps[0].pose_at(115.0), sweeps[0].pose_at(150.0)).expect("pass");
-        let profiler = ProfilerModel { samples: 800, ..ProfilerModel::lj_x8400() };
-        let config = SweepConfig { profile_spacing_mm: 0.2, ..SweepConfig::default() };
-        let rec = simulate_sweep(&truth, &scene, &profiler, &pass, &config).expect("sweep");
-        let poses: Vec<_> = rec.true_base_from_sensor.iter().map(|p| Some(*p)).collect();
-        let options = MapOptions { with_sensor_position: true, scan_id: Some(0) };
-        let cloud = map_profiles(&rec.profiles, &poses, &options).expect("mapped").cloud.compacted();
+        let cloud = cloud.compacted();
         Fixture { truth, creases, cloud }
     })
 }

@@ -7,14 +7,14 @@
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
-use swath_cloud::{map_profiles, MapOptions, PointCloud};
-use swath_geom::Point3;
+mod common;
+
+use swath_cloud::PointCloud;
 use swath_mesh::{distances_to_surface, stats, topology, Raycaster, TriMesh};
 use swath_reconstruct::{mesh_grid, taubin_smooth, GridMeshOptions, TaubinOptions};
-use swath_twin::motion::{steel_node_sweeps, LinearPath, Path};
 use swath_twin::profiler::ProfilerModel;
-use swath_twin::scene::{builtin_scene, Scene};
-use swath_twin::sweep::{simulate_sweep, SweepConfig};
+use swath_twin::scene::Scene;
+use swath_twin::sweep::SweepConfig;
 
 struct Fixture {
     scene: Scene,
@@ -27,14 +27,7 @@ struct Fixture {
 fn fixture() -> &'static Fixture {
     static F: OnceLock<Fixture> = OnceLock::new();
     F.get_or_init(|| {
-        let scene = builtin_scene("steel-node").expect("scene");
-        let truth = scene.raycaster().expect("raycaster");
-        let sweeps = steel_node_sweeps(Point3::from(scene.center())).expect("sweeps");
-        let pass = LinearPath::new(sweeps[0].pose_at(115.0), sweeps[0].pose_at(150.0)).expect("pass");
-        let rec = simulate_sweep(&truth, &scene, &ProfilerModel::lj_x8400(), &pass, &SweepConfig::default()).expect("sweep");
-        let poses: Vec<_> = rec.true_base_from_sensor.iter().map(|p| Some(*p)).collect();
-        let options = MapOptions { with_sensor_position: true, scan_id: Some(0) };
-        let cloud = map_profiles(&rec.profiles, &poses, &options).expect("mapped").cloud;
+        let (scene, truth, cloud) = common::steel_node_sweep_end(&ProfilerModel::lj_x8400(), &SweepConfig::default());
         Fixture { scene, truth, cloud }
     })
 }
