@@ -106,6 +106,13 @@ fn publishes_in_flight_at_a_drop_are_sent_again() {
         let (_, payload, _) = next_message(&observed, Duration::from_secs(5)).expect("the states before the stall");
         seen.push(String::from_utf8(payload).unwrap().parse::<u64>().unwrap());
     }
+    // Their acknowledgements come back through the proxy too: wait for all 20 before the stall,
+    // or the ones still on their way would (rightly, QoS 1 is at-least-once) be sent again.
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while robot.stats().acked < 20 && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert_eq!(robot.stats().acked, 20, "the states before the stall were acknowledged");
     proxy.stall();
     for seq in 20..50u64 {
         robot.publish("r2/state", format!("{seq}").into_bytes(), QoS::AtLeastOnce, false).unwrap();
