@@ -1,6 +1,8 @@
 //! The double-hull pipeline: RANSAC planes → block frame → enclosing planes' points removed →
 //! stiffeners found and removed → voxel connected components → boxes → boxes with fewer than
-//! `min_points` points dropped as noise → aligned fragments joined ([`crate::merge`]);
+//! `min_points` points dropped as noise → pieces whose tops are hidden joined to what hides
+//! them, seen from the mean sensor position when the cloud has sensor positions
+//! ([`crate::shadow`]) → aligned fragments joined ([`crate::merge`]);
 //! obstacles listed by point count, largest first.
 //!
 //! Floor, ceiling and walls are removed within 1.5 × `plane_threshold_mm` of their planes
@@ -19,6 +21,7 @@ use crate::boxes::{obstacle_box, Obstacle};
 use crate::components::voxel_components;
 use crate::error::{Error, Result};
 use crate::merge::merge_groups;
+use crate::shadow::shadow_groups;
 use crate::stiffeners::{find_stiffeners, Side, Stiffener, StiffenerSearch};
 
 /// Options of [`detect_obstacles`].
@@ -79,6 +82,17 @@ fn check(name: &'static str, value: f64) -> Result<()> {
     }
 }
 
+/// The mean of the cloud's finite sensor positions in the block frame, if it has any.
+fn mean_sensor(cloud: &PointCloud, block_from_input: &Iso3) -> Option<Vector3> {
+    let (sum, n) = cloud
+        .sensor_position
+        .as_ref()?
+        .iter()
+        .filter(|p| p.iter().all(|v| v.is_finite()))
+        .fold((Vector3::zeros(), 0usize), |(s, n), p| (s + Vector3::new(p[0] as f64, p[1] as f64, p[2] as f64), n + 1));
+    (n > 0).then(|| (block_from_input * nalgebra::Point3::from(sum / n as f64)).coords)
+}
+
 /// Obstacles in the enclosed space scanned as `cloud` (see the module doc).
 pub fn detect_obstacles(cloud: &PointCloud, options: &ObstacleOptions) -> Result<ObstacleReport> {
     check("stiffener spacing (mm)", options.stiffener_spacing_mm)?;
@@ -127,6 +141,14 @@ pub fn detect_obstacles(cloud: &PointCloud, options: &ObstacleOptions) -> Result
     let groups = voxel_components(&block, &free, options.voxel_mm);
     let kept: Vec<&Vec<usize>> = groups.iter().filter(|g| g.len() >= options.min_points).collect();
     let dropped = groups.len() - kept.len();
+    let boxes: Vec<Obstacle> = kept.iter().map(|g| obstacle_box(&block, g)).collect();
+    let kept: Vec<Vec<usize>> = match mean_sensor(cloud, &block_from_input) {
+        Some(sensor) => shadow_groups(&block, &kept, &boxes, sensor, options.voxel_mm, options.merge_gap_mm)
+            .into_iter()
+            .map(|members| members.iter().flat_map(|&k| kept[k].iter().copied()).collect())
+            .collect(),
+        None => kept.into_iter().cloned().collect(),
+    };
     let pieces: Vec<Obstacle> = kept.iter().map(|g| obstacle_box(&block, g)).collect();
     let snap = t + options.voxel_mm;
     let mut obstacles: Vec<Obstacle> = merge_groups(&pieces, options.merge_gap_mm)

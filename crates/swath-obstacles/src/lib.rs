@@ -10,6 +10,7 @@
 //! * [`stiffeners`] — stiffeners found and excluded;
 //! * [`components`] — voxel connected components;
 //! * [`boxes`] — the boxes of a component;
+//! * [`shadow`] — pieces whose tops another piece hides joined to it (seen from the sensor);
 //! * [`merge`] — fragments cut by occlusion joined again;
 //! * [`detect`] — the pipeline ([`detect_obstacles`]);
 //! * [`xml`] — XML export.
@@ -22,6 +23,7 @@ pub mod components;
 pub mod detect;
 pub mod error;
 pub mod merge;
+pub mod shadow;
 pub mod stiffeners;
 pub mod xml;
 

@@ -7,6 +7,9 @@ pub enum Error {
     /// A mesh the ray caster cannot be built over (empty, bad index, non-finite vertex).
     #[error(transparent)]
     Mesh(#[from] swath_mesh::Error),
+    /// Inconsistent simulated scans or poses when mapping them into a cloud.
+    #[error(transparent)]
+    Cloud(#[from] swath_cloud::Error),
     /// A scene name that is not built in.
     #[error("unknown scene '{name}'; known scenes: {known}")]
     UnknownScene {

@@ -24,6 +24,7 @@
 
 pub mod conveyor;
 pub mod distance;
+pub mod double_hull_capture;
 pub mod error;
 pub mod lidar;
 pub mod motion;
@@ -40,6 +41,7 @@ pub mod sweep;
 
 pub use conveyor::{simulate_conveyor, ConveyorModel, ConveyorRecording, ConveyorSweepConfig};
 pub use distance::{distances_to_surface, stats, DistanceStats};
+pub use double_hull_capture::{double_hull_cloud, DoubleHullCapture, ObstacleTruth, NOMINAL_LIDAR_MM};
 pub use error::{Error, Result};
 pub use lidar::LidarModel;
 pub use motion::{spherical_sweeps, steel_node_sweeps, ArcOrientation, ArcPath, LinearPath, MotionProfile, Path, Trajectory};
