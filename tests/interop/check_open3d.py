@@ -8,8 +8,9 @@ Usage: check_open3d.py SIDECAR.json
                                       with the values for Swath to compare against)
 Sidecar: {"files": [{"path": str, "kind": "cloud" | "mesh", "points": int,
                      "positions": [[index, x, y, z], ...], "normals": [[index, nx, ny, nz], ...],
-                     "triangles": int, "corners": [[triangle, [[x, y, z] * 3]], ...]}, ...]}
-Positions are mm; tolerance is relative 1e-6 (f32 written, f64 read).
+                     "triangles": int, "corners": [[triangle, [[x, y, z] * 3]], ...],
+                     "colours": [[vertex, r, g, b], ...]}, ...]}   (colours: meshes, 0-255, optional)
+Positions are mm; tolerance is relative 1e-6 (f32 written, f64 read); colours must match exactly.
 Exits 0 when every file matches, 1 with one line per mismatch otherwise.
 Install: apt-get install -y libusb-1.0-0 libgomp1
          python3 -m venv /work/o3d-venv && /work/o3d-venv/bin/pip install open3d==0.20.0 numpy
@@ -60,6 +61,14 @@ def check_mesh(spec, errors):
         got = verts[tris[t]]
         if not close(got, corners):
             errors.append(f"{name}: triangle {t} corners {got.tolist()}, expected {corners}")
+    if spec.get("colours"):
+        if not mesh.has_vertex_colors():
+            errors.append(f"{name}: Open3D found no vertex colours")
+            return
+        rgb = np.rint(np.asarray(mesh.vertex_colors) * 255.0).astype(int)
+        for v, *c in spec["colours"]:
+            if rgb[v].tolist() != c:
+                errors.append(f"{name}: vertex {v} colour {rgb[v].tolist()}, expected {c}")
 
 
 def write_files(out_dir):
@@ -74,6 +83,8 @@ def write_files(out_dir):
     verts = np.array([[0, 0, 0], [10, 0, 0], [0, 10, 0], [0, 0, 10], [10, 10, 5]], dtype=np.float64)
     tris = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3], [1, 4, 2]], dtype=np.int32)
     mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(verts), o3d.utility.Vector3iVector(tris))
+    rgb = np.array([[0, 0, 255], [255, 0, 0], [0, 255, 0], [255, 255, 0], [12, 34, 56]], dtype=np.float64)
+    mesh.vertex_colors = o3d.utility.Vector3dVector(rgb / 255.0)
     files = []
     for name, ascii in [("o3d_ascii.ply", True), ("o3d_bin.ply", False), ("o3d_ascii.pcd", True), ("o3d_bin.pcd", False), ("o3d.xyz", True)]:
         path = os.path.join(out_dir, name)
@@ -87,7 +98,7 @@ def write_files(out_dir):
             sys.exit(f"Open3D failed to write {path}")
         files.append({"path": path, "kind": "mesh"})
     expected = {"files": files, "positions": pts.tolist(), "normals": nrm.tolist(),
-                "vertices": verts.tolist(), "triangles": tris.tolist()}
+                "vertices": verts.tolist(), "triangles": tris.tolist(), "colours": rgb.astype(int).tolist()}
     with open(os.path.join(out_dir, "open3d_written.json"), "w") as f:
         json.dump(expected, f)
     print(f"open3d {o3d.__version__}: wrote {len(files)} files")

@@ -18,11 +18,12 @@
 //! | [`scan_yaml`] | OpenCV FileStorage YAML scan lines (real data) |
 //! | [`pose_text`] | whitespace-separated pose text files (real data) |
 //! | [`ascan`] | ultrasonic A-scan CSV (real data) |
+//! | [`colours`] | per-vertex RGB colours as the `red green blue` scalars (PLY `uchar` properties) |
 //! | [`recording`] | plain-text recordings: profile CSV and pose CSV |
 //! | [`format`](mod@format) | which format a path names ([`Format`]) and what each can hold |
 //! | `loaded` | what a file holds once read ([`Loaded`]) and what a format would lose of it ([`Loss`]) |
 //! | `read_file` | [`read_any_file`] and the other path-based readers |
-//! | `write_file` | [`write_loaded_file`], [`write_cloud_file`], [`write_mesh_file`]: path-based writers that refuse to lose data |
+//! | `write_file` | [`write_loaded_file`], [`write_cloud_file`], [`write_mesh_file`], [`write_coloured_mesh_file`]: path-based writers that refuse to lose data |
 //! | `columns` | the column codec PLY, PCD and XYZ share: field types, name → column mapping, parallel record decoding and encoding |
 //! | `progress` | the progress throttle behind every `_with_progress` function |
 //! | [`error`] | the error type |
@@ -31,6 +32,7 @@
 //! `read_file` / `write_file` use the format modules; nothing uses them back.
 
 pub mod ascan;
+pub mod colours;
 mod columns;
 pub mod error;
 pub mod format;
@@ -48,6 +50,7 @@ pub mod stl;
 mod write_file;
 pub mod xyz;
 
+pub use colours::{set_vertex_colours, vertex_colours};
 pub use error::{Error, Location, Result};
 pub use format::Format;
 pub use loaded::{describe_losses, Loaded, Loss};
@@ -55,5 +58,5 @@ pub use model::Model;
 pub use read_file::{cloud_of_mesh, read_any_file, read_any_file_with_progress, read_cloud_file, read_mesh_file};
 pub use write_file::{
     write_cloud_file, write_cloud_file_with_progress, write_loaded_file, write_loaded_file_with_progress, write_mesh_file,
-    write_mesh_file_with_progress, WriteOptions,
+    write_mesh_file_with_progress, write_coloured_mesh_file, WriteOptions,
 };

@@ -13,6 +13,7 @@ use swath_cloud::PointCloud;
 use swath_geom::Iso3;
 use swath_mesh::TriMesh;
 
+use crate::colours::set_vertex_colours;
 use crate::columns::check_writable;
 use crate::error::{Error, Result};
 use crate::format::Format;
@@ -78,6 +79,17 @@ pub fn write_mesh_file_with_progress(
 ) -> Result<()> {
     mesh.validate()?;
     write_parts(path, Parts::of(&cloud_of_mesh(mesh), &mesh.triangles), options, progress)
+}
+
+/// Writes `mesh` with one RGB colour per vertex (`colours[i]` for `mesh.vertices[i]`) in the
+/// format of `path`'s extension: PLY keeps them as `red green blue` uchar vertex properties
+/// (the model file as scalar columns); STL and OBJ cannot hold them and give
+/// [`Error::WouldLose`].
+pub fn write_coloured_mesh_file(path: &Path, mesh: &TriMesh, colours: &[[u8; 3]], options: &WriteOptions) -> Result<()> {
+    mesh.validate()?;
+    let mut cloud = cloud_of_mesh(mesh);
+    set_vertex_colours(&mut cloud, colours)?;
+    write_parts(path, Parts::of(&cloud, &mesh.triangles), options, &mut |_, _| {})
 }
 
 /// Checks everything that can be checked, then creates the file and writes `parts`.

@@ -75,6 +75,14 @@ fn open3d_reads_what_swath_writes() {
         swath_io::write_mesh_file(&at(name), &mesh, &WriteOptions { ascii }).unwrap();
         specs.push(mesh_spec(&at(name), &mesh, vertices));
     }
+    // Vertex colours (the thickness map's blue → red) as PLY uchar red green blue.
+    let colours = [[0, 0, 255], [255, 0, 0], [0, 255, 0], [7, 128, 250]];
+    for (name, ascii) in [("mesh_coloured_bin.ply", false), ("mesh_coloured_ascii.ply", true)] {
+        swath_io::write_coloured_mesh_file(&at(name), &mesh, &colours, &WriteOptions { ascii }).unwrap();
+        let mut spec = mesh_spec(&at(name), &mesh, Some(4));
+        spec["colours"] = json!(colours.iter().enumerate().map(|(v, c)| json!([v, c[0], c[1], c[2]])).collect::<Vec<_>>());
+        specs.push(spec);
+    }
     let sidecar = at("expected.json");
     std::fs::write(&sidecar, serde_json::to_vec_pretty(&json!({ "files": specs })).unwrap()).unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/interop/check_open3d.py");
@@ -82,16 +90,18 @@ fn open3d_reads_what_swath_writes() {
     let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     println!("{text}");
     assert!(out.status.success(), "Open3D disagrees with what Swath wrote:\n{text}");
-    assert!(text.contains("checked 11 files, 0 mismatches"), "{text}");
+    assert!(text.contains("checked 13 files, 0 mismatches"), "{text}");
 
-    // The checker is not vacuous: one wrong coordinate and one wrong triangle count fail it.
+    // The checker is not vacuous: one wrong coordinate, one wrong triangle count and one wrong
+    // colour fail it.
     specs[0]["positions"][0][1] = json!(12345.5);
     specs[7]["triangles"] = json!(5);
+    specs[11]["colours"][3][2] = json!(251);
     let wrong = at("wrong.json");
     std::fs::write(&wrong, serde_json::to_vec(&json!({ "files": specs })).unwrap()).unwrap();
     let out = std::process::Command::new(&python).arg(&script).arg(&wrong).output().expect("running the Open3D checker");
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(!out.status.success() && text.contains("2 mismatches"), "{text}");
+    assert!(!out.status.success() && text.contains("3 mismatches"), "{text}");
 }
 
 /// `a` within `relative` of `b`; with `relative == 0` the same f32 (the JSON carries f32
@@ -141,6 +151,12 @@ fn swath_reads_what_open3d_writes() {
                 }
             }
         } else {
+            if name.ends_with(".ply") {
+                // Open3D writes its vertex colours as uchar red green blue: Swath reads them back.
+                let want: Vec<[u8; 3]> =
+                    expected["colours"].as_array().unwrap().iter().map(|c| triple(c).map(|v| v as u8)).collect();
+                assert_eq!(swath_io::vertex_colours(&loaded.cloud), Some(want), "{name}: vertex colours");
+            }
             let mesh = loaded.mesh.unwrap_or_else(|| panic!("{name}: no mesh"));
             assert_eq!(mesh.triangle_count(), triangles.len(), "{name}");
             let got_corners = corners(&mesh);
