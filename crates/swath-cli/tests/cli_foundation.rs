@@ -5,7 +5,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{json, s, swath};
+use common::{decode_png, json, s, swath};
 
 #[test]
 fn kuka_to_matrix_matches_hand_computed_rotation() {
@@ -171,16 +171,6 @@ fn render_writes_jpeg_for_jpg_and_refuses_other_extensions() {
     assert!(!gif.exists());
 }
 
-/// Decodes a PNG: (width, height, RGB bytes).
-fn decode(path: &Path) -> (usize, usize, Vec<u8>) {
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).expect("open")));
-    let mut reader = decoder.read_info().expect("png header");
-    let mut rgb = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut rgb).expect("png data");
-    rgb.truncate(info.buffer_size());
-    (info.width as usize, info.height as usize, rgb)
-}
-
 #[test]
 fn render_of_a_mesh_fills_its_triangles_and_reports_the_colour_range() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -196,7 +186,7 @@ fn render_of_a_mesh_fills_its_triangles_and_reports_the_colour_range() {
     assert_eq!(report["triangles"], 4);
     let range: Vec<f64> = report["colour_range"].as_array().expect("range").iter().filter_map(|v| v.as_f64()).collect();
     assert!(range[0] < 1.0 && (29.0..=30.0).contains(&range[1]), "height 0…30 mm: {range:?}");
-    let (width, height, rgb) = decode(&png);
+    let (width, height, rgb) = decode_png(&png);
     assert_eq!(width, 400);
     // Seen from above the tent is a 100 × 60 rectangle: filled, not six vertex dots.
     let plot = width - 140;

@@ -57,6 +57,6 @@ pub use loaded::{describe_losses, Loaded, Loss};
 pub use model::Model;
 pub use read_file::{cloud_of_mesh, read_any_file, read_any_file_with_progress, read_cloud_file, read_mesh_file};
 pub use write_file::{
-    write_cloud_file, write_cloud_file_with_progress, write_loaded_file, write_loaded_file_with_progress, write_mesh_file,
-    write_mesh_file_with_progress, write_coloured_mesh_file, WriteOptions,
+    write_cloud_file, write_cloud_file_with_progress, write_coloured_mesh_file, write_loaded_file, write_loaded_file_with_progress,
+    write_mesh_file, write_mesh_file_with_progress, WriteOptions,
 };

@@ -153,8 +153,7 @@ fn swath_reads_what_open3d_writes() {
         } else {
             if name.ends_with(".ply") {
                 // Open3D writes its vertex colours as uchar red green blue: Swath reads them back.
-                let want: Vec<[u8; 3]> =
-                    expected["colours"].as_array().unwrap().iter().map(|c| triple(c).map(|v| v as u8)).collect();
+                let want: Vec<[u8; 3]> = expected["colours"].as_array().unwrap().iter().map(|c| triple(c).map(|v| v as u8)).collect();
                 assert_eq!(swath_io::vertex_colours(&loaded.cloud), Some(want), "{name}: vertex colours");
             }
             let mesh = loaded.mesh.unwrap_or_else(|| panic!("{name}: no mesh"));

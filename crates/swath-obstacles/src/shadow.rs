@@ -27,7 +27,14 @@ fn root(parent: &mut [usize], mut i: usize) -> usize {
 
 /// Groups of indices into `pieces` (point indices into `block`, with their `boxes`) that are
 /// one obstacle because one's top is hidden by the other, seen from `sensor` (block frame, mm).
-pub fn shadow_groups(block: &[Vector3], pieces: &[&Vec<usize>], boxes: &[Obstacle], sensor: Vector3, voxel_mm: f64, gap_mm: f64) -> Vec<Vec<usize>> {
+pub fn shadow_groups(
+    block: &[Vector3],
+    pieces: &[&Vec<usize>],
+    boxes: &[Obstacle],
+    sensor: Vector3,
+    voxel_mm: f64,
+    gap_mm: f64,
+) -> Vec<Vec<usize>> {
     let mut owner: HashMap<[i64; 3], usize> = HashMap::new();
     for (k, piece) in pieces.iter().enumerate() {
         for &i in piece.iter() {

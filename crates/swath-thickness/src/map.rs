@@ -96,6 +96,12 @@ pub fn fuse(world_from_probe: &[Iso3], thickness_mm: &[f64]) -> Result<Thickness
 
 /// Colour of a thickness: blue at `nominal_mm`, through green and yellow, red at a deviation
 /// of `tolerance_mm` or more (either way). 8-bit RGB.
+///
+/// The scale: s = |thickness − nominal| / tolerance, clamped to [0, 1], is the hue
+/// 240° · (1 − s) at full saturation and value — s = 0 blue (0, 0, 255), ¼ cyan (0, 255, 255),
+/// ½ green (0, 255, 0), ¾ yellow (255, 255, 0), 1 red (255, 0, 0); a non-finite thickness or a
+/// tolerance ≤ 0 is red. (The rainbow ramp of `swath render`, so a picture's colour bar over
+/// |deviation| from 0 to the tolerance reads the same colours.)
 pub fn colour(thickness_mm: f64, nominal_mm: f64, tolerance_mm: f64) -> [u8; 3] {
     let s = if tolerance_mm > 0.0 { ((thickness_mm - nominal_mm).abs() / tolerance_mm).clamp(0.0, 1.0) } else { 1.0 };
     let s = if s.is_nan() { 1.0 } else { s };

@@ -3,7 +3,7 @@
 //! reading gauged back, fused with the poses and meshed. 10 ± 0.08 mm away from the slot,
 //! 8 mm over it, the slot's edges within 4 mm.
 
-use swath_thickness::{colour, fuse, serpentine, simulate_ascan, thickness_mm, AScanSim, Gauge, Record};
+use swath_thickness::{colour, fuse, map_colours, map_stats, serpentine, simulate_ascan, thickness_mm, AScanSim, Gauge, Nominal, Record};
 use swath_twin::scenes::nde_plate::{SLOT_MM, THICKNESS_MM};
 
 /// Slot footprint (world): x ∈ [700, 900], y ∈ [−10, 10].
@@ -73,6 +73,35 @@ fn the_slot_shows_in_the_map() {
     assert!(worst_edge <= 2.0 + 1e-9, "pinned: half the 4 mm step at most");
     assert_eq!(colour(10.0, 10.0, 2.0), [0, 0, 255]);
     assert_eq!(colour(8.0, 10.0, 2.0), [255, 0, 0]);
+    // Against the nominal 10 mm (the median of a mostly sound plate) ± 1 mm: the readings over
+    // the slot are the abnormal (red) ones, the rest blue.
+    let nominal = Nominal::median_of(&map, 1.0).expect("a nominal");
+    assert!((nominal.thickness_mm - 10.0).abs() < 0.02, "median {}", nominal.thickness_mm);
+    let stats = map_stats(&map, &nominal);
+    let over_slot = map.points.iter().filter(|p| p.thickness_mm < 9.0).count();
+    assert_eq!(stats.abnormal, over_slot);
+    assert!(stats.min_mm < 8.05 && stats.max_mm > 9.95 && stats.readings == map.points.len());
+    for (p, c) in map.points.iter().zip(map_colours(&map, &nominal)) {
+        if p.thickness_mm < 9.0 {
+            assert_eq!(c, [255, 0, 0]);
+        } else {
+            assert!(c[0] == 0 && c[1] <= 20 && c[2] == 255, "{} mm: {c:?}", p.thickness_mm);
+        }
+    }
+}
+
+#[test]
+fn the_colour_scale_runs_blue_cyan_green_yellow_red() {
+    // s = |d − nominal| / tolerance: 0 blue, ¼ cyan, ½ green, ¾ yellow, ≥ 1 red, either way.
+    assert_eq!(colour(10.0, 10.0, 1.0), [0, 0, 255]);
+    assert_eq!(colour(9.75, 10.0, 1.0), [0, 255, 255]);
+    assert_eq!(colour(10.5, 10.0, 1.0), [0, 255, 0]);
+    assert_eq!(colour(9.25, 10.0, 1.0), [255, 255, 0]);
+    assert_eq!(colour(9.0, 10.0, 1.0), [255, 0, 0]);
+    assert_eq!(colour(2.0, 10.0, 1.0), [255, 0, 0], "far below: red");
+    assert_eq!(colour(14.0, 10.0, 1.0), [255, 0, 0], "far above: red");
+    assert_eq!(colour(f64::NAN, 10.0, 1.0), [255, 0, 0]);
+    assert!(Nominal::new(10.0, 0.0).is_err() && Nominal::new(f64::NAN, 1.0).is_err() && Nominal::new(10.0, 1.0).is_ok());
 }
 
 #[test]

@@ -41,3 +41,13 @@ pub fn swath_code(args: &[&str]) -> (Option<i32>, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
     (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
 }
+
+/// Decodes a PNG: (width, height, RGB bytes).
+pub fn decode_png(path: &Path) -> (usize, usize, Vec<u8>) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).expect("open")));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut rgb = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut rgb).expect("png data");
+    rgb.truncate(info.buffer_size());
+    (info.width as usize, info.height as usize, rgb)
+}
