@@ -18,6 +18,8 @@
 //! | [`scan_yaml`] | OpenCV FileStorage YAML scan lines (real data) |
 //! | [`pose_text`] | whitespace-separated pose text files (real data) |
 //! | [`ascan`] | ultrasonic A-scan CSV (real data) |
+//! | [`lms400`] | SICK LMS400 scan records of SICK's Scandata Recorder (real data) |
+//! | [`lms400_cloud`] | LMS400 records → organised cloud in the scanner's frame; along-belt positions from an encoder or a matched scanner |
 //! | [`recording`] | plain-text recordings: profile CSV and pose CSV |
 //! | [`format`](mod@format) | which format a path names ([`Format`]) and what each can hold |
 //! | `loaded` | what a file holds once read ([`Loaded`]) and what a format would lose of it ([`Loss`]) |
@@ -34,6 +36,8 @@ pub mod ascan;
 mod columns;
 pub mod error;
 pub mod format;
+pub mod lms400;
+pub mod lms400_cloud;
 mod loaded;
 pub mod model;
 pub mod obj;

@@ -20,9 +20,21 @@ use crate::output::{print_json, Table};
 pub struct Args {
     /// A session written by `swath simulate` (or a recorder): .mcap.
     session: Option<PathBuf>,
+    /// A SICK LMS400 recording (Scandata Recorder .bin): points in the scanner's frame.
+    #[arg(long, conflicts_with_all = ["session", "profiles", "lines"])]
+    pub lms400: Option<PathBuf>,
+    /// LMS400: along-belt millimetres per encoder tick (default 1: y in ticks).
+    #[arg(long, requires = "lms400", allow_hyphen_values = true)]
+    pub mm_per_tick: Option<f64>,
+    /// LMS400: the recording of the scanner with the encoder, for a scanner without one.
+    #[arg(long, requires = "lms400")]
+    pub encoder_from: Option<PathBuf>,
+    /// LMS400 with --encoder-from: match scans by `scan-counter` (default) or `syscount`.
+    #[arg(long = "match", requires = "encoder_from", default_value = "scan-counter")]
+    pub match_by: String,
     /// The cloud file to write (.ply, .pcd, .xyz, …).
     #[arg(long)]
-    out: PathBuf,
+    pub out: PathBuf,
     /// Calibration file (mount + time offset) to apply instead of the cell's.
     #[arg(long)]
     calib: Option<PathBuf>,
@@ -52,11 +64,14 @@ pub struct Args {
     cell: Option<PathBuf>,
     /// Keep the organised grid (rows = profiles, NaN where invalid) instead of valid points only.
     #[arg(long)]
-    organised: bool,
+    pub organised: bool,
 }
 
 /// Runs `swath build`.
 pub fn run(args: &Args, json: bool) -> Result<()> {
+    if let Some(path) = &args.lms400 {
+        return crate::cmd::build_lms400::run(args, path, json);
+    }
     let overrides = BuildOverrides {
         calibration: args.calib.as_ref().map(|p| Calibration::load(p)).transpose().context("--calib")?,
         time_offset_ms: args.time_offset_ms,

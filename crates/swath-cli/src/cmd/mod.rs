@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod build;
+pub mod build_lms400;
 pub mod calibrate;
 pub mod cell;
 pub mod convert;
