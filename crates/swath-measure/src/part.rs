@@ -8,6 +8,7 @@
 //!   from the first row's first point, duplicates (closer than a thousandth of a cell)
 //!   removed. The angle order assumes a part whose border every ray from its centre crosses
 //!   once (convex and most ceramic plates);
+//! * top height — the 95th percentile of the part's cell heights;
 //! * border height — the mean height of the part next to its border points
 //!   ([`MeasureOptions::inset_cells`] inside).
 
@@ -54,6 +55,8 @@ pub struct PartMeasurement {
     pub area_mm2: f64,
     /// Cells of the part in the height map.
     pub cells: usize,
+    /// Height of the part's top: the 95th percentile of its cells' heights, mm.
+    pub top_height_mm: f64,
 }
 
 /// Measures the parts of a cloud whose z is height: every part with at least
@@ -105,6 +108,10 @@ fn measure_one(map: &HeightMap, cells: &[usize], crossings: Vec<BorderPoint>) ->
     let border: Vec<[f64; 2]> = ordered.iter().map(|b| b.xy).collect();
     let (area, center) = polygon_centroid(&border)?;
     let border_distances_mm: Vec<f64> = border.iter().map(|p| (p[0] - center[0]).hypot(p[1] - center[1])).collect();
+    let mut cell_heights: Vec<f64> = cells.iter().map(|&i| f64::from(map.z[i])).filter(|h| h.is_finite()).collect();
+    cell_heights.sort_by(f64::total_cmp);
+    let top_height_mm =
+        cell_heights.get((cell_heights.len() * 95 / 100).min(cell_heights.len().saturating_sub(1))).copied().unwrap_or(f64::NAN);
     let heights: Vec<f64> = ordered.iter().map(|b| b.height).filter(|h| h.is_finite()).collect();
     let border_height_mm = if heights.is_empty() { f64::NAN } else { heights.iter().sum::<f64>() / heights.len() as f64 };
     Some(PartMeasurement {
@@ -116,6 +123,7 @@ fn measure_one(map: &HeightMap, cells: &[usize], crossings: Vec<BorderPoint>) ->
         border_height_mm,
         area_mm2: area,
         cells: cells.len(),
+        top_height_mm,
     })
 }
 

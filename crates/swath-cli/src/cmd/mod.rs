@@ -11,6 +11,7 @@ pub mod filter;
 pub mod info;
 pub mod inputs;
 pub mod measure;
+pub mod measure_lms400;
 pub mod mesh;
 pub mod mesh_delaunay;
 pub mod mesh_tsdf;
