@@ -130,6 +130,12 @@ fn three_scanners_see_the_board_and_three_objects_and_agree() {
         println!("scanner {}: board plane d {d:.1} mm, normal {}", k + 1, a["surface"]["normal"]);
         assert!((1540.0..1560.0).contains(&d), "{d}");
     }
+    // The interface's own command (default threshold 9 mm) on the tilted scanner 1's cloud
+    // finds the same board and three objects (with wider footprints, docs/measure.md).
+    let default = run_json(&["measure", "part", s(&dir.path().join("scanner1.ply")), "--all"]);
+    let roles: Vec<&str> = default["parts"].as_array().expect("parts").iter().filter_map(|p| p["role"].as_str()).collect();
+    assert_eq!(roles, ["board", "object", "object", "object"], "{default}");
+
     // Scanner 3 looks straight down and sees the belt under the board: the board is 204 mm
     // above it. The tilted scanners 1 and 2 (±45°) see no belt (it gives them no echo).
     let board_height = f(&answers[2]["board"]["height_mm"]);
