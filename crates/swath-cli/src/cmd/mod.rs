@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod build;
+pub mod build_lms400;
 pub mod calibrate;
 pub mod cell;
 pub mod convert;
@@ -10,6 +11,7 @@ pub mod filter;
 pub mod info;
 pub mod inputs;
 pub mod measure;
+pub mod measure_lms400;
 pub mod mesh;
 pub mod mesh_delaunay;
 pub mod mesh_tsdf;
