@@ -1,10 +1,8 @@
 //! Export: the capture posed in the world frame, written as clouds and the grid mesh.
 //!
-//! Posing is swath-acquire's robot mode with the settings `swath build` derives from the cell
-//! ([`build_config`](crate::build_config)): the pose stream converted to `base_from_flange`
-//! ([`swath_acquire::sync::flange_buffer`]), each profile posed at `t + δ`
-//! ([`swath_acquire::sync::row_pose`]) and mapped ([`swath_acquire::sync::map_rows`]). The
-//! profiles are read and posed in chunks of about [`CaptureConfig::export_chunk_bytes`](crate::CaptureConfig),
+//! Posing is [`Capture::for_each_posed_chunk`] (`posed.rs`, the one mapping, shared with
+//! [`Capture::posed_cloud`]): swath-acquire's robot mode with the settings `swath build`
+//! derives from the cell, chunks of about [`CaptureConfig::export_chunk_bytes`](crate::CaptureConfig),
 //! so a spilled capture is never loaded whole. The cloud is organised (rows = profiles in
 //! arrival order, columns = samples); a profile with no pose bracket within the gap limit
 //! stays a row of NaN (swath-acquire's row mask) and is listed in
@@ -19,7 +17,6 @@ use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 use serde::Serialize;
-use swath_acquire::sync::{flange_buffer, map_rows, row_pose};
 use swath_cloud::{Grid, PointCloud};
 use swath_reconstruct::{mesh_grid, GridMeshOptions};
 
@@ -155,7 +152,7 @@ impl Capture {
             }
         }
         let paths: Vec<PathBuf> = files.iter().map(|f| f.path().to_path_buf()).collect();
-        let result = self.write_chunks(files, layout.samples, layout.record_bytes());
+        let result = self.write_chunks(files, layout.samples);
         if result.is_err() {
             paths.iter().for_each(|p| drop(std::fs::remove_file(p)));
         }
@@ -175,29 +172,20 @@ impl Capture {
         })
     }
 
-    /// Poses and writes the profiles chunk by chunk: `(unposed rows, valid points, triangles)`.
-    fn write_chunks(&self, mut files: Vec<ChunkFile>, cols: usize, record_bytes: usize) -> Result<(Vec<usize>, usize, Option<u64>)> {
-        let config = &self.acquire;
-        let buffer = flange_buffer(&self.poses.poses, config, config.pose_buffer.capacity.max(self.poses.poses.len()))?;
+    /// Poses (the one mapping, [`Capture::for_each_posed_chunk`]) and writes the profiles chunk
+    /// by chunk: `(unposed rows, valid points, triangles)`.
+    fn write_chunks(&self, mut files: Vec<ChunkFile>, cols: usize) -> Result<(Vec<usize>, usize, Option<u64>)> {
         let rows = self.len();
-        let chunk_rows = (self.config.export_chunk_bytes / record_bytes.max(1)).max(1);
         let meshing = files.iter().any(|f| f.path().extension().is_some_and(|e| e == "stl"));
         let mut mesh_options = GridMeshOptions::default();
         let mut last_row: Option<PointCloud> = None;
-        let (mut unposed_rows, mut points) = (Vec::new(), 0);
-        for start in (0..rows).step_by(chunk_rows) {
-            let end = (start + chunk_rows).min(rows);
-            let profiles = self.store.read(start, end)?;
-            let row_poses = profiles.iter().map(|p| row_pose(&buffer, p.stamp_nanos, config)).collect();
-            let (cloud, report) = map_rows(&profiles, row_poses, config.with_sensor_position, config.scan_id)?;
-            unposed_rows.extend(report.unposed.iter().map(|u| start + u.row));
-            points += report.points_valid;
+        let posed = self.for_each_posed_chunk(|_, cloud| {
             for file in files.iter_mut() {
-                file.write_rows(&cloud, rows, cols)?;
+                file.write_rows(cloud, rows, cols)?;
             }
             if meshing {
                 let mut mesh_cloud = last_row.take().unwrap_or_default();
-                mesh_cloud.append(&cloud);
+                mesh_cloud.append(cloud);
                 if mesh_cloud.valid_count() > 0 {
                     let mesh = mesh_grid(&mesh_cloud, &mesh_options)?;
                     if mesh.max_edge_mm > 0.0 {
@@ -209,9 +197,10 @@ impl Capture {
                         }
                     }
                 }
-                last_row = Some(rows_from(&cloud, cloud.grid.map_or(1, |g| g.rows) - 1, cols));
+                last_row = Some(rows_from(cloud, cloud.grid.map_or(1, |g| g.rows) - 1, cols));
             }
-        }
+            Ok(())
+        })?;
         let mut triangles = None;
         for file in files {
             let is_stl = file.path().extension().is_some_and(|e| e == "stl");
@@ -220,6 +209,6 @@ impl Capture {
                 triangles = Some(n);
             }
         }
-        Ok((unposed_rows, points, triangles))
+        Ok((posed.unposed_rows, posed.points, triangles))
     }
 }

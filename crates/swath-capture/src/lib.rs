@@ -18,6 +18,8 @@
 //!   into `cloud.ply` (binary LE, sensor positions), `cloud.pcd`, `cloud.txt` and `mesh.stl`
 //!   (swath-reconstruct's grid mesh). Unposed profiles stay NaN rows, listed in the
 //!   [`ExportReport`]. An empty capture's export is the error [`CaptureError::Empty`].
+//! * **Posed cloud** ([`Capture::posed_cloud`], chunk by chunk [`Capture::for_each_posed_chunk`]):
+//!   the same mapping in memory, for analysis (the device's `DetectEdge`).
 //! * **Record** ([`Capture::record`]) writes the capture as an MCAP session that `swath build`
 //!   rebuilds bit for bit into the exported cloud.
 //! * [`Capture::stats`]: counts, rates, pose age, interpolation gaps, latency mean/σ, bytes.
@@ -41,6 +43,7 @@ pub mod capture;
 pub mod config;
 pub mod error;
 pub mod export;
+pub mod posed;
 pub mod poses;
 pub mod record;
 pub mod single_line;
@@ -52,5 +55,6 @@ pub use capture::{build_config, Capture};
 pub use config::{CaptureConfig, PoseTime, DEFAULT_DISK_CAP_BYTES, DEFAULT_LATENCY_NANOS, DEFAULT_MEMORY_LIMIT_BYTES};
 pub use error::{CaptureError, Result};
 pub use export::{ExportFormat, ExportReport};
+pub use posed::Posed;
 pub use poses::PoseSample;
 pub use stats::CaptureStats;

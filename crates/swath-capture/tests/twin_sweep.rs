@@ -160,6 +160,11 @@ fn a_spilled_chunked_capture_records_a_session_swath_build_rebuilds_bit_for_bit(
         );
     }
     assert_eq!(bits(&read(&out.path().join("cloud.ply"))), bits(&built));
+    // The in-memory posed cloud (the same chunked mapping) is the rebuilt session's too.
+    let (posed, summary) = capture.posed_cloud().expect("posed cloud");
+    assert_eq!(bits(&posed), bits(&built));
+    assert_eq!(posed.sensor_position, built.sensor_position);
+    assert_eq!((summary.points, summary.columns), (built.valid_count(), 400));
     // The chunked grid mesh (9-row chunks, one row of overlap) against the whole cloud's.
     let chunked = std::fs::read(out.path().join("mesh.stl")).expect("stl");
     let whole_mesh = swath_reconstruct::mesh_grid(&built, &Default::default()).expect("mesh").mesh;
