@@ -199,7 +199,7 @@ impl Capture {
                 }
                 last_row = Some(rows_from(cloud, cloud.grid.map_or(1, |g| g.rows) - 1, cols));
             }
-            Ok(())
+            Ok::<(), CaptureError>(())
         })?;
         let mut triangles = None;
         for file in files {

@@ -29,22 +29,28 @@ impl Capture {
     /// Poses the profiles in arrival order, chunk by chunk, and hands each chunk to `visit` with
     /// the row its first profile has in the whole capture: an organised cloud (rows = profiles,
     /// columns = samples) in the world frame, mm, with sensor positions; unposed profiles are
-    /// rows of NaN. A `visit` error stops the walk and is returned.
+    /// rows of NaN. A `visit` error stops the walk and is returned (any error type a
+    /// [`CaptureError`] converts into).
     ///
     /// # Errors
     /// [`CaptureError::Empty`]; reading the spill file; posing or mapping; `visit`'s error.
-    pub fn for_each_posed_chunk(&self, mut visit: impl FnMut(usize, &PointCloud) -> Result<()>) -> Result<Posed> {
-        let Some(layout) = self.store.layout().filter(|_| !self.is_empty()) else { return Err(CaptureError::Empty) };
+    pub fn for_each_posed_chunk<E: From<CaptureError>>(
+        &self,
+        mut visit: impl FnMut(usize, &PointCloud) -> Result<(), E>,
+    ) -> Result<Posed, E> {
+        let Some(layout) = self.store.layout().filter(|_| !self.is_empty()) else { return Err(CaptureError::Empty.into()) };
         let config = &self.acquire;
-        let buffer = flange_buffer(&self.poses.poses, config, config.pose_buffer.capacity.max(self.poses.poses.len()))?;
+        let buffer = flange_buffer(&self.poses.poses, config, config.pose_buffer.capacity.max(self.poses.poses.len()))
+            .map_err(CaptureError::from)?;
         let rows = self.len();
         let chunk_rows = (self.config.export_chunk_bytes / layout.record_bytes().max(1)).max(1);
         let mut posed = Posed { columns: layout.samples, ..Posed::default() };
         for start in (0..rows).step_by(chunk_rows) {
             let end = (start + chunk_rows).min(rows);
-            let profiles = self.store.read(start, end)?;
+            let profiles = self.store.read(start, end).map_err(E::from)?;
             let row_poses = profiles.iter().map(|p| row_pose(&buffer, p.stamp_nanos, config)).collect();
-            let (cloud, report) = map_rows(&profiles, row_poses, config.with_sensor_position, config.scan_id)?;
+            let (cloud, report) =
+                map_rows(&profiles, row_poses, config.with_sensor_position, config.scan_id).map_err(CaptureError::from)?;
             posed.unposed_rows.extend(report.unposed.iter().map(|u| start + u.row));
             posed.points += report.points_valid;
             visit(start, &cloud)?;
@@ -64,7 +70,7 @@ impl Capture {
         let mut whole = PointCloud::default();
         let posed = self.for_each_posed_chunk(|_, chunk| {
             whole.append(chunk);
-            Ok(())
+            Ok::<(), CaptureError>(())
         })?;
         Ok((whole, posed))
     }

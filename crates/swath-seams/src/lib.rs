@@ -14,12 +14,14 @@
 //! - [`path`]: ordering, smoothing and resampling of the fitted junctions;
 //! - [`detect`]: the pipeline;
 //! - [`seam`]: the result types;
-//! - [`export`]: CSV text and a point cloud (for PLY) of the paths.
+//! - [`export`]: CSV text and a point cloud (for PLY) of the paths;
+//! - [`json`]: the one JSON form (`swath seams --json`, the device's `DetectEdge`).
 
 pub mod dbscan;
 pub mod detect;
 pub mod error;
 pub mod export;
+pub mod json;
 pub mod junction;
 pub mod options;
 pub mod path;
@@ -28,5 +30,6 @@ pub mod seam;
 pub use detect::detect_seams;
 pub use error::{Error, Result};
 pub use export::{seams_cloud, seams_csv};
+pub use json::{seam_json, seams_json};
 pub use options::SeamOptions;
 pub use seam::{EdgeKind, Seam, SeamPoint, SeamStats, Seams};

@@ -15,6 +15,9 @@
 //! * Simulated sensors ([`profiler`], [`lidar`], behind [`scanner`]) ray cast the scene from a
 //!   true sensor pose; robots, conveyors and rotary stages ([`robot`], [`conveyor`], [`rotary`],
 //!   [`motion`], [`sweep`]) move them and report poses with latency and jitter ([`noise`]).
+//! * [`seam_truth`] — the steel node's true weld junctions and the score of reported seam paths
+//!   against them (recall, false length), for the seam tests, the device's `DetectEdge` test and
+//!   the demo.
 //!
 //! ## Frames and units
 //! Scenes live in `base` (the robot base, or conveyor / stage frame; = `world` unless a cell
@@ -36,6 +39,7 @@ pub mod rotary;
 pub mod scanner;
 pub mod scene;
 pub mod scenes;
+pub mod seam_truth;
 pub mod sweep;
 
 pub use conveyor::{simulate_conveyor, ConveyorModel, ConveyorRecording, ConveyorSweepConfig};

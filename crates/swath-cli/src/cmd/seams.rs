@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use swath_seams::{detect_seams, seams_cloud, seams_csv, Seam, SeamOptions, Seams};
+use swath_seams::{detect_seams, seams_cloud, seams_csv, seams_json, SeamOptions};
 
 use crate::cmd::filter::write_cloud;
 use crate::cmd::inputs::{parse_xyz, read_with_progress};
@@ -43,31 +43,6 @@ pub struct Args {
     /// Write the paths: .csv, .json, or a cloud format (.ply, .pcd, …).
     #[arg(long)]
     out: Option<PathBuf>,
-}
-
-/// One path as JSON: points, length, closed, tangents, both normals, extrapolated flags.
-fn seam_json(seam: &Seam) -> serde_json::Value {
-    serde_json::json!({
-        "kind": seam.kind,
-        "points": seam.points.iter().map(|p| p.position).collect::<Vec<_>>(),
-        "length_mm": seam.length_mm,
-        "closed": seam.closed,
-        "tangents": seam.points.iter().map(|p| p.tangent).collect::<Vec<_>>(),
-        "normals": seam.points.iter().map(|p| p.normals).collect::<Vec<_>>(),
-        "extrapolated": seam.points.iter().map(|p| p.extrapolated).collect::<Vec<_>>(),
-    })
-}
-
-/// The whole result as JSON (`edges` only with --all-edges).
-fn seams_json(seams: &Seams, all_edges: bool) -> serde_json::Value {
-    let mut value = serde_json::json!({
-        "seams": seams.seams.iter().map(seam_json).collect::<Vec<_>>(),
-        "stats": seams.stats,
-    });
-    if all_edges {
-        value["edges"] = seams.edges.iter().map(seam_json).collect();
-    }
-    value
 }
 
 /// Runs `swath seams`.

@@ -13,8 +13,10 @@ pub enum DeviceMode {
     Idle,
     /// Capturing: every profile is kept.
     Capturing,
-    /// Writing an export.
+    /// Writing an export (`ExportPointCloud` on the device's worker).
     Exporting,
+    /// Detecting weld seams (`DetectEdge` on the device's worker).
+    Detecting,
     /// Stopped by an error (see `last_error`); a new command may clear it.
     Error,
 }

@@ -2,10 +2,12 @@
 //! profiles from the source (drained first, so none exposed before a command is missed),
 //! then the link's messages (`<scanner>/cmd`, `<robot>/state`, and for the simulated profiler
 //! `<robot>/sim/motion`), then the clock; what the device wants sent goes out on the link.
+//! An export or a detection runs on a worker thread that owns the capture meanwhile
+//! (scanner/job.rs); the loop keeps going and hands the result back when the worker is done.
 //! Poses come from `<robot>/state` only: the true motion feeds the simulated profiler, never
 //! the cloud, so sync errors stay visible.
 
-use std::sync::mpsc::{sync_channel, Receiver, RecvTimeoutError};
+use std::sync::mpsc::{channel, sync_channel, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::time::Duration;
 
 use serde_json::json;
@@ -19,7 +21,7 @@ use swath_simcell::{MotionPlan, SharedPlan};
 use super::connect::join;
 use super::source::{self, ProfileSource};
 use super::{Announcement, BrokerChoice, ProcessError, ServeOptions, SourceChoice};
-use crate::scanner::{Effect, ExternalCounters, PoseSample, ScannerConfig, ScannerDevice};
+use crate::scanner::{Effect, ExternalCounters, Finished, Job, PoseSample, ScannerConfig, ScannerDevice};
 
 /// Runs the scanner device until the process is killed.
 pub fn serve(options: &ServeOptions, announce: &mut dyn FnMut(&Announcement)) -> Result<(), ProcessError> {
@@ -139,9 +141,30 @@ fn run_loop(
     outlets: &Outlets,
 ) -> Result<(), ProcessError> {
     let mut publish_errors = 0u64;
+    let (done_tx, done_rx) = channel::<Finished<Capture>>();
+    let mut worker: Option<std::thread::JoinHandle<()>> = None;
     loop {
         while let Ok(profile) = profiles.try_recv() {
             device.on_profile(profile, now_nanos());
+        }
+        match done_rx.try_recv() {
+            Ok(finished) => {
+                if let Some(handle) = worker.take() {
+                    let _ = handle.join();
+                }
+                device.on_job_done(finished, now_nanos());
+            }
+            // A worker that ended without a result panicked: the capture it owned is gone.
+            Err(TryRecvError::Empty) if worker.as_ref().is_some_and(|h| h.is_finished()) => {
+                if let Ok(finished) = done_rx.try_recv() {
+                    worker = None;
+                    device.on_job_done(finished, now_nanos());
+                } else {
+                    return Err(ProcessError::Failed("the export/detection worker failed; the capture it held is lost".to_string()));
+                }
+            }
+            // The sender lives in this loop, so it never disconnects.
+            Err(TryRecvError::Empty | TryRecvError::Disconnected) => {}
         }
         match events.recv_timeout(Duration::from_millis(2)) {
             Ok(event) => {
@@ -160,6 +183,9 @@ fn run_loop(
             link_reconnects: stats.reconnects,
         });
         device.tick(now_nanos());
+        if let Some(job) = device.take_job() {
+            worker = Some(spawn_job(job, done_tx.clone())?);
+        }
         for effect in device.drain() {
             let sent = match effect {
                 Effect::Reply(reply) => link.publish(&outlets.reply, reply.to_json(), QoS::AtLeastOnce, false),
@@ -173,6 +199,19 @@ fn run_loop(
             }
         }
     }
+}
+
+/// Runs `job` on its own thread; its result comes back on `done`. A worker that panics loses
+/// the capture it owned, so the device would stay busy: the loop sees the thread end without
+/// a result and stops the process with the reason instead of hanging.
+fn spawn_job(job: Job<Capture>, done: Sender<Finished<Capture>>) -> Result<std::thread::JoinHandle<()>, ProcessError> {
+    std::thread::Builder::new()
+        .name(format!("swath-serve-{}", job.id()))
+        .spawn(move || {
+            let finished = job.run();
+            let _ = done.send(finished);
+        })
+        .map_err(|e| ProcessError::Failed(format!("cannot start the export/detection worker: {e}")))
 }
 
 fn handle(device: &mut ScannerDevice<Capture>, event: LinkEvent, truth: &SharedPlan, inlets: &Inlets) {

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use swath_capture::{Capture, CaptureError};
-use swath_cloud::Profile;
+use swath_cloud::{PointCloud, Profile};
 use swath_geom::Iso3;
 
 use super::store::{ExportFormat, ExportSummary, PoseSample, Store, StoreError, StoreStats};
@@ -12,6 +12,12 @@ fn failed(e: CaptureError) -> StoreError {
     match e {
         e @ CaptureError::DiskCapReached { .. } => StoreError::DiskCap(e.to_string()),
         e => StoreError::Failed(e.to_string()),
+    }
+}
+
+impl From<CaptureError> for StoreError {
+    fn from(e: CaptureError) -> Self {
+        failed(e)
     }
 }
 
@@ -63,5 +69,18 @@ impl Store for Capture {
     fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Result<Vec<[f32; 3]>, StoreError> {
         let cloud = Capture::single_line(self, profile, base_from_tcp).map_err(failed)?;
         Ok(cloud.positions.into_iter().filter(|p| p.iter().all(|v| v.is_finite())).collect())
+    }
+
+    fn voxelled_cloud(&self, voxel_mm: f64) -> Result<PointCloud, StoreError> {
+        // Capture::for_each_posed_chunk is the export's own mapping (one copy of it).
+        let mut merged = PointCloud::default();
+        Capture::for_each_posed_chunk(self, |_, chunk| {
+            if chunk.valid_count() > 0 {
+                let voxelled = swath_filter::voxel_downsample(chunk, voxel_mm).map_err(|e| StoreError::Failed(format!("voxel: {e}")))?;
+                merged.append(&voxelled);
+            }
+            Ok::<(), StoreError>(())
+        })?;
+        Ok(merged)
     }
 }

@@ -14,13 +14,23 @@
 //!   whether that state came.
 //!   Robot states that arrive later (after a reconnect) but fall inside the capture's time span
 //!   are still added, so `ExportPointCloud` poses what they cover.
+//! - `Idle` → `ExportPointCloud` → `Exporting`, `Idle` → `DetectEdge` → `Detecting`: the work
+//!   runs off the command loop as a [`Job`] that owns the store meanwhile (`job.rs` says why);
+//!   the reply comes when it has finished, then `Idle`. Meanwhile `Status` answers, the state is
+//!   published (mode `exporting` / `detecting`), profiles and robot states keep arriving (the
+//!   capture's late robot states are queued and added afterwards), and `CaptureSingleLine` waits
+//!   for the store.
 //! - Wrong uses reply `wrong_state`: start while capturing, stop while not capturing,
-//!   `ExportPointCloud` / `ClearPointCloud` while capturing or stopping (stop first),
-//!   `ExportPointCloud` with nothing captured, a second `CaptureSingleLine` while one waits.
+//!   `ExportPointCloud` / `DetectEdge` / `ClearPointCloud` while capturing or stopping (stop
+//!   first), capture start / `ExportPointCloud` / `DetectEdge` / `ClearPointCloud` while an
+//!   export or a detection runs, `ExportPointCloud` / `DetectEdge` with nothing captured, a
+//!   second `CaptureSingleLine` while one waits.
 //! - The disk cap reached stops the capture (mode `Idle`, `last_error` says why, the capture is
 //!   kept); a later stop replies `wrong_state` naming that reason.
 
 mod capture_store;
+mod detect_args;
+mod job;
 mod latency;
 mod state;
 mod store;
@@ -33,6 +43,7 @@ use serde_json::{json, Value};
 use swath_cloud::Profile;
 use swath_geom::{PoseBuffer, PoseBufferConfig};
 
+pub use job::{Finished, Job, JobKind};
 pub use latency::{LatencyWindow, SyncQuality};
 pub use state::{ExternalCounters, ModeName};
 pub use store::{ExportFormat, ExportSummary, PoseSample, Store, StoreError, StoreStats};
@@ -113,10 +124,26 @@ struct SingleLine {
     profile: Option<Profile>,
 }
 
+/// A job handed out and not yet finished.
+#[derive(Debug, Clone)]
+struct Busy {
+    kind: JobKind,
+    id: String,
+    since_nanos: i64,
+}
+
 /// The scanner device over a capture store `S`.
 pub struct ScannerDevice<S: Store> {
     config: ScannerConfig,
-    store: S,
+    /// The store; `None` while a job owns it (see `job.rs`).
+    store: Option<S>,
+    /// The store's counters when it was handed to the job (they do not change meanwhile).
+    held: StoreStats,
+    /// The job running, and the job handed out but not yet taken by the process.
+    busy: Option<Busy>,
+    job: Option<Job<S>>,
+    /// Robot states for the held capture that arrived while a job owned the store.
+    queued_poses: Vec<PoseSample>,
     mode: Mode,
     recent: VecDeque<PoseSample>,
     poses: PoseBuffer,
@@ -160,7 +187,11 @@ impl<S: Store> ScannerDevice<S> {
         let poses = PoseBuffer::new(PoseBufferConfig { capacity: 4096, ..PoseBufferConfig::default() });
         ScannerDevice {
             config,
-            store,
+            store: Some(store),
+            held: StoreStats::default(),
+            busy: None,
+            job: None,
+            queued_poses: Vec::new(),
             mode: Mode::Idle,
             recent: VecDeque::new(),
             poses,
@@ -182,13 +213,52 @@ impl<S: Store> ScannerDevice<S> {
         }
     }
 
-    /// The store (for tests and the process's shutdown).
-    pub fn store(&self) -> &S {
-        &self.store
+    /// The store (for tests and the process's shutdown); `None` while a job owns it.
+    pub fn store(&self) -> Option<&S> {
+        self.store.as_ref()
+    }
+
+    /// The job to run, once, right after the command that started it (an export or a
+    /// detection): the process runs [`Job::run`] off its loop and hands the result to
+    /// [`ScannerDevice::on_job_done`].
+    pub fn take_job(&mut self) -> Option<Job<S>> {
+        self.job.take()
+    }
+
+    /// A job's result: the store is back, the queued robot states are added, the command's
+    /// reply is queued, mode `Idle` again.
+    pub fn on_job_done(&mut self, finished: Finished<S>, now: i64) {
+        let Finished { id, store, reply, recorded } = finished;
+        self.store = Some(store);
+        self.busy = None;
+        for pose in std::mem::take(&mut self.queued_poses) {
+            self.push_pose(&pose, pose.time_nanos(self.config.latency_nanos));
+        }
+        match recorded {
+            Some(Ok(path)) => self.recorded = Some((path, self.held.profiles, self.held.poses)),
+            Some(Err(message)) => self.last_error = Some(message),
+            None => {}
+        }
+        let reply = match reply {
+            Ok(result) => Reply::ok(id, result),
+            Err((code, message)) => {
+                self.last_error = Some(message.clone());
+                Reply::error(Some(id), code, message)
+            }
+        };
+        self.out.push(Effect::Reply(reply));
+        self.publish_state(now);
+        self.try_single_line();
     }
 
     /// The current mode.
     pub fn mode(&self) -> ModeName {
+        if let Some(busy) = &self.busy {
+            return match busy.kind {
+                JobKind::Export => ModeName::Exporting,
+                JobKind::Detect => ModeName::Detecting,
+            };
+        }
         match self.mode {
             Mode::Idle => ModeName::Idle,
             Mode::Capturing { .. } => ModeName::Capturing,
@@ -210,15 +280,14 @@ impl<S: Store> ScannerDevice<S> {
     /// `CaptureSingleLine`, which reply when they have finished.
     pub fn on_command(&mut self, command: &Command, now: i64) {
         let reply = match command.name.as_str() {
+            "CapturePointCloud" | "ExportPointCloud" | "ClearPointCloud" | "DetectEdge" if self.busy.is_some() => {
+                Some(self.refuse_busy(command, now))
+            }
             "CapturePointCloud" => self.capture(command, now),
             "ExportPointCloud" => self.export(command, now),
             "ClearPointCloud" => self.clear(command),
             "CaptureSingleLine" => self.request_single_line(command, now),
-            "DetectEdge" => Some(Reply::error(
-                Some(command.id.clone()),
-                ErrorCode::NotAvailable,
-                "DetectEdge is not available yet (edge detection comes with the analysis issue)",
-            )),
+            "DetectEdge" => self.detect(command, now),
             "Status" => Some(Reply::ok(command.id.clone(), self.status(now))),
             other => Some(Reply::error(
                 Some(command.id.clone()),
@@ -229,6 +298,36 @@ impl<S: Store> ScannerDevice<S> {
         if let Some(reply) = reply {
             self.out.push(Effect::Reply(reply));
         }
+    }
+
+    /// `wrong_state` for a command that would touch the store while a job owns it.
+    fn refuse_busy(&self, command: &Command, now: i64) -> Reply {
+        let (what, id, since) = match &self.busy {
+            Some(b) => (if b.kind == JobKind::Export { "an ExportPointCloud" } else { "a DetectEdge" }, b.id.as_str(), b.since_nanos),
+            None => ("a job", "", now),
+        };
+        Reply::error(
+            Some(command.id.clone()),
+            ErrorCode::WrongState,
+            format!("{what} (id {id:?}) is running for {:.0} ms; {} waits for its reply", (now - since) as f64 * 1e-6, command.name),
+        )
+    }
+
+    /// Hands the store to a job (mode `exporting` / `detecting`, published now).
+    fn start_job(&mut self, id: &str, work: job::Work, now: i64) {
+        let Some(store) = self.store.take() else {
+            return;
+        };
+        self.held = store.stats();
+        let job = Job { id: id.to_string(), store, work };
+        self.busy = Some(Busy { kind: job.kind(), id: id.to_string(), since_nanos: now });
+        self.job = Some(job);
+        self.publish_state(now);
+    }
+
+    /// The store's counters (the snapshot while a job owns it).
+    fn stats(&self) -> StoreStats {
+        self.store.as_ref().map_or_else(|| self.held.clone(), Store::stats)
     }
 
     /// A payload on `<scanner>/cmd` that is not a command: its ready error reply.
@@ -283,7 +382,13 @@ impl<S: Store> ScannerDevice<S> {
         if let Some((since, until)) = window {
             if profile.stamp_nanos >= since && profile.stamp_nanos < until {
                 let stamp = profile.stamp_nanos;
-                match self.store.push_profile(profile) {
+                // A job takes the store only in Idle and capture start waits for it, so the
+                // store is here whenever a capture window is open.
+                let pushed = match self.store.as_mut() {
+                    Some(store) => store.push_profile(profile),
+                    None => Err(StoreError::Failed("the store is held by a job".to_string())),
+                };
+                match pushed {
                     Ok(()) => {
                         self.span = Some(self.span.map_or((stamp, stamp), |(a, b)| (a.min(stamp), b.max(stamp))));
                         if let Mode::Stopping { need_pose_at_nanos, .. } = &mut self.mode {
@@ -324,15 +429,19 @@ impl<S: Store> ScannerDevice<S> {
 
     /// The device state as published now (`<scanner>/state`).
     pub fn device_state(&mut self, now: i64) -> DeviceState {
-        let stats = self.store.stats();
+        let stats = self.stats();
         let sync = match self.latency.quality() {
             Some(q) => SyncState { source: SyncSource::RobotTime, latency_ms: q.latency_mean_ms, sigma_ms: Some(q.latency_sigma_ms) },
             None => SyncState { source: SyncSource::Arrival, latency_ms: self.config.latency_nanos as f64 * 1e-6, sigma_ms: None },
         };
-        let mode = match self.mode {
-            Mode::Idle if self.stopped_because.is_some() => DeviceMode::Error,
-            Mode::Idle => DeviceMode::Idle,
-            Mode::Capturing { .. } | Mode::Stopping { .. } => DeviceMode::Capturing,
+        let mode = match (&self.busy, &self.mode) {
+            (Some(Busy { kind: JobKind::Export, .. }), _) => DeviceMode::Exporting,
+            (Some(Busy { kind: JobKind::Detect, .. }), _) => DeviceMode::Detecting,
+            (None, mode) => match mode {
+                Mode::Idle if self.stopped_because.is_some() => DeviceMode::Error,
+                Mode::Idle => DeviceMode::Idle,
+                Mode::Capturing { .. } | Mode::Stopping { .. } => DeviceMode::Capturing,
+            },
         };
         DeviceState {
             t_nanos: now,
@@ -355,7 +464,11 @@ impl<S: Store> ScannerDevice<S> {
     }
 
     fn push_pose(&mut self, pose: &PoseSample, t: i64) {
-        match self.store.push_pose(pose) {
+        let Some(store) = self.store.as_mut() else {
+            self.queued_poses.push(*pose);
+            return;
+        };
+        match store.push_pose(pose) {
             Ok(()) => self.last_pushed_pose = Some(self.last_pushed_pose.map_or(t, |l| l.max(t))),
             Err(e) => {
                 self.bad_states += 1;
@@ -402,7 +515,7 @@ impl<S: Store> ScannerDevice<S> {
                 self.mode = Mode::Capturing { since_nanos: now };
                 self.stopped_because = None;
                 self.captures += 1;
-                let held = self.store.stats().profiles;
+                let held = self.stats().profiles;
                 self.publish_state(now);
                 Some(Reply::ok(command.id.clone(), json!({"mode": "capturing", "since": now, "continued_profiles": held})))
             }
@@ -450,7 +563,7 @@ impl<S: Store> ScannerDevice<S> {
         let Mode::Stopping { id, .. } = std::mem::replace(&mut self.mode, Mode::Idle) else {
             return;
         };
-        let stats = self.store.stats();
+        let stats = self.stats();
         let mut result = json!({
             "mode": "idle",
             "profiles": stats.profiles,
@@ -472,26 +585,35 @@ impl<S: Store> ScannerDevice<S> {
         self.publish_state(now);
     }
 
-    /// Saves the capture as `<record_dir>/<scanner>-<n>.mcap` when `--record` is on and the
-    /// capture changed since it was last saved.
-    fn record_session(&mut self) -> Result<Option<PathBuf>, String> {
-        let Some(dir) = &self.config.record_dir else {
-            return Ok(None);
-        };
-        let stats = self.store.stats();
+    /// Where `--record` saves the capture now, `<record_dir>/<scanner>-<n>.mcap`, and whether
+    /// it changed since it was last saved there (so must be written); `None` without `--record`
+    /// or with nothing captured.
+    fn record_target(&self) -> Option<(PathBuf, bool)> {
+        let dir = self.config.record_dir.as_ref()?;
+        let stats = self.stats();
         if stats.profiles == 0 {
-            return Ok(None);
+            return None;
         }
         let path = dir.join(format!("{}-{}.mcap", self.config.scanner_id, self.captures));
-        if self.recorded.as_ref().is_some_and(|(p, n, m)| *p == path && *n == stats.profiles && *m == stats.poses) {
-            return Ok(Some(path));
+        let unchanged = self.recorded.as_ref().is_some_and(|(p, n, m)| *p == path && *n == stats.profiles && *m == stats.poses);
+        Some((path, !unchanged))
+    }
+
+    /// Saves the capture (on the loop: at the end of a stop) when `--record` is on and it changed.
+    fn record_session(&mut self) -> Result<Option<PathBuf>, String> {
+        let Some((path, write)) = self.record_target() else {
+            return Ok(None);
+        };
+        if write {
+            let stats = self.stats();
+            let store = self.store.as_mut().ok_or_else(|| "the store is held by a job".to_string())?;
+            store.record(&path).map_err(|e| format!("recording {} failed: {e}", path.display()))?;
+            self.recorded = Some((path.clone(), stats.profiles, stats.poses));
         }
-        self.store.record(&path).map_err(|e| format!("recording {} failed: {e}", path.display()))?;
-        self.recorded = Some((path.clone(), stats.profiles, stats.poses));
         Ok(Some(path))
     }
 
-    fn export(&mut self, command: &Command, _now: i64) -> Option<Reply> {
+    fn export(&mut self, command: &Command, now: i64) -> Option<Reply> {
         let id = Some(command.id.clone());
         if !matches!(self.mode, Mode::Idle) {
             return Some(Reply::error(id, ErrorCode::WrongState, "a capture is running; stop it before ExportPointCloud"));
@@ -504,36 +626,41 @@ impl<S: Store> ScannerDevice<S> {
             Ok(f) => f,
             Err(message) => return Some(Reply::error(id, ErrorCode::BadArgs, message)),
         };
-        if self.store.stats().profiles == 0 {
+        if self.stats().profiles == 0 {
             return Some(Reply::error(id, ErrorCode::WrongState, "nothing captured: CapturePointCloud start, then stop, first"));
         }
         let dir = PathBuf::from(&a.dir);
-        if let Err(message) = writable_dir(&dir) {
+        if let Err(message) = writable_dir(&dir, "ExportPointCloud") {
             return Some(Reply::error(id, ErrorCode::BadArgs, message));
         }
-        match self.store.export(&dir, &formats) {
-            Ok(summary) => {
-                let mut result = json!({
-                    "dir": dir,
-                    "files": summary.files,
-                    "profiles": summary.profiles,
-                    "unposed_profiles": summary.unposed_profiles,
-                    "seq_gaps": summary.seq_gaps,
-                    "points": summary.points,
-                });
-                match self.record_session() {
-                    Ok(Some(path)) => result["session"] = json!(path),
-                    Ok(None) => {}
-                    Err(message) => result["session_error"] = json!(message),
-                }
-                Some(Reply::ok(command.id.clone(), result))
-            }
-            Err(err) => {
-                let message = format!("ExportPointCloud into {} failed: {err}", dir.display());
-                self.last_error = Some(message.clone());
-                Some(Reply::error(id, ErrorCode::Internal, message))
+        let record = self.record_target();
+        self.start_job(&command.id, job::Work::Export { dir, formats, record }, now);
+        None
+    }
+
+    fn detect(&mut self, command: &Command, now: i64) -> Option<Reply> {
+        let id = Some(command.id.clone());
+        if !matches!(self.mode, Mode::Idle) {
+            return Some(Reply::error(id, ErrorCode::WrongState, "a capture is running; stop it before DetectEdge"));
+        }
+        let (options, dir) = match detect_args::parse(command) {
+            Ok(parsed) => parsed,
+            Err(reply) => return Some(reply),
+        };
+        if self.stats().profiles == 0 {
+            return Some(Reply::error(
+                id,
+                ErrorCode::WrongState,
+                "nothing captured: DetectEdge analyses the capture held (CapturePointCloud start, then stop, first)",
+            ));
+        }
+        if let Some(dir) = &dir {
+            if let Err(message) = writable_dir(dir, "DetectEdge") {
+                return Some(Reply::error(id, ErrorCode::BadArgs, message));
             }
         }
+        self.start_job(&command.id, job::Work::Detect { options, dir }, now);
+        None
     }
 
     fn clear(&mut self, command: &Command) -> Option<Reply> {
@@ -544,8 +671,10 @@ impl<S: Store> ScannerDevice<S> {
                 "a capture is running; stop it before ClearPointCloud",
             ));
         }
-        let cleared = self.store.stats().profiles;
-        self.store.clear();
+        let cleared = self.stats().profiles;
+        if let Some(store) = self.store.as_mut() {
+            store.clear();
+        }
         self.span = None;
         self.last_pushed_pose = None;
         self.stopped_because = None;
@@ -575,7 +704,11 @@ impl<S: Store> ScannerDevice<S> {
         let Ok(pose) = self.poses.query(at) else {
             return;
         };
-        let reply = match self.store.single_line(profile, &pose) {
+        // While a job owns the store (it holds the cell's frames) the single line waits for it.
+        let Some(store) = self.store.as_ref() else {
+            return;
+        };
+        let reply = match store.single_line(profile, &pose) {
             Ok(points) => Reply::ok(
                 id.clone(),
                 json!({
@@ -600,6 +733,11 @@ impl<S: Store> ScannerDevice<S> {
         let wait_ms = self.config.single_line_wait_nanos as f64 * 1e-6;
         match &single.profile {
             None => Reply::error(id, ErrorCode::NotAvailable, format!("no profile arrived from the profiler within {wait_ms} ms")),
+            Some(_) if self.store.is_none() => Reply::error(
+                id,
+                ErrorCode::WrongState,
+                format!("an {:?} job held the capture's frames for all of the {wait_ms} ms; ask again when it has replied", self.mode()),
+            ),
             Some(profile) => {
                 let age = self
                     .last_pose_arrival
@@ -619,13 +757,16 @@ impl<S: Store> ScannerDevice<S> {
 
     fn status(&mut self, now: i64) -> Value {
         let state = self.device_state(now);
-        let stats = self.store.stats();
+        let stats = self.stats();
+        let busy = self.busy.as_ref().map(|b| json!({"command_id": b.id, "since": b.since_nanos}));
         json!({
             "scanner_id": self.config.scanner_id,
             "robot_id": self.config.robot_id,
             "mode": self.mode(),
             "state": state,
             "poses_held": stats.poses,
+            "job": busy,
+            "queued_poses": self.queued_poses.len(),
             "bad_robot_states": self.bad_states,
             "link_connected": self.external.link_connected,
             "commands": COMMANDS,
@@ -656,17 +797,20 @@ fn parse_formats(names: Option<&[String]>) -> Result<Vec<ExportFormat>, String> 
     Ok(out)
 }
 
-/// Creates `dir` when missing and checks a file can be written in it.
-fn writable_dir(dir: &Path) -> Result<(), String> {
+/// Creates `dir` when missing and checks a file can be written in it (`command` names the
+/// command in the message).
+fn writable_dir(dir: &Path, command: &str) -> Result<(), String> {
     if dir.as_os_str().is_empty() {
-        return Err("ExportPointCloud: dir is empty".to_string());
+        return Err(format!("{command}: dir is empty"));
     }
-    std::fs::create_dir_all(dir).map_err(|e| format!("ExportPointCloud: cannot create dir {}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{command}: cannot create dir {}: {e}", dir.display()))?;
     let probe = dir.join(".swath-export-probe");
-    std::fs::write(&probe, b"").map_err(|e| format!("ExportPointCloud: dir {} is not writable: {e}", dir.display()))?;
+    std::fs::write(&probe, b"").map_err(|e| format!("{command}: dir {} is not writable: {e}", dir.display()))?;
     let _ = std::fs::remove_file(probe);
     Ok(())
 }
 
+#[cfg(test)]
+mod job_tests;
 #[cfg(test)]
 mod tests;

@@ -15,6 +15,10 @@ pub enum ModeName {
     Capturing,
     /// Capture stopped; waiting (bounded) for the robot states that pose its last profiles.
     Stopping,
+    /// `ExportPointCloud` running on the worker (published as `exporting`).
+    Exporting,
+    /// `DetectEdge` running on the worker (published as `detecting`).
+    Detecting,
 }
 
 /// Counters the device does not own: the profiler thread's and the link's.

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
-use swath_cloud::Profile;
+use swath_cloud::{PointCloud, Profile};
 use swath_geom::Iso3;
 
 /// One robot state as it reached the device, and a file format of `ExportPointCloud`: the
@@ -75,4 +75,8 @@ pub trait Store {
     fn clear(&mut self);
     /// One profile mapped with one pose (`base_from_tcp`) into world points (mm).
     fn single_line(&self, profile: &Profile, base_from_tcp: &Iso3) -> Result<Vec<[f32; 3]>, StoreError>;
+    /// The capture posed in the world frame (mm) exactly as `export` poses it, with each
+    /// point's sensor position, reduced chunk by chunk to `voxel_mm` voxels (centroids, mean
+    /// sensor positions) so a large capture is never held whole: what `DetectEdge` analyses.
+    fn voxelled_cloud(&self, voxel_mm: f64) -> Result<PointCloud, StoreError>;
 }

@@ -63,6 +63,11 @@ impl Store for CountingStore {
         let t = base_from_tcp.translation.vector;
         Ok(profile.x_mm.iter().zip(&profile.z_mm).map(|(x, z)| [t.x as f32 + x, t.y as f32, t.z as f32 - z]).collect())
     }
+    fn voxelled_cloud(&self, _voxel_mm: f64) -> Result<swath_cloud::PointCloud, StoreError> {
+        // One point per profile, at most ten: fewer than DetectEdge's neighbourhood (20) needs.
+        let positions = self.profiles.iter().take(10).map(|p| [p.x_mm[0], p.seq as f32, 0.0]).collect();
+        Ok(swath_cloud::PointCloud::from_positions(positions))
+    }
 }
 
 fn device() -> ScannerDevice<CountingStore> {
@@ -82,8 +87,13 @@ fn pose(t: i64, x: f64) -> PoseSample {
     }
 }
 
+/// Sends a command; an export or detection it starts runs at once (job_tests.rs holds them).
 fn send(d: &mut ScannerDevice<CountingStore>, json: Value, now: i64) {
     d.on_command(&parse_command(json.to_string().as_bytes()).unwrap(), now);
+    if let Some(job) = d.take_job() {
+        let finished = job.run();
+        d.on_job_done(finished, now);
+    }
 }
 
 fn replies(d: &mut ScannerDevice<CountingStore>) -> Vec<Reply> {
@@ -116,13 +126,13 @@ fn stream(d: &mut ScannerDevice<CountingStore>, from: i64, to: i64) {
 fn a_capture_start_stop_export_cycle() {
     let mut d = device();
     stream(&mut d, 0, 1000 * MS); // idle: nothing held
-    assert_eq!(d.store().profiles.len(), 0);
+    assert_eq!(d.store().unwrap().profiles.len(), 0);
     send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "start"})), 1000 * MS);
     let r = one_reply(&mut d);
     assert!(r.is_ok(), "{r:?}");
     assert_eq!(d.mode(), ModeName::Capturing);
     // The states of the second before the start went into the store.
-    assert!(d.store().poses.len() >= 40, "{}", d.store().poses.len());
+    assert!(d.store().unwrap().poses.len() >= 40, "{}", d.store().unwrap().poses.len());
     stream(&mut d, 1000 * MS, 1600 * MS);
     send(&mut d, cmd("CapturePointCloud", "2", json!({"action": "stop"})), 1600 * MS);
     assert_eq!(d.mode(), ModeName::Stopping);
@@ -169,7 +179,7 @@ fn a_stop_without_the_covering_pose_replies_at_its_deadline() {
     d.on_pose(pose(40 * MS, 0.0), 3000 * MS);
     d.on_pose(pose(60 * MS, 0.0), 3000 * MS);
     d.on_pose(pose(10_000 * MS, 0.0), 10_000 * MS);
-    assert_eq!(d.store().poses.len(), 2);
+    assert_eq!(d.store().unwrap().poses.len(), 2);
 }
 
 #[test]
@@ -186,7 +196,7 @@ fn captures_accumulate_until_cleared() {
     assert_eq!(result(r.last().unwrap())["profiles"], 40);
     assert_eq!(result(&r[2])["continued_profiles"], 20);
     // No robot state went into the store twice.
-    let mut stamps: Vec<i64> = d.store().poses.iter().map(|p| p.source_nanos.unwrap()).collect();
+    let mut stamps: Vec<i64> = d.store().unwrap().poses.iter().map(|p| p.source_nanos.unwrap()).collect();
     let n = stamps.len();
     stamps.dedup();
     assert_eq!(stamps.len(), n);
@@ -243,7 +253,7 @@ fn bad_arguments_reply_bad_args_naming_what_is_wrong() {
     d.on_profile(profile(31 * MS, 2), 32 * MS); // exposed after it: not taken
     d.on_pose(pose(40 * MS, 0.0), 48 * MS);
     assert_eq!(replies(&mut d).len(), 2, "start and stop");
-    assert_eq!(d.store().profiles.len(), 2);
+    assert_eq!(d.store().unwrap().profiles.len(), 2);
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("a-file");
     std::fs::write(&file, b"").unwrap();
@@ -265,14 +275,16 @@ fn bad_arguments_reply_bad_args_naming_what_is_wrong() {
 }
 
 #[test]
-fn unknown_commands_detect_edge_and_bad_json() {
+fn unknown_commands_an_empty_detect_edge_and_bad_json() {
     let mut d = device();
     send(&mut d, cmd("Fly", "1", json!({})), 0);
     let r = one_reply(&mut d);
     assert_eq!(r.code(), Some(ErrorCode::UnknownCommand));
     assert!(message(&r).contains("CapturePointCloud"), "lists the known commands");
     send(&mut d, cmd("DetectEdge", "2", json!({})), 0);
-    assert_eq!(one_reply(&mut d).code(), Some(ErrorCode::NotAvailable));
+    let r = one_reply(&mut d);
+    assert_eq!(r.code(), Some(ErrorCode::WrongState), "nothing captured yet");
+    assert!(message(&r).contains("nothing captured"), "{r:?}");
     d.on_bad_command(parse_command(b"{\"command\": ").unwrap_err());
     let r = one_reply(&mut d);
     assert_eq!((r.id.clone(), r.code()), (None, Some(ErrorCode::BadJson)));
@@ -296,7 +308,7 @@ fn single_line_waits_for_its_profile_and_pose() {
     // The pose interpolated at 105 ms: X = 10.5 mm.
     assert!((result["pose"]["X"].as_f64().unwrap() - 10.5).abs() < 1e-9, "{result}");
     assert!((result["points"][0][0].as_f64().unwrap() - 9.5).abs() < 1e-4);
-    assert!(d.store().profiles.is_empty(), "a single line is not captured");
+    assert!(d.store().unwrap().profiles.is_empty(), "a single line is not captured");
 }
 
 #[test]
@@ -322,7 +334,7 @@ fn the_disk_cap_stops_the_capture_and_keeps_it() {
     send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "start"})), 0);
     stream(&mut d, 0, 100 * MS);
     assert_eq!(d.mode(), ModeName::Idle);
-    assert_eq!(d.store().profiles.len(), 5);
+    assert_eq!(d.store().unwrap().profiles.len(), 5);
     let states: Vec<DeviceState> = d.drain().into_iter().filter_map(|e| if let Effect::State(s) = e { Some(*s) } else { None }).collect();
     let last = states.last().unwrap();
     assert!(last.last_error.as_deref().unwrap().contains("disk cap reached"), "{last:?}");
@@ -385,8 +397,48 @@ fn record_saves_each_capture_once() {
     // Robot states after the stop that still fall in the capture changed it: saved again.
     send(&mut d, cmd("ExportPointCloud", "3", json!({"dir": dir.path(), "formats": ["ply"]})), 300 * MS);
     assert_eq!(result(&one_reply(&mut d))["session"], json!(dir.path().join("s-1.mcap")));
-    assert_eq!(d.store().recorded.len(), 2);
+    assert_eq!(d.store().unwrap().recorded.len(), 2);
     send(&mut d, cmd("ExportPointCloud", "4", json!({"dir": dir.path(), "formats": ["ply"]})), 400 * MS);
     assert!(one_reply(&mut d).is_ok());
-    assert_eq!(d.store().recorded.len(), 2, "unchanged since: not written again");
+    assert_eq!(d.store().unwrap().recorded.len(), 2, "unchanged since: not written again");
+}
+
+#[test]
+fn detect_edge_arguments_and_states() {
+    let mut d = device();
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (json!({"voxel": "fine"}), "args.voxel"),
+        (json!({"voxel": -1.0}), "voxel_mm"),
+        (json!({"voxel": 0}), "voxel_mm"),
+        (json!({"all_edges": 1}), "args.all_edges"),
+        (json!({"dir": 7}), "args.dir"),
+        (json!({"edges": true}), "unknown field"),
+    ];
+    for (args, wanted) in cases {
+        send(&mut d, cmd("DetectEdge", "d", args.clone()), 0);
+        let r = one_reply(&mut d);
+        assert_eq!(r.code(), Some(ErrorCode::BadArgs), "{args}: {r:?}");
+        assert!(message(&r).contains(wanted), "{args}: {}", message(&r));
+    }
+    send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "start"})), 0);
+    assert!(one_reply(&mut d).is_ok());
+    stream(&mut d, 0, 100 * MS);
+    send(&mut d, cmd("DetectEdge", "2", json!({})), 100 * MS);
+    let r = one_reply(&mut d);
+    assert_eq!(r.code(), Some(ErrorCode::WrongState), "while capturing");
+    assert!(message(&r).contains("stop it before DetectEdge"), "{r:?}");
+    send(&mut d, cmd("CapturePointCloud", "3", json!({"action": "stop"})), 100 * MS);
+    stream(&mut d, 100 * MS, 200 * MS);
+    assert!(replies(&mut d).iter().all(Reply::is_ok));
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, b"").unwrap();
+    send(&mut d, cmd("DetectEdge", "4", json!({"dir": file.join("sub")})), 200 * MS);
+    assert_eq!(one_reply(&mut d).code(), Some(ErrorCode::BadArgs), "an unwritable dir");
+    // At most ten points here: too few for the neighbourhood, a clear wrong_state.
+    send(&mut d, cmd("DetectEdge", "5", json!({"voxel": 0.5})), 200 * MS);
+    let r = one_reply(&mut d);
+    assert_eq!(r.code(), Some(ErrorCode::WrongState), "{r:?}");
+    assert!(message(&r).contains("too few posed points"), "{}", message(&r));
+    assert_eq!(d.mode(), ModeName::Idle);
 }
