@@ -623,3 +623,55 @@ fn eight_cells_capture_at_once_on_one_broker_light() {
 fn eight_cells_capture_at_once_on_one_broker_full() {
     eight_cells("200", "800");
 }
+
+/// DetectEdge end to end: the 60 mm sweep from home over the steel node, then the seams
+/// of the capture, judged against the node's true junctions (swath-twin's `seam_truth`; the cell
+/// file puts the part where the twin builds it) where the exported cloud saw both surfaces.
+#[test]
+fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
+    let out = tempfile::tempdir().unwrap();
+    let (scanner, robot) = ("scan-seams", "robot-seams");
+    let cell = cell(scanner, robot, &[]);
+    let mut c = TestClient::connect(&cell.url, &topics(scanner, robot));
+    let home = home(&mut c, robot);
+    c.wait(&format!("{scanner}/state"), T, |v| v["pose_rate_hz"].as_f64().unwrap_or(0.0) > 20.0).expect("pose stream in the state");
+    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({}), T)), "wrong_state", "nothing captured yet");
+    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({"voxel": "fine"}), T)), "bad_args");
+
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    let mut target = home.clone();
+    target["X"] = json!(home["X"].as_f64().unwrap() + 60.0);
+    ok(&c.call(robot, "MoveLinear", json!({"target": target, "speed_mm_s": 30.0}), T));
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T));
+    let dir = out.path().join("seams");
+    let started = Instant::now();
+    let reply = c.call(scanner, "DetectEdge", json!({"voxel": 0.5, "dir": dir}), Duration::from_secs(60));
+    let detect_s = started.elapsed().as_secs_f64();
+    let found = ok(&reply).clone();
+    ok(&c.call(scanner, "ExportPointCloud", json!({"dir": out.path(), "formats": ["ply"]}), T));
+
+    // The reply is `swath seams --json`'s shape; seams.json holds the same seams.
+    let seams = found["seams"].as_array().expect("seams");
+    let written: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("seams.json")).unwrap()).unwrap();
+    assert_eq!(written["seams"], found["seams"]);
+    assert!(dir.join("seams.ply").is_file());
+    let paths: Vec<swath_twin::seam_truth::Polyline> = seams
+        .iter()
+        .map(|s| swath_twin::seam_truth::Polyline {
+            points: serde_json::from_value(s["points"].clone()).expect("points"),
+            closed: s["closed"].as_bool().expect("closed"),
+        })
+        .collect();
+    let cloud = swath_io::read_cloud_file(&out.path().join("cloud.ply")).unwrap();
+    let voxelled = swath_filter::voxel_downsample(&cloud, 0.5).unwrap();
+    let score = swath_twin::seam_truth::score_seams(&voxelled, &paths, &swath_twin::seam_truth::steel_node_junctions());
+    eprintln!(
+        "DetectEdge: {} seams, {:.1} mm, {} voxelled points, {detect_s:.2} s (reply), {score:?}",
+        seams.len(),
+        score.reported_mm,
+        found["points"]
+    );
+    let recall = score.total_recall();
+    assert!(recall >= 0.90, "recall {recall} where both surfaces were seen (target ≥ 0.90): {score:?}");
+    assert!(score.false_mm <= 20.0, "false seams {} mm (target ≤ 20)", score.false_mm);
+}
