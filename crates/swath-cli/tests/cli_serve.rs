@@ -624,7 +624,8 @@ fn eight_cells_capture_at_once_on_one_broker_full() {
     eight_cells("200", "800");
 }
 
-/// DetectEdge end to end: the 60 mm sweep from home over the steel node, then the seams
+/// DetectEdge end to end: the 60 mm sweep from home over the steel node and four tilted
+/// passes, then the seams
 /// of the capture, judged against the node's true junctions (swath-twin's `seam_truth`; the cell
 /// file puts the part where the twin builds it) where the exported cloud saw both surfaces.
 #[test]
@@ -641,7 +642,31 @@ fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
     ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
     let mut target = home.clone();
     target["X"] = json!(home["X"].as_f64().unwrap() + 60.0);
-    ok(&c.call(robot, "MoveLinear", json!({"target": target, "speed_mm_s": 30.0}), T));
+    ok(&c.call(robot, "MoveLinear", json!({"target": target, "speed_mm_s": 60.0}), T));
+    // Then four tilted passes, so the walls facing ±x and ±y are seen too: the home pose turned
+    // 25° about base Y and about base X through the point the laser aims at (380 mm below the
+    // sensor, 100 mm below the flange: the flange top at home), each swept 60 mm in +X.
+    let home_iso = swath_geom::pose::iso_from_kuka(["X", "Y", "Z", "A", "B", "C"].map(|k| home[k].as_f64().unwrap()));
+    let aim = home_iso * swath_geom::Point3::new(0.0, 0.0, 480.0);
+    let kuka = |pose: &swath_geom::Iso3| {
+        let v = swath_geom::pose::kuka_from_iso(pose);
+        json!({"X": v[0], "Y": v[1], "Z": v[2], "A": v[3], "B": v[4], "C": v[5]})
+    };
+    let mut targets = Vec::new();
+    for (axis, degrees) in [
+        (swath_geom::Vector3::y(), 25.0),
+        (swath_geom::Vector3::y(), -25.0),
+        (swath_geom::Vector3::x(), 25.0),
+        (swath_geom::Vector3::x(), -25.0),
+    ] {
+        let turn = swath_geom::Iso3::translation(aim.x, aim.y, aim.z)
+            * swath_geom::Iso3::rotation(axis * f64::to_radians(degrees))
+            * swath_geom::Iso3::translation(-aim.x, -aim.y, -aim.z);
+        let start = turn * home_iso;
+        targets.push(kuka(&start));
+        targets.push(kuka(&(swath_geom::Iso3::translation(60.0, 0.0, 0.0) * start)));
+    }
+    ok(&c.call(robot, "RunPath", json!({"targets": targets, "speed_mm_s": 60.0}), Duration::from_secs(60)));
     ok(&c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T));
     let dir = out.path().join("seams");
     let started = Instant::now();
@@ -671,7 +696,14 @@ fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
         score.reported_mm,
         found["points"]
     );
+    // Measured: SHS foot 92.6 % of 70.5 mm seen, RO foot 96.3 % of 143.5 mm, 95.1 % over both,
+    // false 0 mm, 140 k voxelled points, the reply 0.6 s after the command.
+    let (shs_seen, shs) = score.of("shs outer").expect("shs");
+    let (ro_seen, ro) = score.of("ro outer").expect("ro");
+    assert!(shs_seen > 50.0 && ro_seen > 120.0, "seen {shs_seen} / {ro_seen} mm of the two welds");
+    assert!(shs >= 0.85 && ro >= 0.92, "recall SHS {shs}, RO {ro}");
     let recall = score.total_recall();
-    assert!(recall >= 0.90, "recall {recall} where both surfaces were seen (target ≥ 0.90): {score:?}");
-    assert!(score.false_mm <= 20.0, "false seams {} mm (target ≤ 20)", score.false_mm);
+    assert!(recall >= 0.92, "recall {recall} where both surfaces were seen (target ≥ 0.90): {score:?}");
+    assert!(score.false_mm <= 3.0, "false seams {} mm (target ≤ 20)", score.false_mm);
+    assert!(seams.iter().all(|s| s["kind"] == "concave"));
 }
