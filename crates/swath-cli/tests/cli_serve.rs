@@ -696,8 +696,9 @@ fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
         score.reported_mm,
         found["points"]
     );
-    // Measured: SHS foot 92.6 % of 70.5 mm seen, RO foot 96.3 % of 143.5 mm, 95.1 % over both,
-    // false 0 mm, 140 k voxelled points, the reply 0.6 s after the command.
+    // Measured over three runs (the profiler runs in real time, so runs differ a little): SHS foot
+    // 92.6–94.3 % of 70 mm seen, RO foot 96.3–97.9 % of 144 mm, 95.1–96.6 % over both, false
+    // 0 mm, 140 k voxelled points, the reply 0.6–0.9 s after the command (debug build).
     let (shs_seen, shs) = score.of("shs outer").expect("shs");
     let (ro_seen, ro) = score.of("ro outer").expect("ro");
     assert!(shs_seen > 50.0 && ro_seen > 120.0, "seen {shs_seen} / {ro_seen} mm of the two welds");
