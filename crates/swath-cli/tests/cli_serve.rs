@@ -708,3 +708,51 @@ fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
     assert!(score.false_mm <= 3.0, "false seams {} mm (target ≤ 20)", score.false_mm);
     assert!(seams.iter().all(|s| s["kind"] == "concave"));
 }
+
+/// An export runs off the device's loop: a 2 kHz × 3200 capture of 1.5 s (≈ 10 M samples, a
+/// PLY of ≈ 250 MB) takes seconds to write, and meanwhile Status answers (mode `exporting`,
+/// profiles still arriving), the published state says `exporting` and ClearPointCloud is refused;
+/// the file is byte for byte the one an export made when idle writes.
+#[test]
+fn status_answers_during_an_export_and_clear_is_refused() {
+    let out = tempfile::tempdir().unwrap();
+    let (scanner, robot) = ("scan-busy", "robot-busy");
+    let synthetic = ["--scene", "synthetic", "--profile-rate", "2000", "--samples", "3200", "--spill-dir", s(out.path())];
+    let mut args = vec!["serve", "--listen", "127.0.0.1:0", "--scanner-id", scanner, "--robot-id", robot];
+    args.extend_from_slice(&synthetic);
+    let (_serve, line) = start(&args);
+    let url = line["broker"].as_str().unwrap().to_string();
+    let (_robot, _) = start(&["robot-sim", "--broker", &url, "--robot-id", robot]);
+    let mut c = TestClient::connect(&url, &topics(scanner, robot));
+    c.wait(&format!("{scanner}/state"), T, |v| v["pose_rate_hz"].as_f64().unwrap_or(0.0) > 20.0).expect("pose stream in the state");
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    std::thread::sleep(Duration::from_millis(1500));
+    let stopped = c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T);
+    let profiles = ok(&stopped)["profiles"].as_u64().unwrap();
+    assert!(profiles > 1500, "{stopped}");
+
+    let (busy, idle) = (out.path().join("busy"), out.path().join("idle"));
+    let export = json!({"command": "ExportPointCloud", "id": "slow", "args": {"dir": busy, "formats": ["ply"]}});
+    let started = Instant::now();
+    c.send_raw(&format!("{scanner}/cmd"), export.to_string().as_bytes());
+    let status = c.call(scanner, "Status", json!({}), T);
+    let status_s = started.elapsed().as_secs_f64();
+    let status = ok(&status).clone();
+    let cleared = c.call(scanner, "ClearPointCloud", json!({}), T);
+    let exported = c.wait_reply(scanner, &json!("slow"), Duration::from_secs(120));
+    let export_s = started.elapsed().as_secs_f64();
+    eprintln!("export of {profiles} profiles × 3200: {export_s:.2} s; Status answered after {status_s:.3} s: {}", status["state"]);
+    assert_eq!(status["mode"], "exporting", "{status}");
+    assert_eq!(status["state"]["mode"], "exporting");
+    assert_eq!(status["job"]["command_id"], "slow");
+    assert!(status["state"]["profile_rate_hz"].as_f64().unwrap() > 1000.0, "profiles keep arriving: {}", status["state"]);
+    assert!(status_s < export_s, "Status answered before the export finished");
+    assert_eq!(code(&cleared), "wrong_state");
+    assert!(cleared["error"]["message"].as_str().unwrap().contains("\"slow\""), "{cleared}");
+    assert_eq!(ok(&exported)["profiles"], profiles);
+    c.wait(&format!("{scanner}/state"), T, |v| v["mode"] == "exporting").expect("the published state said exporting");
+
+    ok(&c.call(scanner, "ExportPointCloud", json!({"dir": idle, "formats": ["ply"]}), Duration::from_secs(120)));
+    let (a, b) = (std::fs::read(busy.join("cloud.ply")).unwrap(), std::fs::read(idle.join("cloud.ply")).unwrap());
+    assert!(a.len() > 100_000_000 && a == b, "busy export {} bytes, idle export {} bytes", a.len(), b.len());
+}
