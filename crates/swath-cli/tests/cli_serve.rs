@@ -314,7 +314,7 @@ fn every_error_path_gets_its_reply_and_the_devices_go_on() {
     assert_eq!(code(&c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T)), "wrong_state");
     assert_eq!(code(&c.call(scanner, "ExportPointCloud", json!({"dir": "/tmp", "formats": ["obj"]}), T)), "bad_args");
     assert_eq!(code(&c.call(scanner, "ExportPointCloud", json!({"dir": "/tmp"}), T)), "wrong_state");
-    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({}), T)), "not_available");
+    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({}), T)), "wrong_state", "nothing captured");
     let r = c.call(robot, "MoveLinear", json!({"target": home, "speed_mm_s": "fast"}), T);
     assert_eq!(code(&r), "bad_args");
     assert!(r["error"]["message"].as_str().unwrap().contains("speed_mm_s"), "{r}");

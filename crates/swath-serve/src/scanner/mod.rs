@@ -736,7 +736,9 @@ impl<S: Store> ScannerDevice<S> {
             Some(_) if self.store.is_none() => Reply::error(
                 id,
                 ErrorCode::WrongState,
-                format!("an {:?} job held the capture's frames for all of the {wait_ms} ms; ask again when it has replied", self.mode()),
+                format!(
+                    "an export or detection held the capture (and its frames) for all of the {wait_ms} ms; ask again when it has replied"
+                ),
             ),
             Some(profile) => {
                 let age = self

@@ -442,3 +442,42 @@ fn detect_edge_arguments_and_states() {
     assert!(message(&r).contains("too few posed points"), "{}", message(&r));
     assert_eq!(d.mode(), ModeName::Idle);
 }
+
+#[test]
+fn a_single_line_waits_for_a_running_export_and_late_states_are_queued() {
+    let mut d = device();
+    send(&mut d, cmd("CapturePointCloud", "1", json!({"action": "start"})), 0);
+    stream(&mut d, 0, 100 * MS);
+    send(&mut d, cmd("CapturePointCloud", "2", json!({"action": "stop"})), 100 * MS);
+    stream(&mut d, 100 * MS, 200 * MS);
+    assert_eq!(replies(&mut d).len(), 2);
+    let dir = tempfile::tempdir().unwrap();
+    // The export's job is held (not run): the device is exporting.
+    d.on_command(&parse_command(cmd("ExportPointCloud", "3", json!({"dir": dir.path()})).to_string().as_bytes()).unwrap(), 200 * MS);
+    let job = d.take_job().unwrap();
+    assert_eq!(d.mode(), ModeName::Exporting);
+    let poses_before = job.store.poses.len();
+    send(&mut d, cmd("CaptureSingleLine", "4", json!({})), 200 * MS);
+    stream(&mut d, 200 * MS, 300 * MS);
+    d.on_pose(pose(60 * MS, 0.6), 300 * MS); // a late state inside the capture: queued
+    assert!(replies(&mut d).is_empty(), "the single line waits for the store");
+    send(&mut d, cmd("Status", "5", json!({})), 300 * MS);
+    // The five states streamed within a second of the capture's end and the late one.
+    assert_eq!(result(&one_reply(&mut d))["queued_poses"], 6);
+    d.on_job_done(job.run(), 300 * MS);
+    let r = replies(&mut d);
+    assert_eq!(r.iter().map(|r| r.id.clone().unwrap()).collect::<Vec<_>>(), ["3", "4"], "{r:?}");
+    assert!(r.iter().all(Reply::is_ok), "{r:?}");
+    assert_eq!(d.store().unwrap().poses.len(), poses_before + 6, "the queued states went in");
+    // A single line that the job outlasts says why.
+    d.on_command(&parse_command(cmd("ExportPointCloud", "6", json!({"dir": dir.path()})).to_string().as_bytes()).unwrap(), 400 * MS);
+    let job = d.take_job().unwrap();
+    send(&mut d, cmd("CaptureSingleLine", "7", json!({})), 400 * MS);
+    stream(&mut d, 400 * MS, 500 * MS);
+    d.tick(1500 * MS);
+    let r = replies(&mut d);
+    assert_eq!((r.len(), r[0].code()), (1, Some(ErrorCode::WrongState)), "{r:?}");
+    assert!(message(&r[0]).contains("export or detection held the capture"), "{}", message(&r[0]));
+    d.on_job_done(job.run(), 1500 * MS);
+    assert!(replies(&mut d)[0].is_ok());
+}
