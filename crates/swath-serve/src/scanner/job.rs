@@ -1,5 +1,5 @@
-//! The device's long work — `ExportPointCloud` and `DetectEdge` — as a [`Job`] that runs off the
-//! command loop, so the loop keeps answering `Status`, publishing the state and taking profiles
+//! The device's long work — `ExportPointCloud`, `DetectEdge`, and the session a stop saves with
+//! `--record` — as a [`Job`] that runs off the command loop, so the loop keeps answering `Status`, publishing the state and taking profiles
 //! and robot states meanwhile.
 //!
 //! **The job owns the store while it runs** (moved out of the device, moved back with the
@@ -29,6 +29,9 @@ pub(crate) enum Work {
     Export { dir: PathBuf, formats: Vec<ExportFormat>, record: Option<(PathBuf, bool)> },
     /// `DetectEdge` with these options; `dir` gets `seams.json` and `seams.ply` when given.
     Detect { options: SeamOptions, dir: Option<PathBuf> },
+    /// The end of `CapturePointCloud stop` with `--record`: the capture saved at `path`, then
+    /// the stop's `result` replied with `"session"` (or `"session_error"`) added.
+    Record { path: PathBuf, result: Value },
 }
 
 /// Which kind of job, for the published mode.
@@ -38,6 +41,8 @@ pub enum JobKind {
     Export,
     /// `DetectEdge`: mode `detecting`.
     Detect,
+    /// Saving a stopped capture as a session (`--record`): mode `exporting`.
+    Record,
 }
 
 /// Work handed out by the device together with its store; run it anywhere ([`Job::run`]) and
@@ -71,6 +76,7 @@ impl<S: Store> Job<S> {
         match self.work {
             Work::Export { .. } => JobKind::Export,
             Work::Detect { .. } => JobKind::Detect,
+            Work::Record { .. } => JobKind::Record,
         }
     }
 
@@ -81,6 +87,17 @@ impl<S: Store> Job<S> {
         let (reply, recorded) = match work {
             Work::Export { dir, formats, record } => export(&mut store, dir, &formats, record),
             Work::Detect { options, dir } => (detect(&store, &options, dir), None),
+            Work::Record { path, mut result } => {
+                let recorded = match store.record(&path) {
+                    Ok(()) => Ok(path),
+                    Err(e) => Err(format!("recording {} failed: {e}", path.display())),
+                };
+                match &recorded {
+                    Ok(path) => result["session"] = json!(path),
+                    Err(message) => result["session_error"] = json!(message),
+                }
+                (Ok(result), Some(recorded))
+            }
         };
         Finished { id, store, reply, recorded }
     }

@@ -14,7 +14,8 @@
 //!   whether that state came.
 //!   Robot states that arrive later (after a reconnect) but fall inside the capture's time span
 //!   are still added, so `ExportPointCloud` poses what they cover.
-//! - `Idle` → `ExportPointCloud` → `Exporting`, `Idle` → `DetectEdge` → `Detecting`: the work
+//! - `Idle` → `ExportPointCloud` → `Exporting`, `Idle` → `DetectEdge` → `Detecting` (and a stop
+//!   with `--record` whose capture changed: `Exporting` while the session is written): the work
 //!   runs off the command loop as a [`Job`] that owns the store meanwhile (`job.rs` says why);
 //!   the reply comes when it has finished, then `Idle`. Meanwhile `Status` answers, the state is
 //!   published (mode `exporting` / `detecting`), profiles and robot states keep arriving (the
@@ -255,7 +256,7 @@ impl<S: Store> ScannerDevice<S> {
     pub fn mode(&self) -> ModeName {
         if let Some(busy) = &self.busy {
             return match busy.kind {
-                JobKind::Export => ModeName::Exporting,
+                JobKind::Export | JobKind::Record => ModeName::Exporting,
                 JobKind::Detect => ModeName::Detecting,
             };
         }
@@ -303,7 +304,15 @@ impl<S: Store> ScannerDevice<S> {
     /// `wrong_state` for a command that would touch the store while a job owns it.
     fn refuse_busy(&self, command: &Command, now: i64) -> Reply {
         let (what, id, since) = match &self.busy {
-            Some(b) => (if b.kind == JobKind::Export { "an ExportPointCloud" } else { "a DetectEdge" }, b.id.as_str(), b.since_nanos),
+            Some(b) => (
+                match b.kind {
+                    JobKind::Export => "an ExportPointCloud",
+                    JobKind::Record => "saving the stopped capture's session (CapturePointCloud stop",
+                    JobKind::Detect => "a DetectEdge",
+                },
+                b.id.as_str(),
+                b.since_nanos,
+            ),
             None => ("a job", "", now),
         };
         Reply::error(
@@ -435,7 +444,7 @@ impl<S: Store> ScannerDevice<S> {
             None => SyncState { source: SyncSource::Arrival, latency_ms: self.config.latency_nanos as f64 * 1e-6, sigma_ms: None },
         };
         let mode = match (&self.busy, &self.mode) {
-            (Some(Busy { kind: JobKind::Export, .. }), _) => DeviceMode::Exporting,
+            (Some(Busy { kind: JobKind::Export | JobKind::Record, .. }), _) => DeviceMode::Exporting,
             (Some(Busy { kind: JobKind::Detect, .. }), _) => DeviceMode::Detecting,
             (None, mode) => match mode {
                 Mode::Idle if self.stopped_because.is_some() => DeviceMode::Error,
@@ -573,16 +582,20 @@ impl<S: Store> ScannerDevice<S> {
             "seq_gaps": stats.seq_gaps,
             "last_profile_posed": covered,
         });
-        match self.record_session() {
-            Ok(Some(path)) => result["session"] = json!(path),
-            Ok(None) => {}
-            Err(message) => {
-                self.last_error = Some(message.clone());
-                result["session_error"] = json!(message);
+        match self.record_target() {
+            // Writing the session (every profile) runs on the worker, like an export; the stop
+            // replies when it is written.
+            Some((path, true)) => self.start_job(&id, job::Work::Record { path, result }, now),
+            Some((path, false)) => {
+                result["session"] = json!(path);
+                self.out.push(Effect::Reply(Reply::ok(id, result)));
+                self.publish_state(now);
+            }
+            None => {
+                self.out.push(Effect::Reply(Reply::ok(id, result)));
+                self.publish_state(now);
             }
         }
-        self.out.push(Effect::Reply(Reply::ok(id, result)));
-        self.publish_state(now);
     }
 
     /// Where `--record` saves the capture now, `<record_dir>/<scanner>-<n>.mcap`, and whether
@@ -597,20 +610,6 @@ impl<S: Store> ScannerDevice<S> {
         let path = dir.join(format!("{}-{}.mcap", self.config.scanner_id, self.captures));
         let unchanged = self.recorded.as_ref().is_some_and(|(p, n, m)| *p == path && *n == stats.profiles && *m == stats.poses);
         Some((path, !unchanged))
-    }
-
-    /// Saves the capture (on the loop: at the end of a stop) when `--record` is on and it changed.
-    fn record_session(&mut self) -> Result<Option<PathBuf>, String> {
-        let Some((path, write)) = self.record_target() else {
-            return Ok(None);
-        };
-        if write {
-            let stats = self.stats();
-            let store = self.store.as_mut().ok_or_else(|| "the store is held by a job".to_string())?;
-            store.record(&path).map_err(|e| format!("recording {} failed: {e}", path.display()))?;
-            self.recorded = Some((path.clone(), stats.profiles, stats.poses));
-        }
-        Ok(Some(path))
     }
 
     fn export(&mut self, command: &Command, now: i64) -> Option<Reply> {

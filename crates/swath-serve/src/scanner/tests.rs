@@ -392,8 +392,16 @@ fn record_saves_each_capture_once() {
     stream(&mut d, 0, 100 * MS);
     send(&mut d, cmd("CapturePointCloud", "2", json!({"action": "stop"})), 100 * MS);
     stream(&mut d, 100 * MS, 200 * MS);
+    // The session is written on the worker: the stop replies once it is done.
+    assert_eq!(replies(&mut d).len(), 1, "only the start's reply so far");
+    assert_eq!(d.mode(), ModeName::Exporting);
+    let job = d.take_job().expect("the stop's recording");
+    assert_eq!(job.kind(), JobKind::Record);
+    d.on_job_done(job.run(), 200 * MS);
     let r = replies(&mut d);
-    assert_eq!(result(&r[1])["session"], json!(dir.path().join("s-1.mcap")));
+    assert_eq!(d.mode(), ModeName::Idle);
+    assert_eq!(result(&r[0])["session"], json!(dir.path().join("s-1.mcap")));
+    assert_eq!(result(&r[0])["profiles"], 20);
     // Robot states after the stop that still fall in the capture changed it: saved again.
     send(&mut d, cmd("ExportPointCloud", "3", json!({"dir": dir.path(), "formats": ["ply"]})), 300 * MS);
     assert_eq!(result(&one_reply(&mut d))["session"], json!(dir.path().join("s-1.mcap")));
