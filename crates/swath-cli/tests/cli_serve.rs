@@ -314,7 +314,7 @@ fn every_error_path_gets_its_reply_and_the_devices_go_on() {
     assert_eq!(code(&c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T)), "wrong_state");
     assert_eq!(code(&c.call(scanner, "ExportPointCloud", json!({"dir": "/tmp", "formats": ["obj"]}), T)), "bad_args");
     assert_eq!(code(&c.call(scanner, "ExportPointCloud", json!({"dir": "/tmp"}), T)), "wrong_state");
-    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({}), T)), "not_available");
+    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({}), T)), "wrong_state", "nothing captured");
     let r = c.call(robot, "MoveLinear", json!({"target": home, "speed_mm_s": "fast"}), T);
     assert_eq!(code(&r), "bad_args");
     assert!(r["error"]["message"].as_str().unwrap().contains("speed_mm_s"), "{r}");
@@ -622,4 +622,137 @@ fn eight_cells_capture_at_once_on_one_broker_light() {
 #[ignore = "16 processes ray casting 200 Hz x 800 on one machine: cargo test --release -p swath-cli --test cli_serve -- --ignored eight_cells_capture_at_once_on_one_broker_full"]
 fn eight_cells_capture_at_once_on_one_broker_full() {
     eight_cells("200", "800");
+}
+
+/// DetectEdge end to end: the 60 mm sweep from home over the steel node and four tilted
+/// passes, then the seams
+/// of the capture, judged against the node's true junctions (swath-twin's `seam_truth`; the cell
+/// file puts the part where the twin builds it) where the exported cloud saw both surfaces.
+#[test]
+fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
+    let out = tempfile::tempdir().unwrap();
+    let (scanner, robot) = ("scan-seams", "robot-seams");
+    let cell = cell(scanner, robot, &[]);
+    let mut c = TestClient::connect(&cell.url, &topics(scanner, robot));
+    let home = home(&mut c, robot);
+    c.wait(&format!("{scanner}/state"), T, |v| v["pose_rate_hz"].as_f64().unwrap_or(0.0) > 20.0).expect("pose stream in the state");
+    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({}), T)), "wrong_state", "nothing captured yet");
+    assert_eq!(code(&c.call(scanner, "DetectEdge", json!({"voxel": "fine"}), T)), "bad_args");
+
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    let mut target = home.clone();
+    target["X"] = json!(home["X"].as_f64().unwrap() + 60.0);
+    ok(&c.call(robot, "MoveLinear", json!({"target": target, "speed_mm_s": 60.0}), T));
+    // Then four tilted passes, so the walls facing ±x and ±y are seen too: the home pose turned
+    // 25° about base Y and about base X through the point the laser aims at (380 mm below the
+    // sensor, 100 mm below the flange: the flange top at home), each swept 60 mm in +X.
+    let home_iso = swath_geom::pose::iso_from_kuka(["X", "Y", "Z", "A", "B", "C"].map(|k| home[k].as_f64().unwrap()));
+    let aim = home_iso * swath_geom::Point3::new(0.0, 0.0, 480.0);
+    let kuka = |pose: &swath_geom::Iso3| {
+        let v = swath_geom::pose::kuka_from_iso(pose);
+        json!({"X": v[0], "Y": v[1], "Z": v[2], "A": v[3], "B": v[4], "C": v[5]})
+    };
+    let mut targets = Vec::new();
+    for (axis, degrees) in [
+        (swath_geom::Vector3::y(), 25.0),
+        (swath_geom::Vector3::y(), -25.0),
+        (swath_geom::Vector3::x(), 25.0),
+        (swath_geom::Vector3::x(), -25.0),
+    ] {
+        let turn = swath_geom::Iso3::translation(aim.x, aim.y, aim.z)
+            * swath_geom::Iso3::rotation(axis * f64::to_radians(degrees))
+            * swath_geom::Iso3::translation(-aim.x, -aim.y, -aim.z);
+        let start = turn * home_iso;
+        targets.push(kuka(&start));
+        targets.push(kuka(&(swath_geom::Iso3::translation(60.0, 0.0, 0.0) * start)));
+    }
+    ok(&c.call(robot, "RunPath", json!({"targets": targets, "speed_mm_s": 60.0}), Duration::from_secs(60)));
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T));
+    let dir = out.path().join("seams");
+    let started = Instant::now();
+    let reply = c.call(scanner, "DetectEdge", json!({"voxel": 0.5, "dir": dir}), Duration::from_secs(60));
+    let detect_s = started.elapsed().as_secs_f64();
+    let found = ok(&reply).clone();
+    ok(&c.call(scanner, "ExportPointCloud", json!({"dir": out.path(), "formats": ["ply"]}), T));
+
+    // The reply is `swath seams --json`'s shape; seams.json holds the same seams.
+    let seams = found["seams"].as_array().expect("seams");
+    let written: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("seams.json")).unwrap()).unwrap();
+    assert_eq!(written["seams"], found["seams"]);
+    assert!(dir.join("seams.ply").is_file());
+    let paths: Vec<swath_twin::seam_truth::Polyline> = seams
+        .iter()
+        .map(|s| swath_twin::seam_truth::Polyline {
+            points: serde_json::from_value(s["points"].clone()).expect("points"),
+            closed: s["closed"].as_bool().expect("closed"),
+        })
+        .collect();
+    let cloud = swath_io::read_cloud_file(&out.path().join("cloud.ply")).unwrap();
+    let voxelled = swath_filter::voxel_downsample(&cloud, 0.5).unwrap();
+    let score = swath_twin::seam_truth::score_seams(&voxelled, &paths, &swath_twin::seam_truth::steel_node_junctions());
+    eprintln!(
+        "DetectEdge: {} seams, {:.1} mm, {} voxelled points, {detect_s:.2} s (reply), {score:?}",
+        seams.len(),
+        score.reported_mm,
+        found["points"]
+    );
+    // Measured over three runs (the profiler runs in real time, so runs differ a little): SHS foot
+    // 92.6–94.3 % of 70 mm seen, RO foot 96.3–97.9 % of 144 mm, 95.1–96.6 % over both, false
+    // 0 mm, 140 k voxelled points, the reply 0.6–0.9 s after the command (debug build).
+    let (shs_seen, shs) = score.of("shs outer").expect("shs");
+    let (ro_seen, ro) = score.of("ro outer").expect("ro");
+    assert!(shs_seen > 50.0 && ro_seen > 120.0, "seen {shs_seen} / {ro_seen} mm of the two welds");
+    assert!(shs >= 0.85 && ro >= 0.92, "recall SHS {shs}, RO {ro}");
+    let recall = score.total_recall();
+    assert!(recall >= 0.92, "recall {recall} where both surfaces were seen (target ≥ 0.90): {score:?}");
+    assert!(score.false_mm <= 3.0, "false seams {} mm (target ≤ 20)", score.false_mm);
+    assert!(seams.iter().all(|s| s["kind"] == "concave"));
+}
+
+/// An export runs off the device's loop: a 2 kHz × 3200 capture of 1.5 s (≈ 10 M samples, a
+/// PLY of ≈ 250 MB) takes seconds to write, and meanwhile Status answers (mode `exporting`,
+/// profiles still arriving), the published state says `exporting` and ClearPointCloud is refused;
+/// the file is byte for byte the one an export made when idle writes.
+#[test]
+fn status_answers_during_an_export_and_clear_is_refused() {
+    let out = tempfile::tempdir().unwrap();
+    let (scanner, robot) = ("scan-busy", "robot-busy");
+    let synthetic = ["--scene", "synthetic", "--profile-rate", "2000", "--samples", "3200", "--spill-dir", s(out.path())];
+    let mut args = vec!["serve", "--listen", "127.0.0.1:0", "--scanner-id", scanner, "--robot-id", robot];
+    args.extend_from_slice(&synthetic);
+    let (_serve, line) = start(&args);
+    let url = line["broker"].as_str().unwrap().to_string();
+    let (_robot, _) = start(&["robot-sim", "--broker", &url, "--robot-id", robot]);
+    let mut c = TestClient::connect(&url, &topics(scanner, robot));
+    c.wait(&format!("{scanner}/state"), T, |v| v["pose_rate_hz"].as_f64().unwrap_or(0.0) > 20.0).expect("pose stream in the state");
+    ok(&c.call(scanner, "CapturePointCloud", json!({"action": "start"}), T));
+    std::thread::sleep(Duration::from_millis(1500));
+    let stopped = c.call(scanner, "CapturePointCloud", json!({"action": "stop"}), T);
+    let profiles = ok(&stopped)["profiles"].as_u64().unwrap();
+    assert!(profiles > 1500, "{stopped}");
+
+    let (busy, idle) = (out.path().join("busy"), out.path().join("idle"));
+    let export = json!({"command": "ExportPointCloud", "id": "slow", "args": {"dir": busy, "formats": ["ply"]}});
+    let started = Instant::now();
+    c.send_raw(&format!("{scanner}/cmd"), export.to_string().as_bytes());
+    let status = c.call(scanner, "Status", json!({}), T);
+    let status_s = started.elapsed().as_secs_f64();
+    let status = ok(&status).clone();
+    let cleared = c.call(scanner, "ClearPointCloud", json!({}), T);
+    let exported = c.wait_reply(scanner, &json!("slow"), Duration::from_secs(120));
+    let export_s = started.elapsed().as_secs_f64();
+    eprintln!("export of {profiles} profiles × 3200: {export_s:.2} s; Status answered after {status_s:.3} s: {}", status["state"]);
+    assert_eq!(status["mode"], "exporting", "{status}");
+    assert_eq!(status["state"]["mode"], "exporting");
+    assert_eq!(status["job"]["command_id"], "slow");
+    assert!(status["state"]["profile_rate_hz"].as_f64().unwrap() > 1000.0, "profiles keep arriving: {}", status["state"]);
+    assert!(status_s < export_s, "Status answered before the export finished");
+    assert_eq!(code(&cleared), "wrong_state");
+    assert!(cleared["error"]["message"].as_str().unwrap().contains("\"slow\""), "{cleared}");
+    assert_eq!(ok(&exported)["profiles"], profiles);
+    c.wait(&format!("{scanner}/state"), T, |v| v["mode"] == "exporting").expect("the published state said exporting");
+
+    ok(&c.call(scanner, "ExportPointCloud", json!({"dir": idle, "formats": ["ply"]}), Duration::from_secs(120)));
+    let (a, b) = (std::fs::read(busy.join("cloud.ply")).unwrap(), std::fs::read(idle.join("cloud.ply")).unwrap());
+    assert!(a.len() > 100_000_000 && a == b, "busy export {} bytes, idle export {} bytes", a.len(), b.len());
 }
