@@ -49,6 +49,38 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     assert_eq!(summary["sweeps"][0]["unposed_profiles"], 0);
 }
 
+/// The demo's weld seams: `seams.json` (as `swath seams --json`) and `seams.ply` hold the
+/// summary's paths, every path is concave, and the score against the twin's true junctions is
+/// there, with each weld's recall (where both surfaces were seen) at least `min_recall` and the
+/// false length at most `max_false_mm`. Returns the summary's `seams` section.
+fn check_seams(out: &Path, summary: &serde_json::Value, min_recall: f64, max_false_mm: f64) -> serde_json::Value {
+    let section = summary["seams"].clone();
+    let paths = section["paths"].as_array().unwrap_or_else(|| panic!("summary.json has no seams: {summary}"));
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("seams.json")).expect("seams.json")).expect("seams.json is JSON");
+    let seams = file["seams"].as_array().expect("seams.json: seams");
+    assert_eq!(seams.len(), paths.len(), "{section}");
+    let mut points = 0;
+    for (seam, path) in seams.iter().zip(paths) {
+        let n = seam["points"].as_array().expect("points").len();
+        assert_eq!(n as u64, path["points"].as_u64().expect("points"), "{path}");
+        assert_eq!(seam["extrapolated"].as_array().expect("extrapolated flags").len(), n);
+        assert_eq!(seam["kind"], "concave");
+        assert!((seam["length_mm"].as_f64().expect("length") - path["length_mm"].as_f64().expect("length")).abs() < 1e-9);
+        points += n as u64;
+    }
+    assert_eq!(info(&out.join("seams.ply"))["points"].as_u64(), Some(points));
+    let score = &section["score"];
+    for weld in ["shs outer", "ro outer"] {
+        let r = score["recall"].as_array().expect("recall").iter().find(|r| r["name"] == weld).unwrap_or_else(|| panic!("{weld}: {score}"));
+        let recall = r["recall"].as_f64().unwrap_or_else(|| panic!("{weld} recall: {r}"));
+        assert!(recall >= min_recall, "{weld} recall {recall}: {score}");
+    }
+    let false_mm = score["false_mm"].as_f64().expect("false_mm");
+    assert!(false_mm <= max_false_mm, "false seams {false_mm} mm: {score}");
+    section
+}
+
 /// The six sweep files (sensor positions and scan ids, the summary's valid points each) and
 /// `cloud.ply` holding all of them, as `swath info` reads them; `summary.valid_points` is their sum.
 fn check_files(out: &Path, summary: &serde_json::Value) {

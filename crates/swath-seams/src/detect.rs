@@ -1,7 +1,8 @@
 //! The pipeline of [`detect_seams`]: voxel → per-point covariance eigenvalues and surface
 //! variation (k nearest, normals toward the sensor) → edge candidates → DBSCAN → per cluster,
 //! nodes every `step_mm` with the band's direction → the two surfaces fitted at each node
-//! ([`crate::junction`]) → concave and convex junctions → ordered paths ([`crate::path`]).
+//! ([`crate::junction`]) → concave and convex junctions → ordered paths ([`crate::path`]) →
+//! open seam paths completed from the fitted surfaces ([`crate::extrapolate`]).
 
 use std::time::Instant;
 
@@ -12,6 +13,7 @@ use swath_filter::{estimate_normals, voxel_downsample, CellGrid, Neighbourhood, 
 
 use crate::dbscan::dbscan;
 use crate::error::{Error, Result};
+use crate::extrapolate::extend_open_ends;
 use crate::junction::{fit_junction, Junction, Surfaces};
 use crate::options::SeamOptions;
 use crate::path::paths;
@@ -83,6 +85,7 @@ pub fn detect_seams(cloud: &PointCloud, options: &SeamOptions) -> Result<Seams> 
         clusters: clusters.len(),
         junctions: junctions.len(),
         concave_junctions,
+        extrapolated: 0,
         features_s,
         cluster_s,
         fit_s: 0.0,
@@ -91,13 +94,14 @@ pub fn detect_seams(cloud: &PointCloud, options: &SeamOptions) -> Result<Seams> 
     // splits a cluster, not the seam, when the fits on either side are within max_bridge_mm.
     let of_kind = |concave: bool| -> Vec<Junction> { junctions.iter().filter(|j| j.concave == concave).copied().collect() };
     let mut result = Seams { seams: paths(&of_kind(true), EdgeKind::Concave, options), ..Seams::default() };
+    let extrapolated = extend_open_ends(&mut result.seams, &surfaces, options);
     if options.all_edges {
         result.edges = paths(&of_kind(false), EdgeKind::Convex, options);
     }
     let longest_first = |a: &Seam, b: &Seam| b.length_mm.total_cmp(&a.length_mm);
     result.seams.sort_by(longest_first);
     result.edges.sort_by(longest_first);
-    result.stats = SeamStats { fit_s: started.elapsed().as_secs_f64() - features_s - cluster_s, ..stats };
+    result.stats = SeamStats { extrapolated, fit_s: started.elapsed().as_secs_f64() - features_s - cluster_s, ..stats };
     Ok(result)
 }
 

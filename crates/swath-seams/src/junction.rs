@@ -49,6 +49,28 @@ pub struct Junction {
 /// The junction at `node` (mm) of an edge running along `tangent` (unit), or `None` where the
 /// strip does not hold two flat, distinct surfaces meeting in a sharp edge near the node.
 pub fn fit_junction(surfaces: &Surfaces, node: Vector3<f64>, tangent: Vector3<f64>, options: &SeamOptions) -> Option<Junction> {
+    fit(surfaces, node, tangent, options, Fit::Sharp)
+}
+
+/// The junction at `node` completed from the two fitted surfaces where the cloud does not show
+/// it: as [`fit_junction`] but neither side need reach the intersection line within
+/// `patch_radius_mm / 2` (one of them may be unseen there, e.g. the flange in a tube's shadow),
+/// nor the cloud come within `max_gap_to_line_mm` of it; one side must still reach within
+/// `patch_radius_mm / 2`, and the line must still lie within `patch_radius_mm / 2` of the node.
+pub fn fit_extrapolated(surfaces: &Surfaces, node: Vector3<f64>, tangent: Vector3<f64>, options: &SeamOptions) -> Option<Junction> {
+    fit(surfaces, node, tangent, options, Fit::Extrapolated)
+}
+
+/// Which checks a fit must pass.
+#[derive(Clone, Copy, PartialEq)]
+enum Fit {
+    /// Both sides reach the line and the cloud meets it: a seen, sharp edge.
+    Sharp,
+    /// One side may stop short of the line.
+    Extrapolated,
+}
+
+fn fit(surfaces: &Surfaces, node: Vector3<f64>, tangent: Vector3<f64>, options: &SeamOptions, mode: Fit) -> Option<Junction> {
     let r = options.patch_radius_mm;
     let w = options.strip_half_width_mm;
     let probe = node.map(|v| v as f32);
@@ -73,15 +95,25 @@ pub fn fit_junction(surfaces: &Surfaces, node: Vector3<f64>, tangent: Vector3<f6
         return None;
     }
     let direction = a.normal.cross(&b.normal).normalize();
-    // Both sides reach the line, and the cloud itself comes close to it (a sharp edge).
-    let reach = 0.5 * r;
-    let near_line = |side: &[usize]| side.iter().any(|&i| distance_to_line(&to_f64(&surfaces.positions[i]), &point, &direction) <= reach);
-    if !near_line(&side_a) || !near_line(&side_b) {
-        return None;
+    let near_line = |side: &[usize], reach: f64| {
+        side.iter().any(|&i| distance_to_line(&to_f64(&surfaces.positions[i]), &point, &direction) <= reach)
+    };
+    match mode {
+        Fit::Sharp => {
+            // Both sides reach the line, and the cloud itself comes close to it (a sharp edge).
+            if !near_line(&side_a, 0.5 * r) || !near_line(&side_b, 0.5 * r) {
+                return None;
+            }
+            let gap = options.max_gap_to_line_mm;
+            let at = point.map(|v| v as f32);
+            surfaces.all.nearest_within(&[at.x, at.y, at.z], (gap * gap) as f32)?;
+        }
+        Fit::Extrapolated => {
+            if !near_line(&side_a, 0.5 * r) && !near_line(&side_b, 0.5 * r) {
+                return None;
+            }
+        }
     }
-    let gap = options.max_gap_to_line_mm;
-    let at = point.map(|v| v as f32);
-    surfaces.all.nearest_within(&[at.x, at.y, at.z], (gap * gap) as f32)?;
     let concave = (b.centroid - a.centroid).dot(&a.normal) + (a.centroid - b.centroid).dot(&b.normal) > 0.0;
     let tangent = if direction.dot(&tangent) < 0.0 { -direction } else { direction };
     let normals = if a.normal.z >= b.normal.z { [a.normal, b.normal] } else { [b.normal, a.normal] };

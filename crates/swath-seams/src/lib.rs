@@ -12,6 +12,7 @@
 //! - [`dbscan`]: density clusters of the edge candidates on a bounded-search grid;
 //! - [`junction`]: the two surfaces at a node, fitted locally; concave vs convex;
 //! - [`path`]: ordering, smoothing and resampling of the fitted junctions;
+//! - [`extrapolate`]: open paths completed from the fitted surfaces where one was not seen;
 //! - [`detect`]: the pipeline;
 //! - [`seam`]: the result types;
 //! - [`export`]: CSV text and a point cloud (for PLY) of the paths.
@@ -20,6 +21,7 @@ pub mod dbscan;
 pub mod detect;
 pub mod error;
 pub mod export;
+pub mod extrapolate;
 pub mod junction;
 pub mod options;
 pub mod path;

@@ -44,6 +44,9 @@ pub struct SeamOptions {
     pub max_bridge_mm: f64,
     /// Paths shorter than this are dropped, mm.
     pub min_length_mm: f64,
+    /// Open paths are completed beyond their ends from the two fitted surfaces (where one was
+    /// not seen) by at most this at each end, the points flagged `extrapolated`; 0 = never, mm.
+    pub max_extrapolation_mm: f64,
 }
 
 impl Default for SeamOptions {
@@ -72,6 +75,7 @@ impl SeamOptions {
             step_mm: (2.0 * voxel_mm).max(0.5),
             max_bridge_mm: (20.0 * voxel_mm).max(8.0),
             min_length_mm: (20.0 * voxel_mm).max(5.0),
+            max_extrapolation_mm: (60.0 * voxel_mm).max(20.0),
         }
     }
 
@@ -92,6 +96,10 @@ impl SeamOptions {
         positive("step_mm", self.step_mm)?;
         positive("max_bridge_mm", self.max_bridge_mm)?;
         positive("min_length_mm", self.min_length_mm)?;
+        let e = self.max_extrapolation_mm;
+        if !(e.is_finite() && e >= 0.0) {
+            return Err(Error::InvalidOption { name: "max_extrapolation_mm", value: e.to_string(), rule: "must be a finite length ≥ 0" });
+        }
         if self.k < 3 {
             return Err(Error::InvalidOption { name: "k", value: self.k.to_string(), rule: "must be at least 3" });
         }

@@ -23,8 +23,10 @@ pub struct SeamPoint {
     /// Unit normals of the two joined surfaces, toward the sensor (for the torch); the more
     /// upward (+z) first.
     pub normals: [[f64; 3]; 2],
-    /// Not backed by a local two-surface fit: the path was bridged here across a stretch where
-    /// the fit failed (a surface unseen), from the fitted points on either side.
+    /// Not where the cloud shows the junction: either bridged (a straight stretch across a gap
+    /// of at most `max_bridge_mm` where the fit failed, from the fitted points on either side)
+    /// or completed beyond a path's end from the two fitted surfaces where one of them was not
+    /// seen ([`crate::extrapolate`]). Never left unflagged.
     pub extrapolated: bool,
 }
 
@@ -54,6 +56,8 @@ pub struct SeamStats {
     pub junctions: usize,
     /// Of them, concave.
     pub concave_junctions: usize,
+    /// Seam points added beyond open path ends from the fitted surfaces (flagged extrapolated).
+    pub extrapolated: usize,
     /// Wall-clock seconds: voxelling and features.
     pub features_s: f64,
     /// Wall-clock seconds: DBSCAN.

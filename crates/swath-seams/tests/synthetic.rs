@@ -145,6 +145,7 @@ fn bad_input_is_refused_with_a_message() {
         SeamOptions { viewpoint: Some([0.0, f64::INFINITY, 0.0]), ..SeamOptions::default() },
         SeamOptions { eps_factor: -1.0, ..SeamOptions::default() },
         SeamOptions { step_mm: 50.0, ..SeamOptions::default() },
+        SeamOptions { max_extrapolation_mm: f64::NAN, ..SeamOptions::default() },
     ] {
         let e = detect_seams(&cloud, &bad).expect_err("bad option");
         assert!(matches!(e, Error::InvalidOption { .. }), "{e}");
@@ -154,4 +155,42 @@ fn bad_input_is_refused_with_a_message() {
     let plane = PointCloud::from_positions((0..10_000).map(|i| [(i % 100) as f32 * 0.3, (i / 100) as f32 * 0.3, 0.0]).collect());
     let seams = detect_seams(&plane, &options).expect("plane");
     assert!(seams.seams.is_empty() && seams.stats.candidates == 0);
+}
+
+/// The box on the plate with the plate unseen beside the middle of one side (as if in the box's
+/// shadow): no plate point with 10 < x < 13.5 and |y| < 7 (a 14 mm stretch of the foot, longer than
+/// a bridge).
+fn box_with_a_shadow() -> PointCloud {
+    let full = box_on_plate();
+    let shadowed = |p: &[f32; 3]| p[2] == 0.0 && p[0] > 10.0 && p[0] < 13.5 && p[1].abs() < 7.0;
+    let keep: Vec<usize> = (0..full.len()).filter(|&i| !shadowed(&full.positions[i])).collect();
+    let sensors = full.sensor_position.as_ref().expect("sensors");
+    let mut cloud = PointCloud::from_positions(keep.iter().map(|&i| full.positions[i]).collect());
+    cloud.sensor_position = Some(keep.iter().map(|&i| sensors[i]).collect());
+    cloud
+}
+
+#[test]
+fn a_stretch_with_one_surface_unseen_is_completed_and_flagged() {
+    let seams = detect(&box_with_a_shadow(), false);
+    println!("{:?}", seams.stats);
+    assert_eq!(seams.seams.len(), 1, "one seam");
+    let seam = &seams.seams[0];
+    assert!(seam.closed, "completed across the shadow, closed");
+    let flagged: Vec<[f64; 3]> = seam.points.iter().filter(|p| p.extrapolated).map(|p| p.position).collect();
+    let worst = flagged.iter().map(|&p| to_square(p, 0.0)).fold(0.0, f64::max);
+    println!("{} flagged, worst {worst:.3} mm", flagged.len());
+    // The shadowed 14 mm of the foot (x = 10, |y| < 7) is where the flagged points are, and every
+    // point there is flagged: a completed point is never passed off as seen.
+    assert!(flagged.len() >= 12, "flagged {}", flagged.len());
+    assert!(worst < 0.3, "completed points within 0.3 mm of the true foot: {worst}");
+    for p in &seam.points {
+        let in_shadow = (p.position[0] - 10.0).abs() < 1.0 && p.position[1].abs() < 6.0;
+        assert!(!in_shadow || p.extrapolated, "unflagged point in the shadow {:?}", p.position);
+    }
+    assert!(recall(&seam_points(&seams.seams), 0.0) >= 0.9);
+    // Without completion the shadow leaves the seam open.
+    let options = SeamOptions { step_mm: 0.5, max_extrapolation_mm: 0.0, ..SeamOptions::for_voxel(0.5) };
+    let open = detect_seams(&box_with_a_shadow(), &options).expect("seams");
+    assert!(open.seams.iter().all(|s| !s.closed) && open.stats.extrapolated == 0, "{:?}", open.stats);
 }

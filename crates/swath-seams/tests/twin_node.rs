@@ -6,8 +6,7 @@ mod support;
 
 use std::time::Instant;
 
-use support::score::score;
-use support::{node_scan, true_junctions};
+use support::{node_scan, score};
 use swath_seams::{detect_seams, EdgeKind, SeamOptions};
 
 #[test]
@@ -20,18 +19,17 @@ fn node_seams_recall_and_false_length() {
     for s in &seams.seams {
         println!("seam {:.1} mm, closed {}, {} bridged points", s.length_mm, s.closed, s.points.iter().filter(|p| p.extrapolated).count());
     }
-    let sc = score(&cloud, &seams, &true_junctions());
+    let sc = score(&cloud, &seams);
     println!("{sc:?}");
     // Measured: RO foot 97.4 % of 193 mm seen, SHS foot 90.8 % of 49 mm seen (its far corner,
     // barely seen, is missed), 96.1 % over both, false 0 mm.
-    let recall_of = |name: &str| sc.recall.iter().find(|r| r.0 == name).map(|r| (r.1, r.2)).expect("junction");
+    let recall_of = |name: &str| sc.of(name).map(|r| (r.seen_mm, r.recall)).expect("junction");
     let (ro_seen, ro) = recall_of("ro outer");
     let (shs_seen, shs) = recall_of("shs outer");
     assert!(ro_seen > 150.0 && shs_seen > 30.0, "seen {ro_seen} {shs_seen}");
     assert!(ro >= 0.95, "RO recall {ro} (target ≥ 0.90)");
     assert!(shs >= 0.90, "SHS recall {shs} (target ≥ 0.90)");
-    let total = (ro * ro_seen + shs * shs_seen) / (ro_seen + shs_seen);
-    assert!(total >= 0.90, "recall over both welds {total} (target ≥ 0.90)");
+    assert!(sc.overall_recall >= 0.90, "recall over both welds {} (target ≥ 0.90)", sc.overall_recall);
     assert!(sc.false_mm <= 5.0, "false seams {} mm (target ≤ 20)", sc.false_mm);
     assert!(seams.seams.iter().all(|s| s.kind == EdgeKind::Concave));
     // The SHS foot has a ≈ 7 mm stretch without edge candidates: bridged, flagged (measured 9
@@ -57,7 +55,7 @@ fn explore() {
     for s in seams.seams.iter().chain(&seams.edges) {
         println!("{:?} {:.1} mm closed {} from {:?}", s.kind, s.length_mm, s.closed, s.points[0].position);
     }
-    println!("{:?}", score(&cloud, &seams, &true_junctions()));
+    println!("{:?}", score(&cloud, &seams));
 }
 
 #[test]
@@ -67,7 +65,39 @@ fn demo_size_cost_and_scores() {
     let started = Instant::now();
     let seams = detect_seams(&cloud, &SeamOptions::for_voxel(0.5)).expect("seams");
     println!("{} points (merged voxelled sweeps), detect_seams {:.2} s, {:?}", cloud.len(), started.elapsed().as_secs_f64(), seams.stats);
-    let sc = score(&cloud, &seams, &true_junctions());
+    let sc = score(&cloud, &seams);
     println!("{sc:?}");
     assert!(sc.false_mm <= 20.0, "false seams {} mm", sc.false_mm);
+}
+
+#[test]
+#[ignore = "exploration of sweep subsets: cargo test --release -p swath-seams --test twin_node -- --ignored explore_subsets --nocapture"]
+fn explore_subsets() {
+    use swath_twin::scenes::steel_node::weld_junctions;
+    use swath_twin::seam_truth::{distance_to_junctions, junction_coverage};
+    let sweeps = support::node_sweeps(800, 0.3, 0.5, &[0, 1, 2, 3, 4, 5]);
+    let junctions = weld_junctions();
+    for subset in [vec![0usize], vec![1], vec![2], vec![3], vec![4], vec![5], vec![0, 1], vec![4, 5], vec![2, 3], vec![0, 2, 4], vec![1, 3, 5]] {
+        let mut cloud = swath_cloud::PointCloud::default();
+        for &k in &subset {
+            cloud.append(&sweeps[k]);
+        }
+        let seams = detect_seams(&cloud, &SeamOptions::for_voxel(0.5)).expect("seams");
+        let sc = score(&cloud, &seams);
+        print!("{subset:?}: recall");
+        for r in &sc.recall {
+            print!(" {} {:.3} of {:.0}", r.name, r.recall, r.seen_mm);
+        }
+        println!(" false {:.1} extrapolated {}", sc.false_mm, seams.stats.extrapolated);
+        for j in junctions.iter().filter(|j| j.weld) {
+            let cov = junction_coverage(&cloud.positions, j);
+            let one = |a: bool, b: bool| cov.iter().filter(|c| c.plane == a && c.wall == b).count() as f64 * 0.25;
+            println!("  {}: both {:.0} mm, wall only {:.0}, plane only {:.0}, none {:.0}", j.name, one(true, true), one(false, true), one(true, false), one(false, false));
+        }
+        for s in &seams.seams {
+            let ex: Vec<f64> = s.points.iter().filter(|p| p.extrapolated).map(|p| distance_to_junctions(p.position, &junctions)).collect();
+            let max = ex.iter().copied().fold(0.0, f64::max);
+            println!("  seam {:.1} mm closed {} extrapolated {} max dist {:.3}", s.length_mm, s.closed, ex.len(), max);
+        }
+    }
 }

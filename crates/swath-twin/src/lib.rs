@@ -11,7 +11,8 @@
 //!   closed outward building blocks in [`primitives`].
 //! * [`Raycaster`] — swath-mesh's watertight f64 ray casting (no holes along mesh edges) and
 //!   closest-point queries over its own BVH, re-exported; [`distance`] turns it into ground-truth
-//!   accuracy against a scene (point-to-surface distances and their statistics).
+//!   accuracy against a scene (point-to-surface distances and their statistics), [`seam_truth`]
+//!   the measure of detected weld seams against a scene's true junctions.
 //! * Simulated sensors ([`profiler`], [`lidar`], behind [`scanner`]) ray cast the scene from a
 //!   true sensor pose; robots, conveyors and rotary stages ([`robot`], [`conveyor`], [`rotary`],
 //!   [`motion`], [`sweep`]) move them and report poses with latency and jitter ([`noise`]).
@@ -36,6 +37,7 @@ pub mod rotary;
 pub mod scanner;
 pub mod scene;
 pub mod scenes;
+pub mod seam_truth;
 pub mod sweep;
 
 pub use conveyor::{simulate_conveyor, ConveyorModel, ConveyorRecording, ConveyorSweepConfig};
@@ -47,6 +49,7 @@ pub use profiler::ProfilerModel;
 pub use robot::{PoseSample, RobotStreamModel};
 pub use rotary::{simulate_rotary, vertical_scan_mount, RotaryRecording, RotaryStage, RotarySweepConfig};
 pub use scanner::{Simulated, SimulatedScanner, SimulatedSensor, Surface};
+pub use seam_truth::{score_seams, ReportedPath, SeamScore, TrueJunction};
 pub use scene::{builtin_scene, builtin_scene_names, Material, Part, Scene};
 pub use swath_mesh::{Closest, Hit, Raycaster};
 pub use sweep::{simulate_sweep, simulate_sweep_on, Stamping, SweepConfig, SweepRecording};

@@ -25,6 +25,9 @@ pub enum Error {
     /// The deviation from a reference refused its input.
     #[error("deviation: {0}")]
     Deviation(#[from] swath_deviation::Error),
+    /// Seam detection refused its input or options.
+    #[error(transparent)]
+    Seams(#[from] swath_seams::Error),
     /// A mesh query (the reference's signed distances) refused its mesh.
     #[error("mesh: {0}")]
     Mesh(#[from] swath_mesh::Error),

@@ -9,6 +9,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use swath::jobs::steel_node_reconstruct::{reconstruct, ReconstructOptions, Reconstruction, RegistrationOutcome, CREASE_MARGIN_MM};
+use swath::jobs::steel_node_seams::{node_seams, true_junctions, SeamReport};
 use swath::jobs::steel_node_scan::{PreparedScene, Reference, ScanJob, SweepResult};
 use swath::jobs::streamed_scan::{scan_to_files, StreamedScan, SweepSummary};
 use swath::jobs::twin_calibration::{calibrate_on_twin, TwinCalibration};
@@ -20,6 +21,7 @@ use swath_cloud::PointCloud;
 use swath_io::WriteOptions;
 use swath_twin::distance::DistanceStats;
 
+use crate::cmd::demo_seams::{print_seams, seams_summary, write_seams};
 use crate::cmd::inputs::{load_scene, parse_xyz};
 use crate::output::{count_bar, print_json, Table};
 
@@ -97,16 +99,21 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
 
     let reconstruction = reconstruct_with_progress(&voxelled, &job.scene.mesh, json)?;
     write_reconstruction(&reconstruction, &args.out)?;
+    let seams = seams_with_progress(&voxelled, &job.scene, json)?;
+    write_seams(&seams, &args.out)?;
 
     let seconds = Seconds { scene: scene_seconds, merge: merge_seconds, total: started.elapsed().as_secs_f64() };
     let mut summary = summarise(args, &job, &calibration, &error, &scan, &seconds);
     add_reconstruction(&mut summary, &reconstruction, &voxelled);
+    summary["seams"] = seams_summary(&seams);
+    summary["seconds"]["seams"] = (seams.seconds.0 + seams.seconds.1).into();
     std::fs::write(args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?).context("writing summary.json")?;
     if json {
         print_json(&summary);
     } else {
         print_summary(&scan, &summary);
         print_reconstruction(&summary);
+        print_seams(&summary["seams"]);
     }
     Ok(())
 }
@@ -148,6 +155,17 @@ fn reconstruct_with_progress(voxelled: &[PointCloud], truth: &swath_mesh::TriMes
     let bar = count_bar(1, "reconstruction", json);
     bar.set_message("multiway registration, TSDF fusion, Taubin, deviation");
     let result = reconstruct(voxelled, truth, &ReconstructOptions::default()).context("reconstructing the sweeps");
+    bar.finish_and_clear();
+    result
+}
+
+/// Weld seams of the merged voxelled sweeps, scored against the scene's true junctions when it
+/// has them, behind a spinner.
+fn seams_with_progress(voxelled: &[PointCloud], scene: &swath_twin::scene::Scene, json: bool) -> Result<SeamReport> {
+    let bar = count_bar(1, "seams", json);
+    bar.set_message("surface variation, DBSCAN, surface fits, score against the true junctions");
+    let truth = true_junctions(scene);
+    let result = node_seams(voxelled, truth.as_deref()).context("detecting the weld seams");
     bar.finish_and_clear();
     result
 }
@@ -246,7 +264,7 @@ fn summarise(
             "total": seconds.total,
         },
         "peak_memory_mb": peak_memory_mb(),
-        "files": ["scene.stl", "cloud.ply", "cloud.png", "mesh.stl", "mesh.ply", "deviation.png", "summary.json"],
+        "files": ["scene.stl", "cloud.ply", "cloud.png", "mesh.stl", "mesh.ply", "deviation.png", "seams.json", "seams.ply", "summary.json"],
     })
 }
 

@@ -5,6 +5,7 @@ pub mod calibrate;
 pub mod cell;
 pub mod convert;
 pub mod demo;
+pub mod demo_seams;
 pub mod deviation;
 pub mod filter;
 pub mod info;

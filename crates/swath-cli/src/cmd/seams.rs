@@ -15,6 +15,10 @@ use crate::output::{count_bar, print_json, Table};
 
 /// Arguments of `swath seams`.
 #[derive(Debug, clap::Args)]
+#[command(after_help = "--json: {\"seams\": [{\"kind\", \"points\": [[x,y,z],…], \"length_mm\", \"closed\", \"tangents\", \
+\"normals\": [[n1, n2],…], \"extrapolated\": [bool per point]}], \"stats\"} (mm, the cloud's frame). \
+extrapolated = not where the cloud shows the junction: bridged across a gap, or completed beyond a path's end \
+from the two fitted surfaces where one was not seen. Every field: docs/seams.md.")]
 pub struct Args {
     /// Input cloud file (sensor positions `sensor_x/y/z` orient the normals when present).
     input: PathBuf,
@@ -58,8 +62,8 @@ fn seam_json(seam: &Seam) -> serde_json::Value {
     })
 }
 
-/// The whole result as JSON (`edges` only with --all-edges).
-fn seams_json(seams: &Seams, all_edges: bool) -> serde_json::Value {
+/// The whole result as JSON (`edges` only with --all-edges); `swath demo`'s seams.json too.
+pub(crate) fn seams_json(seams: &Seams, all_edges: bool) -> serde_json::Value {
     let mut value = serde_json::json!({
         "seams": seams.seams.iter().map(seam_json).collect::<Vec<_>>(),
         "stats": seams.stats,
@@ -112,7 +116,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         value["seconds"] = seconds.into();
         print_json(&value);
     } else {
-        let mut t = Table::new(&["path", "kind", "length mm", "points", "closed", "bridged"]);
+        let mut t = Table::new(&["path", "kind", "length mm", "points", "closed", "extrapolated"]);
         for (i, s) in seams.seams.iter().chain(&seams.edges).enumerate() {
             let kind = if s.kind == swath_seams::EdgeKind::Concave { "seam" } else { "edge" };
             let bridged = s.points.iter().filter(|p| p.extrapolated).count();

@@ -25,6 +25,7 @@ use super::at;
 use crate::error::Result;
 use crate::primitives::{extruded_polygon, leaning_tube, rounded_rect_tube};
 use crate::scene::{Scene, SceneBuilder};
+use crate::seam_truth::TrueJunction;
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use swath_geom::{Iso3, Vector3};
 
@@ -40,6 +41,52 @@ pub const SHS_MM: [f64; 4] = [40.0, 3.0, 6.0, 150.0];
 pub const RO_MM: [f64; 3] = [42.5, 2.5, 150.0];
 /// Lean of the RO tube from vertical, rad.
 pub const RO_LEAN_RAD: f64 = FRAC_PI_4;
+/// Where the SHS stands on the top flange: its foot centre (x, y), mm, base frame.
+pub const SHS_FOOT_XY: [f64; 2] = [800.0, -100.0];
+/// Where the RO tube's axis meets the top flange (x, y), mm, base frame.
+pub const RO_FOOT_XY: [f64; 2] = [800.0, 60.0];
+/// Chords per corner of the SHS's rounded outline.
+const SHS_CORNER_SEGMENTS: u32 = 4;
+
+/// The node's true concave junctions on the top flange (z = h = 190), from the dimensions
+/// above: the SHS's outer outline (corner radius 6 mm, tessellated as the mesh is) and the RO
+/// tube's elliptical foot (semi-axes r and r / cos 45°, sampled every 0.5°) — the two welds —
+/// and the inner outlines inside each hollow section (junctions, not welds).
+pub fn weld_junctions() -> Vec<TrueJunction> {
+    let z = HEA200_MM[0];
+    let [size, wall, corner, _] = SHS_MM;
+    let [diameter, ro_wall, _] = RO_MM;
+    let (shs, ro) = (SHS_FOOT_XY, RO_FOOT_XY);
+    let junction = |name, polygon, weld| TrueJunction { name, polygon, plane_z: z, weld };
+    vec![
+        junction("shs outer", rounded_square(shs, 0.5 * size, corner), true),
+        junction("shs inner", rounded_square(shs, 0.5 * size - wall, corner - wall), false),
+        junction("ro outer", leaning_tube_foot(ro, 0.5 * diameter), true),
+        junction("ro inner", leaning_tube_foot(ro, 0.5 * diameter - ro_wall), false),
+    ]
+}
+
+/// A rounded square's outline about `centre`: half-size, corner radius, [`SHS_CORNER_SEGMENTS`]
+/// chords per corner (as `rounded_rect_tube` tessellates it), counter-clockwise.
+fn rounded_square(centre: [f64; 2], half: f64, radius: f64) -> Vec<[f64; 2]> {
+    let c = half - radius;
+    let n = SHS_CORNER_SEGMENTS;
+    let mut out = Vec::new();
+    for (q, (sx, sy)) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)].into_iter().enumerate() {
+        for k in 0..=n {
+            let a = FRAC_PI_2 * (q as f64 + f64::from(k) / f64::from(n));
+            out.push([centre[0] + sx * c + radius * a.cos(), centre[1] + sy * c + radius * a.sin()]);
+        }
+    }
+    out
+}
+
+/// The ellipse where a tube of `radius` leaning [`RO_LEAN_RAD`] toward +y, its axis through
+/// `centre` on the flange, meets the flange plane; every 0.5°.
+fn leaning_tube_foot(centre: [f64; 2], radius: f64) -> Vec<[f64; 2]> {
+    let b = radius / RO_LEAN_RAD.cos();
+    (0..720).map(|k| (f64::from(k) * 0.5).to_radians()).map(|t| [centre[0] + radius * t.cos(), centre[1] + b * t.sin()]).collect()
+}
 
 /// Exact cross-section area of an I-section with circular root fillets, mm²:
 /// 2·b·t_f + (h − 2·t_f)·t_w + (4 − π)·r².
@@ -94,8 +141,8 @@ pub fn build() -> Result<Scene> {
     let [size, wall, corner, height] = SHS_MM;
     scene.part(
         "shs40x40x3",
-        &rounded_rect_tube(size, size, wall, corner, height, 4)?,
-        at(800.0, -100.0, h),
+        &rounded_rect_tube(size, size, wall, corner, height, SHS_CORNER_SEGMENTS)?,
+        at(SHS_FOOT_XY[0], SHS_FOOT_XY[1], h),
         steel,
         &[("width_mm", size), ("wall_mm", wall), ("outer_corner_radius_mm", corner), ("height_mm", height)],
     )?;
@@ -103,7 +150,7 @@ pub fn build() -> Result<Scene> {
     scene.part(
         "ro42.5x2.5",
         &leaning_tube(0.5 * diameter, 0.5 * diameter - ro_wall, length, RO_LEAN_RAD, 96)?,
-        at(800.0, 60.0, h),
+        at(RO_FOOT_XY[0], RO_FOOT_XY[1], h),
         steel,
         &[("outer_diameter_mm", diameter), ("wall_mm", ro_wall), ("axis_length_mm", length), ("lean_rad", RO_LEAN_RAD)],
     )?;

@@ -13,6 +13,8 @@
 //! - [`streamed_scan`]: the steel-node job streamed to disk, one sweep in memory at a time.
 //! - [`steel_node_reconstruct`]: the voxelled sweeps → multiway registration → TSDF mesh →
 //!   Taubin → deviation from the reference.
+//! - [`steel_node_seams`]: the merged voxelled sweeps → weld seams, scored against the
+//!   scene's true junctions.
 //! - [`ply_concat`]: sweep PLY files joined into one without loading them.
 
 pub mod capture_setup;
@@ -20,6 +22,7 @@ pub mod ply_concat;
 pub mod session_sweeps;
 pub mod steel_node_reconstruct;
 pub mod steel_node_scan;
+pub mod steel_node_seams;
 pub mod streamed_scan;
 pub mod twin_calibration;
 pub mod twin_calibration_capture;
