@@ -21,8 +21,9 @@ fn node_seams_recall_and_false_length() {
     }
     let sc = score(&cloud, &seams);
     println!("{sc:?}");
-    // Measured: RO foot 97.4 % of 193 mm seen, SHS foot 90.8 % of 49 mm seen (its far corner,
-    // barely seen, is missed), 96.1 % over both, false 0 mm.
+    // Measured: RO foot 97.4 % of 193 mm seen, SHS foot 100 % of 49 mm seen (90.8 % before open
+    // ends were completed: its far corner, barely seen, is now reached by 5 flagged completed
+    // points), 97.9 % over both, false 0 mm.
     let recall_of = |name: &str| sc.of(name).map(|r| (r.seen_mm, r.recall)).expect("junction");
     let (ro_seen, ro) = recall_of("ro outer");
     let (shs_seen, shs) = recall_of("shs outer");
@@ -33,7 +34,7 @@ fn node_seams_recall_and_false_length() {
     assert!(sc.false_mm <= 5.0, "false seams {} mm (target ≤ 20)", sc.false_mm);
     assert!(seams.seams.iter().all(|s| s.kind == EdgeKind::Concave));
     // The SHS foot has a ≈ 7 mm stretch without edge candidates: bridged, flagged (measured 9
-    // points at 1 mm, 8 with the 0.01 threshold).
+    // points at 1 mm, 8 with the 0.01 threshold), and 5 completed points: 13 flagged in all.
     let bridged = seams.seams.iter().flat_map(|s| &s.points).filter(|p| p.extrapolated).count();
     assert!((3..=15).contains(&bridged), "bridged {bridged}");
     // Every seam point's normals: one is the flange's (+z), the other nearly horizontal or leaning.
@@ -100,4 +101,48 @@ fn explore_subsets() {
             println!("  seam {:.1} mm closed {} extrapolated {} max dist {:.3}", s.length_mm, s.closed, ex.len(), max);
         }
     }
+}
+
+/// Sweep 3 alone (φ = 0°, θ = +20°) leaves the RO tube's wall unseen along ≈ 60 mm of its foot
+/// where the flange is seen (swath-twin's `junction_coverage`; on the twin's sweeps it is always
+/// the wall that goes unseen, never the flange). The seam is completed from the two fitted
+/// surfaces past the end of what the cloud shows — measured: 5 points, 2 of them beside the
+/// flange-only stretch, the worst 0.244 mm from the true junction — every completed point flagged.
+/// Farther in no wall point lies within the patch radius, nothing to fit it from, and the seam
+/// stops there rather than guess.
+#[test]
+#[ignore = "≈ 5 s in release, a minute in debug: cargo test --release -p swath-seams --test twin_node -- --ignored one_side_unseen --nocapture"]
+fn one_side_unseen_is_completed_flagged_and_near_the_truth() {
+    use swath_twin::scenes::steel_node::weld_junctions;
+    use swath_twin::seam_truth::{distance_to_junctions, junction_coverage};
+    let cloud = support::node_scan_of(800, 0.3, 0.5, &[3]);
+    let junctions = weld_junctions();
+    let ro = junctions.iter().find(|j| j.name == "ro outer").expect("ro outer");
+    let coverage = junction_coverage(&cloud.positions, ro);
+    let plane_only = coverage.iter().filter(|c| c.plane && !c.wall).count() as f64 * 0.25;
+    let both = coverage.iter().filter(|c| c.plane && c.wall).count() as f64 * 0.25;
+    println!("ro outer: both seen {both} mm, flange only {plane_only} mm");
+    assert!(plane_only > 40.0 && both > 60.0, "the sweep leaves part of the wall unseen: {plane_only} / {both}");
+
+    let seams = detect_seams(&cloud, &SeamOptions::for_voxel(0.5)).expect("seams");
+    let points: Vec<_> = seams.seams.iter().flat_map(|s| &s.points).collect();
+    let completed: Vec<f64> = points.iter().filter(|p| p.extrapolated).map(|p| distance_to_junctions(p.position, &junctions)).collect();
+    let worst = completed.iter().copied().fold(0.0, f64::max);
+    // Seam points beside a stretch where only the flange was seen (the nearest coverage sample
+    // shows one surface only), and how many of them are not flagged.
+    let one_sided = |p: [f64; 3]| {
+        let d2 = |c: &&swath_twin::seam_truth::CoverageSample| (0..3).map(|k| (c.point[k] - p[k]).powi(2)).sum::<f64>();
+        coverage.iter().min_by(|a, b| d2(a).total_cmp(&d2(b))).is_some_and(|c| !(c.plane && c.wall))
+    };
+    let beside: Vec<_> = points.iter().filter(|p| one_sided(p.position)).collect();
+    let unflagged = beside.iter().filter(|p| !p.extrapolated).count();
+    println!("{:?}; completed {} points, worst {worst:.3} mm; {} beside the one-sided stretch, {unflagged} unflagged", seams.stats, completed.len(), beside.len());
+    let sc = support::score(&cloud, &seams);
+    println!("{sc:?}");
+    assert!(seams.stats.extrapolated >= 3, "completed {}", seams.stats.extrapolated);
+    assert!(worst <= 0.35, "completed points within 0.35 mm of the true junction: {worst}");
+    assert!(!beside.is_empty(), "the completion reaches the stretch where the wall was not seen");
+    assert_eq!(unflagged, 0, "a seam point beside an unseen wall is flagged");
+    assert!(sc.false_mm <= 5.0, "false {} mm", sc.false_mm);
+    assert!(sc.of("ro outer").expect("ro").recall >= 0.95, "{sc:?}");
 }
