@@ -47,13 +47,17 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     check_accuracy(&summary, (1.26, 1.28));
     assert!(summary["nominal_accuracy"]["points"].as_u64().expect("points") > 5000);
     assert_eq!(summary["sweeps"][0]["unposed_profiles"], 0);
+    // Seams at 3 mm between profiles: one 34.6 mm stretch of the RO foot, 34 of its 36 points
+    // bridged between nodes 3 mm apart (flagged); measured recall 20.0 % of 177 mm seen, 0 mm
+    // false. Far below the issue's ≥ 90 % (the full-size demo reaches it): pinned as a regression.
+    check_seams(&out, &summary, &[("ro outer", 150.0, 0.15)], 5.0);
 }
 
 /// The demo's weld seams: `seams.json` (as `swath seams --json`) and `seams.ply` hold the
 /// summary's paths, every path is concave, and the score against the twin's true junctions is
-/// there, with each weld's recall (where both surfaces were seen) at least `min_recall` and the
-/// false length at most `max_false_mm`. Returns the summary's `seams` section.
-fn check_seams(out: &Path, summary: &serde_json::Value, min_recall: f64, max_false_mm: f64) -> serde_json::Value {
+/// there, with each of `welds`' recall (where both surfaces were seen: at least the given seen
+/// length, mm) at least the given share, and the false length at most `max_false_mm`.
+fn check_seams(out: &Path, summary: &serde_json::Value, welds: &[(&str, f64, f64)], max_false_mm: f64) {
     let section = summary["seams"].clone();
     let paths = section["paths"].as_array().unwrap_or_else(|| panic!("summary.json has no seams: {summary}"));
     let file: serde_json::Value =
@@ -71,14 +75,15 @@ fn check_seams(out: &Path, summary: &serde_json::Value, min_recall: f64, max_fal
     }
     assert_eq!(info(&out.join("seams.ply"))["points"].as_u64(), Some(points));
     let score = &section["score"];
-    for weld in ["shs outer", "ro outer"] {
+    for &(weld, min_seen_mm, min_recall) in welds {
         let r = score["recall"].as_array().expect("recall").iter().find(|r| r["name"] == weld).unwrap_or_else(|| panic!("{weld}: {score}"));
+        let seen = r["seen_mm"].as_f64().unwrap_or_else(|| panic!("{weld} seen: {r}"));
+        assert!(seen >= min_seen_mm, "{weld} seen {seen} mm: {score}");
         let recall = r["recall"].as_f64().unwrap_or_else(|| panic!("{weld} recall: {r}"));
         assert!(recall >= min_recall, "{weld} recall {recall}: {score}");
     }
     let false_mm = score["false_mm"].as_f64().expect("false_mm");
     assert!(false_mm <= max_false_mm, "false seams {false_mm} mm: {score}");
-    section
 }
 
 /// The six sweep files (sensor positions and scan ids, the summary's valid points each) and
@@ -211,6 +216,9 @@ fn demo_on_a_user_mesh_about_a_given_centre() {
     let rms = summary["accuracy"]["rms_mm"].as_f64().expect("rms");
     assert!(rms < 0.15, "RMS {rms} mm");
     assert!(summary["nominal_accuracy"]["rms_mm"].as_f64().expect("nominal") > 10.0 * rms);
+    // A user's mesh: its seams are detected and written, not scored (no true junctions).
+    assert!(summary["seams"]["paths"].is_array() && summary["seams"]["score"].is_null(), "{}", summary["seams"]);
+    assert!(out.join("seams.json").is_file() && out.join("seams.ply").is_file());
 }
 
 #[test]
@@ -261,4 +269,10 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     }
     let png = std::fs::metadata(out.join("cloud.png")).expect("cloud.png").len();
     assert!(png > 10_000, "cloud.png is {png} bytes");
+    // Weld seams (measured: one 135.8 mm seam along the RO foot, 6 points flagged, 0.6 s): the RO
+    // weld 100 % of 195 mm seen within 0.5 mm (target ≥ 90 %), 0 mm false (target ≤ 20). The
+    // demo's sweeps (y −88…+93) never show both surfaces at the SHS foot (y ≤ −80): its recall
+    // is undefined, not scored.
+    check_seams(&out, &summary, &[("ro outer", 180.0, 0.95)], 5.0);
+    assert_eq!(summary["seams"]["score"]["recall"][0]["seen_mm"].as_f64(), Some(0.0), "{}", summary["seams"]);
 }

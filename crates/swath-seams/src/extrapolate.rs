@@ -97,7 +97,11 @@ fn flip(points: &mut [SeamPoint]) {
 fn length(seam: &Seam) -> f64 {
     let p: Vec<Vector3<f64>> = seam.points.iter().map(|p| vector(p.position)).collect();
     let open: f64 = p.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
-    if seam.closed && p.len() > 1 { open + (p[0] - p[p.len() - 1]).norm() } else { open }
+    if seam.closed && p.len() > 1 {
+        open + (p[0] - p[p.len() - 1]).norm()
+    } else {
+        open
+    }
 }
 
 fn vector(p: [f64; 3]) -> Vector3<f64> {

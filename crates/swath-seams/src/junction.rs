@@ -95,9 +95,8 @@ fn fit(surfaces: &Surfaces, node: Vector3<f64>, tangent: Vector3<f64>, options: 
         return None;
     }
     let direction = a.normal.cross(&b.normal).normalize();
-    let near_line = |side: &[usize], reach: f64| {
-        side.iter().any(|&i| distance_to_line(&to_f64(&surfaces.positions[i]), &point, &direction) <= reach)
-    };
+    let near_line =
+        |side: &[usize], reach: f64| side.iter().any(|&i| distance_to_line(&to_f64(&surfaces.positions[i]), &point, &direction) <= reach);
     match mode {
         Fit::Sharp => {
             // Both sides reach the line, and the cloud itself comes close to it (a sharp edge).

@@ -78,7 +78,9 @@ fn explore_subsets() {
     use swath_twin::seam_truth::{distance_to_junctions, junction_coverage};
     let sweeps = support::node_sweeps(800, 0.3, 0.5, &[0, 1, 2, 3, 4, 5]);
     let junctions = weld_junctions();
-    for subset in [vec![0usize], vec![1], vec![2], vec![3], vec![4], vec![5], vec![0, 1], vec![4, 5], vec![2, 3], vec![0, 2, 4], vec![1, 3, 5]] {
+    for subset in
+        [vec![0usize], vec![1], vec![2], vec![3], vec![4], vec![5], vec![0, 1], vec![4, 5], vec![2, 3], vec![0, 2, 4], vec![1, 3, 5]]
+    {
         let mut cloud = swath_cloud::PointCloud::default();
         for &k in &subset {
             cloud.append(&sweeps[k]);
@@ -93,7 +95,14 @@ fn explore_subsets() {
         for j in junctions.iter().filter(|j| j.weld) {
             let cov = junction_coverage(&cloud.positions, j);
             let one = |a: bool, b: bool| cov.iter().filter(|c| c.plane == a && c.wall == b).count() as f64 * 0.25;
-            println!("  {}: both {:.0} mm, wall only {:.0}, plane only {:.0}, none {:.0}", j.name, one(true, true), one(false, true), one(true, false), one(false, false));
+            println!(
+                "  {}: both {:.0} mm, wall only {:.0}, plane only {:.0}, none {:.0}",
+                j.name,
+                one(true, true),
+                one(false, true),
+                one(true, false),
+                one(false, false)
+            );
         }
         for s in &seams.seams {
             let ex: Vec<f64> = s.points.iter().filter(|p| p.extrapolated).map(|p| distance_to_junctions(p.position, &junctions)).collect();
@@ -136,7 +145,12 @@ fn one_side_unseen_is_completed_flagged_and_near_the_truth() {
     };
     let beside: Vec<_> = points.iter().filter(|p| one_sided(p.position)).collect();
     let unflagged = beside.iter().filter(|p| !p.extrapolated).count();
-    println!("{:?}; completed {} points, worst {worst:.3} mm; {} beside the one-sided stretch, {unflagged} unflagged", seams.stats, completed.len(), beside.len());
+    println!(
+        "{:?}; completed {} points, worst {worst:.3} mm; {} beside the one-sided stretch, {unflagged} unflagged",
+        seams.stats,
+        completed.len(),
+        beside.len()
+    );
     let sc = support::score(&cloud, &seams);
     println!("{sc:?}");
     assert!(seams.stats.extrapolated >= 3, "completed {}", seams.stats.extrapolated);

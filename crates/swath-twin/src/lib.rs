@@ -49,7 +49,7 @@ pub use profiler::ProfilerModel;
 pub use robot::{PoseSample, RobotStreamModel};
 pub use rotary::{simulate_rotary, vertical_scan_mount, RotaryRecording, RotaryStage, RotarySweepConfig};
 pub use scanner::{Simulated, SimulatedScanner, SimulatedSensor, Surface};
-pub use seam_truth::{score_seams, ReportedPath, SeamScore, TrueJunction};
 pub use scene::{builtin_scene, builtin_scene_names, Material, Part, Scene};
+pub use seam_truth::{score_seams, ReportedPath, SeamScore, TrueJunction};
 pub use swath_mesh::{Closest, Hit, Raycaster};
 pub use sweep::{simulate_sweep, simulate_sweep_on, Stamping, SweepConfig, SweepRecording};

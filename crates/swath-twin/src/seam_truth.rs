@@ -161,7 +161,13 @@ pub fn to_junction(p: [f64; 3], j: &TrueJunction) -> f64 {
 fn segments<'a>(path: &ReportedPath<'a>) -> impl Iterator<Item = ([f64; 3], [f64; 3])> + 'a {
     let points = path.points;
     let n = points.len();
-    let count = if n == 1 { 1 } else if path.closed { n } else { n.saturating_sub(1) };
+    let count = if n == 1 {
+        1
+    } else if path.closed {
+        n
+    } else {
+        n.saturating_sub(1)
+    };
     (0..count).map(move |i| (points[i], points[(i + 1) % n]))
 }
 
@@ -242,7 +248,22 @@ mod tests {
         // Both surfaces seen along the whole square: plane points outside, wall points above.
         let mut cloud = Vec::new();
         for s in sample(&square(), 0.5) {
-            let out = [if s[0] <= 0.0 { -1.0 } else if s[0] >= 10.0 { 1.0 } else { 0.0 }, if s[1] <= 0.0 { -1.0 } else if s[1] >= 10.0 { 1.0 } else { 0.0 }];
+            let out = [
+                if s[0] <= 0.0 {
+                    -1.0
+                } else if s[0] >= 10.0 {
+                    1.0
+                } else {
+                    0.0
+                },
+                if s[1] <= 0.0 {
+                    -1.0
+                } else if s[1] >= 10.0 {
+                    1.0
+                } else {
+                    0.0
+                },
+            ];
             cloud.push([(s[0] + out[0]) as f32, (s[1] + out[1]) as f32, 5.0]);
             cloud.push([s[0] as f32, s[1] as f32, 6.0]);
         }

@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use swath::jobs::steel_node_reconstruct::{reconstruct, ReconstructOptions, Reconstruction, RegistrationOutcome, CREASE_MARGIN_MM};
-use swath::jobs::steel_node_seams::{node_seams, true_junctions, SeamReport};
 use swath::jobs::steel_node_scan::{PreparedScene, Reference, ScanJob, SweepResult};
+use swath::jobs::steel_node_seams::{node_seams, true_junctions, SeamReport};
 use swath::jobs::streamed_scan::{scan_to_files, StreamedScan, SweepSummary};
 use swath::jobs::twin_calibration::{calibrate_on_twin, TwinCalibration};
 use swath::jobs::twin_calibration_capture::CalibrationCapture;

@@ -35,9 +35,8 @@ pub fn seams_summary(report: &SeamReport) -> serde_json::Value {
         .map(|(i, s)| {
             let n = s.points.len().max(1) as f64;
             let centre = [0, 1, 2].map(|k| s.points.iter().map(|p| p.position[k]).sum::<f64>() / n);
-            let (junction, median) = report.nearest.get(i).map_or((serde_json::Value::Null, serde_json::Value::Null), |(name, d)| {
-                ((*name).into(), (*d).into())
-            });
+            let (junction, median) =
+                report.nearest.get(i).map_or((serde_json::Value::Null, serde_json::Value::Null), |(name, d)| ((*name).into(), (*d).into()));
             serde_json::json!({
                 "kind": s.kind,
                 "length_mm": s.length_mm,
@@ -72,7 +71,8 @@ pub fn seams_summary(report: &SeamReport) -> serde_json::Value {
 /// Prints the seams table and the score line from the summary's `seams` section.
 pub fn print_seams(section: &serde_json::Value) {
     let f = |v: &serde_json::Value, digits: usize| v.as_f64().map_or(String::new(), |v| format!("{v:.digits$}"));
-    let mut t = Table::new(&["seam", "kind", "length mm", "points", "extrapolated", "closed", "centre x, y, z mm", "true junction", "median mm"]);
+    let mut t =
+        Table::new(&["seam", "kind", "length mm", "points", "extrapolated", "closed", "centre x, y, z mm", "true junction", "median mm"]);
     for (i, p) in section["paths"].as_array().into_iter().flatten().enumerate() {
         let c = &p["centre_mm"];
         let kind = if p["kind"] == serde_json::json!(EdgeKind::Concave) { "concave" } else { "convex" };

@@ -6,10 +6,10 @@
 
 use swath_cloud::{map_profiles, MapOptions, PointCloud};
 use swath_geom::Point3;
+use swath_seams::Seams;
 use swath_twin::motion::steel_node_sweeps;
 use swath_twin::profiler::ProfilerModel;
 use swath_twin::scene::builtin_scene;
-use swath_seams::Seams;
 use swath_twin::scenes::steel_node::weld_junctions;
 use swath_twin::seam_truth::{score_seams, ReportedPath, SeamScore};
 use swath_twin::sweep::{simulate_sweep, SweepConfig};
