@@ -680,16 +680,15 @@ fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
     let written: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("seams.json")).unwrap()).unwrap();
     assert_eq!(written["seams"], found["seams"]);
     assert!(dir.join("seams.ply").is_file());
-    let paths: Vec<swath_twin::seam_truth::Polyline> = seams
+    let points: Vec<Vec<[f64; 3]>> = seams.iter().map(|s| serde_json::from_value(s["points"].clone()).expect("points")).collect();
+    let paths: Vec<swath_twin::seam_truth::ReportedPath> = seams
         .iter()
-        .map(|s| swath_twin::seam_truth::Polyline {
-            points: serde_json::from_value(s["points"].clone()).expect("points"),
-            closed: s["closed"].as_bool().expect("closed"),
-        })
+        .zip(&points)
+        .map(|(s, p)| swath_twin::seam_truth::ReportedPath { points: p, closed: s["closed"].as_bool().expect("closed") })
         .collect();
     let cloud = swath_io::read_cloud_file(&out.path().join("cloud.ply")).unwrap();
     let voxelled = swath_filter::voxel_downsample(&cloud, 0.5).unwrap();
-    let score = swath_twin::seam_truth::score_seams(&voxelled, &paths, &swath_twin::seam_truth::steel_node_junctions());
+    let score = swath_twin::seam_truth::score_seams(&voxelled.positions, &paths, &swath_twin::scenes::steel_node::weld_junctions());
     eprintln!(
         "DetectEdge: {} seams, {:.1} mm, {} voxelled points, {detect_s:.2} s (reply), {score:?}",
         seams.len(),
@@ -699,11 +698,12 @@ fn detect_edge_finds_the_seams_a_sweep_over_the_node_saw() {
     // Measured over three runs (the profiler runs in real time, so runs differ a little): SHS foot
     // 92.6–94.3 % of 70 mm seen, RO foot 96.3–97.9 % of 144 mm, 95.1–96.6 % over both, false
     // 0 mm, 140 k voxelled points, the reply 0.6–0.9 s after the command (debug build).
-    let (shs_seen, shs) = score.of("shs outer").expect("shs");
-    let (ro_seen, ro) = score.of("ro outer").expect("ro");
+    let shs_recall = score.of("shs outer").expect("shs");
+    let ro_recall = score.of("ro outer").expect("ro");
+    let (shs_seen, shs, ro_seen, ro) = (shs_recall.seen_mm, shs_recall.recall, ro_recall.seen_mm, ro_recall.recall);
     assert!(shs_seen > 50.0 && ro_seen > 120.0, "seen {shs_seen} / {ro_seen} mm of the two welds");
     assert!(shs >= 0.85 && ro >= 0.92, "recall SHS {shs}, RO {ro}");
-    let recall = score.total_recall();
+    let recall = score.overall_recall;
     assert!(recall >= 0.92, "recall {recall} where both surfaces were seen (target ≥ 0.90): {score:?}");
     assert!(score.false_mm <= 3.0, "false seams {} mm (target ≤ 20)", score.false_mm);
     assert!(seams.iter().all(|s| s["kind"] == "concave"));

@@ -7,7 +7,8 @@ use crate::seam::{Seam, Seams};
 
 /// One path: `kind`, `points` (`[[x,y,z],…]` mm), `length_mm`, `closed`, `tangents` (unit),
 /// `normals` (per point the two joined surfaces' unit normals, toward the sensor) and
-/// `extrapolated` (per point: bridged, not backed by a two-surface fit).
+/// `extrapolated` (per point: bridged across a gap or completed past an end from the fitted
+/// surfaces, not backed by a two-surface fit; docs/seams.md).
 pub fn seam_json(seam: &Seam) -> Value {
     json!({
         "kind": seam.kind,

@@ -7,7 +7,8 @@ use std::path::Path;
 use serde_json::{json, Value};
 use swath_capture::{Capture, CaptureConfig, PoseTime};
 use swath_geom::Iso3;
-use swath_twin::seam_truth::{score_seams, steel_node_junctions, Polyline};
+use swath_twin::scenes::steel_node::weld_junctions;
+use swath_twin::seam_truth::{score_seams, ReportedPath};
 use swath_twin::{ProfilerModel, SimulatedSensor, Surface};
 
 use super::*;
@@ -128,7 +129,8 @@ fn detect_edge_replies_the_seams_json_of_the_capture_near_the_true_junctions() {
     assert!(value["points"].as_u64().unwrap() > 10_000, "{}", value["points"]);
     assert!(value.get("edges").is_none(), "convex edges only with all_edges");
     // The shape `swath seams --json` prints: points, length, closed, tangents, normals, flags.
-    let mut paths = Vec::new();
+    let mut points_of = Vec::new();
+    let mut closed = Vec::new();
     for s in seams {
         for key in ["kind", "points", "length_mm", "closed", "tangents", "normals", "extrapolated"] {
             assert!(s.get(key).is_some(), "{key} in {s}");
@@ -136,12 +138,13 @@ fn detect_edge_replies_the_seams_json_of_the_capture_near_the_true_junctions() {
         assert_eq!(s["kind"], "concave");
         let points: Vec<[f64; 3]> = serde_json::from_value(s["points"].clone()).unwrap();
         assert_eq!(s["tangents"].as_array().unwrap().len(), points.len());
-        paths.push(Polyline { points, closed: s["closed"].as_bool().unwrap() });
+        closed.push(s["closed"].as_bool().unwrap());
+        points_of.push(points);
     }
     // The seams lie on the node's true junctions (swath-twin's truth, the twin's base frame =
     // this cell's world: the cell puts the part where the twin builds it).
-    let cloud = swath_cloud::PointCloud::default();
-    let score = score_seams(&cloud, &paths, &steel_node_junctions());
+    let paths: Vec<ReportedPath> = points_of.iter().zip(&closed).map(|(p, &c)| ReportedPath { points: p, closed: c }).collect();
+    let score = score_seams(&[], &paths, &weld_junctions());
     println!("{score:?}");
     assert!(!paths.is_empty(), "a sweep over the RO foot shows some of its seam");
     assert!(score.reported_mm > 20.0, "{score:?}");
