@@ -9,8 +9,8 @@ use swath_io::WriteOptions;
 use swath_seams::{seams_cloud, EdgeKind};
 use swath_twin::seam_truth::{FALSE_DISTANCE_MM, RECALL_RADIUS_MM};
 
-use swath_seams::seams_json;
 use crate::output::Table;
+use swath_seams::seams_json;
 
 /// Issue 10's targets: recall of each weld (where both surfaces were seen) and false length.
 const RECALL_TARGET: f64 = 0.90;
