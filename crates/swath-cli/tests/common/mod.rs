@@ -41,3 +41,6 @@ pub fn swath_code(args: &[&str]) -> (Option<i32>, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_swath")).args(args).output().expect("run swath");
     (out.status.code(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
 }
+
+/// The networked cell under test (paho-driven, on Mosquitto or the embedded broker).
+pub mod cell;
