@@ -12,17 +12,15 @@
 
 mod common;
 
-use std::net::{SocketAddr, TcpStream};
 use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
 use swath_testdata::background::Background;
-use swath_testdata::mosquitto::free_port;
 use swath_testdata::Paho;
 
-use common::cell::{code, f, ok_result, rss_mb};
+use common::cell::{code, f, ok_result, rss_mb, serve_alone};
 use common::s;
 
 /// Bytes free on the file system holding `dir` (`df`).
@@ -50,34 +48,11 @@ fn a_capture_at_2_khz_stops_at_the_4_gb_cap_and_keeps_what_it_holds() {
         spill.path().display()
     );
 
-    let port = free_port().unwrap_or_else(|e| panic!("{e}"));
-    let listen = format!("127.0.0.1:{port}");
-    let argv = [
-        env!("CARGO_BIN_EXE_swath"),
-        "serve",
-        "--listen",
-        &listen,
-        "--scanner-id",
-        "scan-cap4",
-        "--robot-id",
-        "robot-cap4",
-        "--scene",
-        "synthetic",
-        "--profile-rate",
-        "2000",
-        "--samples",
-        "3200",
-        "--spill-dir",
-        s(spill.path()),
-    ];
-    let mut serve = Background::spawn("swath serve scan-cap4", &argv).unwrap_or_else(|e| panic!("{e}"));
-    let deadline = Instant::now() + Duration::from_secs(30);
-    while TcpStream::connect_timeout(&SocketAddr::from(([127, 0, 0, 1], port)), Duration::from_millis(200)).is_err() {
-        assert!(serve.exited().is_none() && Instant::now() < deadline, "serve did not listen: {}", serve.report());
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let args =
+        ["--robot-id", "robot-cap4", "--scene", "synthetic", "--profile-rate", "2000", "--samples", "3200", "--spill-dir", s(spill.path())];
+    let (mut serve, paho) = serve_alone("scan-cap4", &args);
     let pid = serve.id().expect("serve runs");
-    let paho = Paho::new(port).timeout(Duration::from_secs(20));
+    let paho = paho.timeout(Duration::from_secs(20));
     let idle_mb = rss_mb(pid);
 
     ok_result(paho.command("scan-cap4", "CapturePointCloud", &json!({"action": "start"})));
@@ -102,8 +77,10 @@ fn a_capture_at_2_khz_stops_at_the_4_gb_cap_and_keeps_what_it_holds() {
     // A clear error, in the state and in the reply to the stop that comes too late.
     let error = capped["last_error"].as_str().unwrap_or("");
     assert!(error.contains("disk cap"), "{capped}");
-    let spilled = f(&capped["spill_bytes"]);
-    assert!(spilled > 3.9e9 && spilled <= 4.0 * f64::from(1u32 << 30), "{capped}");
+    // The store spills its 256 MiB of memory at a time and stops when the next block would pass
+    // the cap (4e9 bytes, memory included): 14 blocks on disk, one in memory.
+    let (spilled, in_memory) = (f(&capped["spill_bytes"]), f(&capped["memory_bytes"]));
+    assert!(spilled > 3.5e9 && spilled + in_memory <= 4e9 + 2.7e8, "{capped}");
     let r = paho.command("scan-cap4", "CapturePointCloud", &json!({"action": "stop"})).expect("reply");
     assert_eq!(code(&r), "wrong_state", "{r}");
     assert!(r["error"]["message"].as_str().unwrap_or("").contains("disk cap"), "{r}");
@@ -115,7 +92,7 @@ fn a_capture_at_2_khz_stops_at_the_4_gb_cap_and_keeps_what_it_holds() {
     let held = status["state"]["profiles"].as_u64().expect("profiles");
     let rate = held as f64 / capture_s;
     eprintln!("held {held} profiles ({rate:.0}/s over the capture), {} dropped by the profiler", status["state"]["dropped_profiles"]);
-    // 4 GiB + 256 MiB of 38.4 kB profiles ≈ 118 k; the profiler must have kept up (≥ 1.6 kHz).
+    // ≈ 4.0 GB of 38.4 kB profiles ≈ 105 k.
     assert!(held > 100_000, "{status}");
     let out = tempfile::Builder::new().prefix("swath-cap4-export-").tempdir().expect("tempdir");
     let t0 = Instant::now();

@@ -7,12 +7,16 @@
 //! About 10 s in a debug build (16 processes; the profilers at 100 Hz × 400 samples); the figures:
 //! `cargo test -p swath-cli --test cli_cell_eight -- --nocapture`.
 
+mod common;
+
 use std::path::Path;
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
 use swath_testdata::cell::{Cell, CellSpec};
 use swath_testdata::{Mosquitto, MosquittoConfig};
+
+use common::cell::{f, truth_of};
 
 const CELLS: usize = 8;
 /// Per profile: lighter than the default 200 Hz × 800 so sixteen processes fit a CI machine.
@@ -29,51 +33,18 @@ struct Sweep {
     dropped: u64,
 }
 
-fn f(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
-
-/// Capture start → MoveLinear +60 mm in X from home at 60 mm/s → stop → export, then the export
-/// against the truth.
+/// The acceptance sweep (capture, MoveLinear +60 mm from home at 60 mm/s, stop, export PLY/PCD/TXT)
+/// and its export against the truth.
 fn sweep(cell: &Cell, dir: &Path) -> Sweep {
-    let long = cell.client().clone().timeout(Duration::from_secs(60));
-    let status = cell.robot_ok("Status", &json!({})).expect("robot Status");
-    let home = status["cell"]["frames"]["home_base_from_tcp"]["kuka"].clone();
-    assert!(home["X"].is_number(), "{status}");
-    // The scanner sees the robot's states before the capture starts.
-    let deadline = Instant::now() + Duration::from_secs(30);
-    while f(&cell.scanner_state().expect("state")["pose_rate_hz"]) < 20.0 {
-        assert!(Instant::now() < deadline, "no pose stream at {}", cell.scanner_id());
-        std::thread::sleep(Duration::from_millis(200));
-    }
-    cell.scanner_ok("CapturePointCloud", &json!({"action": "start"})).expect("start");
-    let mut target = home.clone();
-    target["X"] = json!(f(&home["X"]) + 60.0);
-    let t0 = Instant::now();
-    let moved = long.command(cell.robot_id(), "MoveLinear", &json!({"target": target, "speed_mm_s": 60.0})).expect("MoveLinear");
-    let move_ms = t0.elapsed().as_secs_f64() * 1e3;
-    assert_eq!(moved["ok"], true, "{moved}");
-    let stopped = long.command(cell.scanner_id(), "CapturePointCloud", &json!({"action": "stop"})).expect("stop");
-    assert_eq!(stopped["ok"], true, "{stopped}");
-    let exported =
-        long.command(cell.scanner_id(), "ExportPointCloud", &json!({"dir": dir, "formats": ["ply", "pcd", "txt"]})).expect("export");
-    assert_eq!(exported["ok"], true, "{exported}");
-    let result = &exported["result"];
-    for file in ["cloud.ply", "cloud.pcd", "cloud.txt"] {
-        assert!(dir.join(file).is_file(), "{}: {file} missing: {exported}", cell.scanner_id());
-    }
-    assert_eq!((result["unposed_profiles"].as_u64(), result["seq_gaps"].as_u64()), (Some(0), Some(0)), "{exported}");
+    let r = common::cell::sweep(cell, dir, &["ply", "pcd", "txt"]);
+    let result = &r.exported;
+    assert_eq!((result["unposed_profiles"].as_u64(), result["seq_gaps"].as_u64()), (Some(0), Some(0)), "{result}");
     let profiles = result["profiles"].as_u64().expect("profiles");
     // 1 s of motion at 100 Hz, plus the standstill around it: most of it, whatever was dropped.
-    assert!(profiles > 60, "{}: {exported}", cell.scanner_id());
+    assert!(profiles > 60, "{}: {result}", cell.scanner_id());
     let dropped = cell.scanner_state().expect("state")["profiler_dropped"].as_u64().unwrap_or(0);
-
-    let truth = swath_simcell::steel_node_scene(&swath_simcell::steel_node_cell().expect("cell")).expect("scene");
-    let cloud = swath_io::read_cloud_file(&dir.join("cloud.ply")).expect("read cloud.ply");
-    let points: Vec<[f32; 3]> = cloud.positions.iter().copied().filter(|p| p.iter().all(|v| v.is_finite())).collect();
-    let d = swath_mesh::distance::distances_to_mesh(&truth.mesh, &points).expect("distances");
-    let stats = swath_mesh::distance::stats(&d);
-    Sweep { profiles, points: points.len(), rms_mm: stats.rms_mm, p99_mm: stats.p99_mm, move_ms, dropped }
+    let truth = truth_of(&dir.join("cloud.ply"));
+    Sweep { profiles, points: truth.points, rms_mm: truth.rms_mm, p99_mm: truth.p99_mm, move_ms: r.move_ms, dropped }
 }
 
 #[test]

@@ -4,11 +4,14 @@
 //! export); and the distance of an exported cloud to the twin's true steel node (ground truth
 //! from swath-simcell's scene, placed by cells/steel-node.toml — not from the code under test).
 
+use std::net::{SocketAddr, TcpStream};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
+use swath_testdata::background::Background;
 use swath_testdata::cell::{Cell, CellSpec};
+use swath_testdata::mosquitto::free_port;
 use swath_testdata::{Mosquitto, MosquittoConfig, Paho};
 
 /// Which broker a test cell runs on.
@@ -39,10 +42,14 @@ pub struct TestCell {
     pub mosquitto: Option<Mosquitto>,
 }
 
-/// `swath serve --scanner-id SCANNER --robot-id ROBOT --scene steel-node SERVE_ARGS…` and
-/// `swath robot-sim --robot-id ROBOT` on `broker`, up (both states seen) within 60 s.
+/// `swath serve --scanner-id SCANNER --robot-id ROBOT --scene steel-node SERVE_ARGS…` (no
+/// `--scene steel-node` when SERVE_ARGS name a `--scene` or `--replay`) and `swath robot-sim
+/// --robot-id ROBOT` on `broker`, up (both states seen) within 60 s.
 pub fn start_cell(broker: Broker, scanner: &str, robot: &str, serve_args: &[&str]) -> TestCell {
     let mut spec = CellSpec::new(env!("CARGO_BIN_EXE_swath"), scanner, robot);
+    if serve_args.iter().any(|a| *a == "--scene" || *a == "--replay") {
+        spec.serve_args.clear();
+    }
     spec.serve_args.extend(serve_args.iter().map(|a| a.to_string()));
     match broker {
         Broker::Mosquitto => {
@@ -169,6 +176,22 @@ pub fn truth_of(cloud: &Path) -> Truth {
     let d = swath_mesh::distance::distances_to_mesh(&truth.mesh, &points).expect("distances");
     let stats = swath_mesh::distance::stats(&d);
     Truth { points: points.len(), rms_mm: stats.rms_mm, p99_mm: stats.p99_mm }
+}
+
+/// `swath serve --listen 127.0.0.1:PORT --scanner-id SCANNER ARGS…` alone (no robot), on a free
+/// port; returns once its embedded broker accepts connections (≤ 30 s), with a paho client of it.
+pub fn serve_alone(scanner: &str, args: &[&str]) -> (Background, Paho) {
+    let port = free_port().unwrap_or_else(|e| panic!("{e}"));
+    let listen = format!("127.0.0.1:{port}");
+    let mut argv = vec![env!("CARGO_BIN_EXE_swath"), "serve", "--listen", &listen, "--scanner-id", scanner];
+    argv.extend_from_slice(args);
+    let mut serve = Background::spawn(&format!("swath serve {scanner}"), &argv).unwrap_or_else(|e| panic!("{e}"));
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while TcpStream::connect_timeout(&SocketAddr::from(([127, 0, 0, 1], port)), Duration::from_millis(200)).is_err() {
+        assert!(serve.exited().is_none() && Instant::now() < deadline, "serve did not listen: {}", serve.report());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    (serve, Paho::new(port))
 }
 
 /// Resident memory of process `pid`, MB (Linux /proc).
