@@ -38,7 +38,9 @@ fn state(paho: &Paho, serve: &Background) -> Value {
 #[test]
 #[ignore = "release, ~80 s, 4.3 GB of temp disk: cargo test --release -p swath-cli --test cli_cell_disk_cap -- --ignored"]
 fn a_capture_at_2_khz_stops_at_the_4_gb_cap_and_keeps_what_it_holds() {
-    assert!(!cfg!(debug_assertions), "run in release: a debug serve cannot keep 2 kHz × 3200 (the command is in the #[ignore] reason)");
+    if cfg!(debug_assertions) {
+        panic!("run in release: a debug serve cannot keep 2 kHz × 3200 (the command is in the #[ignore] reason)");
+    }
     let spill = tempfile::Builder::new().prefix("swath-cap4-").tempdir().expect("tempdir");
     let free = free_bytes(spill.path());
     assert!(
