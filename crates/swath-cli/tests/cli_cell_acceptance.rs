@@ -6,19 +6,26 @@
 //!
 //! * a full capture → export (PLY, PCD, TXT, STL) checked against the twin's true surface;
 //! * every error path of the command protocol, each answered with its code, the devices going on;
-//! * a broker restart mid-capture with nothing lost (Mosquitto only: the embedded broker lives
-//!   and dies with `swath serve`, so there is no restart of it to survive).
+//! * an outage mid-capture with nothing lost: on Mosquitto a broker restart; the embedded broker
+//!   lives and dies with `swath serve`, so there the robot's connection is dropped instead.
 //!
 //! Needs `SWATH_PYTHON` (a python with paho-mqtt 2.1.0) and Mosquitto: `./scripts/test` sets both
 //! up. About 40 s in a debug build.
 
 mod common;
 
+use std::net::SocketAddr;
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
+use swath_testdata::cell::{Cell, CellBroker, CellSpec};
+use swath_testdata::mosquitto::free_port;
+use swath_testdata::proxy::CutProxy;
+use swath_testdata::Paho;
 
-use common::cell::{code, command_until_replied, f, home, ok_result, shifted, start_cell, sweep, truth_of, wait_pose_stream, Broker};
+use common::cell::{
+    code, command_until_replied, f, home, ok_result, shifted, start_cell, sweep, truth_of, wait_pose_stream, Broker, TestCell,
+};
 use common::{s, swath};
 
 /// Capture → export of the 60 mm sweep; every file written, the cloud on the true surface.
@@ -180,29 +187,21 @@ fn every_error_path_gets_its_reply_on_the_embedded_broker() {
     every_error_path_gets_its_reply(Broker::Embedded);
 }
 
-/// Mosquitto (no persistence: every session and subscription lost) killed for 1.5 s in the
-/// middle of a 3 s sweep: both devices reconnect and re-subscribe, the robot resends its queued
-/// states with their `t` and `seq`, and the export has every profile posed, no seq gap, on the
-/// true surface.
-#[test]
-fn a_broker_restart_mid_capture_loses_nothing() {
-    let (scanner, robot) = ("scan-restart", "robot-restart");
-    let mut tc = start_cell(Broker::Mosquitto, scanner, robot, &[]);
-    let home = home(&tc.cell);
-    wait_pose_stream(&tc.cell);
-    tc.cell.scanner_ok("CapturePointCloud", &json!({"action": "start"})).unwrap_or_else(|e| panic!("{e}"));
-    // 60 mm at 20 mm/s: 3 s of motion. The command is published, not awaited: its reply may go
-    // out while this client cannot hear it.
+/// A 3 s sweep (60 mm at 20 mm/s) with `outage` 0.8 s into it; then the motion's end, the
+/// robot's resend of what it queued offline, stop and export: every profile posed, no seq gap,
+/// on the true surface. `what` names the outage in messages.
+fn sweep_through_an_outage(cell: &Cell, what: &str, outage: impl FnOnce()) -> Value {
+    let (scanner, robot) = (cell.scanner_id(), cell.robot_id());
+    let home = home(cell);
+    wait_pose_stream(cell);
+    cell.scanner_ok("CapturePointCloud", &json!({"action": "start"})).unwrap_or_else(|e| panic!("{e}"));
+    // The command is published, not awaited: its reply may go out while this client cannot hear it.
     let target = shifted(&home, 60.0);
     let sweep = json!({"command": "MoveLinear", "id": "sweep", "args": {"target": target, "speed_mm_s": 20.0}});
-    let paho = tc.cell.client().clone();
+    let paho = cell.client().clone();
     paho.publish(&format!("{robot}/cmd"), &sweep.to_string(), false).unwrap_or_else(|e| panic!("{e}"));
     std::thread::sleep(Duration::from_millis(800));
-    let m = tc.mosquitto.as_mut().expect("a Mosquitto cell");
-    m.stop().unwrap_or_else(|e| panic!("{e}"));
-    std::thread::sleep(Duration::from_millis(1500));
-    m.resume().unwrap_or_else(|e| panic!("{e}"));
-    // The motion's end, then the robot's resend of what it queued offline.
+    outage();
     let deadline = Instant::now() + Duration::from_secs(30);
     loop {
         let status = command_until_replied(&paho, robot, "Status", &json!({}));
@@ -210,7 +209,7 @@ fn a_broker_restart_mid_capture_loses_nothing() {
             assert!((f(&status["result"]["pose"]["X"]) - f(&target["X"])).abs() < 1e-6, "{status}");
             break;
         }
-        assert!(Instant::now() < deadline, "the robot is still moving: {status}");
+        assert!(Instant::now() < deadline, "{what}: the robot is still moving: {status}");
         std::thread::sleep(Duration::from_millis(200));
     }
     std::thread::sleep(Duration::from_secs(3));
@@ -222,13 +221,47 @@ fn a_broker_restart_mid_capture_loses_nothing() {
     let truth = truth_of(&out.path().join("cloud.ply"));
     let status = ok_result(paho.command(scanner, "Status", &json!({})));
     eprintln!(
-        "broker restart: {} profiles, {} unposed, {} seq gaps, {} reconnects; {} points, RMS {:.4} mm, P99 {:.4} mm",
+        "{what}: {} profiles, {} unposed, {} seq gaps, scanner reconnects {}; {} points, RMS {:.4} mm, P99 {:.4} mm",
         e["profiles"], e["unposed_profiles"], e["seq_gaps"], status["state"]["reconnects"], truth.points, truth.rms_mm, truth.p99_mm
     );
     // ≥ 3 s of motion at 200 profiles/s, plus the wait before the stop.
-    assert!(f(&e["profiles"]) > 600.0, "{e}");
-    assert_eq!((e["unposed_profiles"].as_u64(), e["seq_gaps"].as_u64()), (Some(0), Some(0)), "{e}");
+    assert!(f(&e["profiles"]) > 600.0, "{what}: {e}");
+    assert_eq!((e["unposed_profiles"].as_u64(), e["seq_gaps"].as_u64()), (Some(0), Some(0)), "{what}: {e}");
+    assert!(truth.rms_mm < 0.05 && truth.p99_mm < 0.15, "{what}: {truth:?}");
+    status
+}
+
+/// Mosquitto (no persistence: every session and subscription lost) killed for 1.5 s in the
+/// middle of a 3 s sweep: both devices reconnect and re-subscribe, the robot resends its queued
+/// states with their `t` and `seq`, and nothing is lost.
+#[test]
+fn a_broker_restart_mid_capture_loses_nothing() {
+    let mut tc = start_cell(Broker::Mosquitto, "scan-restart", "robot-restart", &[]);
+    let TestCell { cell, mosquitto } = &mut tc;
+    let m = mosquitto.as_mut().expect("a Mosquitto cell");
+    let status = sweep_through_an_outage(cell, "broker restart", || {
+        m.stop().unwrap_or_else(|e| panic!("{e}"));
+        std::thread::sleep(Duration::from_millis(1500));
+        m.resume().unwrap_or_else(|e| panic!("{e}"));
+    });
     assert!(f(&status["state"]["reconnects"]) >= 1.0, "{status}");
-    assert_eq!(tc.mosquitto.as_ref().map(|m| m.starts()), Some(2));
-    assert!(truth.rms_mm < 0.05 && truth.p99_mm < 0.15, "{truth:?}");
+    assert_eq!(m.starts(), 2);
+}
+
+/// The embedded broker cannot restart without its scanner, so its outage is the robot's: the
+/// robot-sim's connection (through a proxy) cut for 1.5 s mid-sweep and refused meanwhile; it
+/// reconnects, resends what it queued, and nothing is lost.
+#[test]
+fn a_dropped_robot_connection_mid_capture_loses_nothing_on_the_embedded_broker() {
+    let port = free_port().unwrap_or_else(|e| panic!("{e}"));
+    let proxy = CutProxy::start(SocketAddr::from(([127, 0, 0, 1], port))).unwrap_or_else(|e| panic!("{e}"));
+    let mut spec = CellSpec::new(env!("CARGO_BIN_EXE_swath"), "scan-drop", "robot-drop");
+    spec.robot_broker = Some(proxy.url());
+    let cell = Cell::start(spec, CellBroker::Embedded { port }, Paho::new(port)).unwrap_or_else(|e| panic!("{e}"));
+    sweep_through_an_outage(&cell, "robot connection dropped", || {
+        proxy.cut();
+        std::thread::sleep(Duration::from_millis(1500));
+        proxy.restore();
+    });
+    assert!(proxy.connections() >= 2, "the robot never reconnected through the proxy: {} connections", proxy.connections());
 }

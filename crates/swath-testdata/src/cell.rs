@@ -37,6 +37,9 @@ pub struct CellSpec {
     pub serve_args: Vec<String>,
     /// More arguments of `swath robot-sim`.
     pub robot_args: Vec<String>,
+    /// The URL robot-sim joins instead of the cell's broker (a [`CutProxy`](crate::proxy::CutProxy)
+    /// in front of it, to drop the robot's connection); `None`: the cell's broker.
+    pub robot_broker: Option<String>,
     /// How long both may take to come up.
     pub ready_timeout: Duration,
 }
@@ -51,6 +54,7 @@ impl CellSpec {
             robot_id: robot_id.into(),
             serve_args: vec!["--scene".into(), "steel-node".into()],
             robot_args: Vec::new(),
+            robot_broker: None,
             ready_timeout: Duration::from_secs(60),
         }
     }
@@ -125,6 +129,7 @@ impl Cell {
             .concat(),
         );
         let serve = Background::spawn(&format!("swath serve {}", spec.scanner_id), &serve_argv)?;
+        let robot_url = spec.robot_broker.clone().unwrap_or(robot_url);
         let robot_argv = argv(
             &spec.swath,
             &[&["robot-sim".to_string(), "--broker".into(), robot_url, "--robot-id".into(), spec.robot_id.clone()][..], &spec.robot_args]

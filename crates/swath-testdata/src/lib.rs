@@ -10,7 +10,8 @@
 //! * the networked cell's test infrastructure: a real Mosquitto broker per test ([`mosquitto`]:
 //!   ACL, passwords, TLS with a throw-away CA from [`tls`], restart on the same port) and an
 //!   independent MQTT client, paho-mqtt 2.x in the same Python ([`paho`]); a whole cell —
-//!   `swath serve` + `swath robot-sim` in the background on one broker ([`cell`]).
+//!   `swath serve` + `swath robot-sim` in the background on one broker ([`cell`]); a TCP proxy a
+//!   test can cut to drop one client's connection ([`proxy`]).
 
 use std::path::PathBuf;
 
@@ -18,6 +19,7 @@ pub mod background;
 pub mod cell;
 pub mod mosquitto;
 pub mod paho;
+pub mod proxy;
 pub mod tls;
 
 pub use mosquitto::{Mosquitto, MosquittoConfig, MosquittoTls};
