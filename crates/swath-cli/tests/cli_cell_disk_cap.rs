@@ -86,8 +86,8 @@ fn a_capture_at_2_khz_stops_at_the_4_gb_cap_and_keeps_what_it_holds() {
     let r = paho.command("scan-cap4", "CapturePointCloud", &json!({"action": "stop"})).expect("reply");
     assert_eq!(code(&r), "wrong_state", "{r}");
     assert!(r["error"]["message"].as_str().unwrap_or("").contains("disk cap"), "{r}");
-    // Memory: the 256 MiB in memory plus the process; measured peak ≈ 330 MB (pinned with room).
-    assert!(peak_mb < 450.0, "RSS peaked at {peak_mb:.0} MB");
+    // Memory: the 256 MiB in memory plus the process; measured peak 307 MB, flat at ~270 MB.
+    assert!(peak_mb < 400.0, "RSS peaked at {peak_mb:.0} MB");
 
     // What was captured is kept: every held profile exported, its count the state's.
     let status = ok_result(paho.command("scan-cap4", "Status", &json!({})));
@@ -105,7 +105,7 @@ fn a_capture_at_2_khz_stops_at_the_4_gb_cap_and_keeps_what_it_holds() {
     assert_eq!(e["unposed_profiles"].as_u64(), Some(held), "no robot: every profile is kept unposed: {e}");
     assert_eq!(e["points"], 0, "{e}");
     peak_mb = peak_mb.max(rss_mb(pid));
-    assert!(peak_mb < 450.0, "RSS peaked at {peak_mb:.0} MB during the export");
+    assert!(peak_mb < 400.0, "RSS peaked at {peak_mb:.0} MB during the export");
 
     // Clear: the spill file is deleted, the device idle again.
     ok_result(paho.command("scan-cap4", "ClearPointCloud", &json!({})));
