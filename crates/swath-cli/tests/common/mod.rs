@@ -51,3 +51,5 @@ pub fn decode_png(path: &Path) -> (usize, usize, Vec<u8>) {
     rgb.truncate(info.buffer_size());
     (info.width as usize, info.height as usize, rgb)
 }
+/// The networked cell under test (paho-driven, on Mosquitto or the embedded broker).
+pub mod cell;
