@@ -7,7 +7,8 @@ OP / LIB:
     voxel     o3d | sg     voxel downsampling, --size mm
     normals   o3d | sg     o3d: hybrid search (--radius, --max-nn) or --k for k nearest; sg: --k
     icp       o3d          point-to-plane ICP of FILE[0] onto FILE[1] (--max-dist; target normals
-                           estimated before timing, hybrid --radius / --max-nn)
+                           estimated before timing, hybrid --radius / --max-nn, their time in
+                           normals_s; start --init FILE, a 4×4 as `bench/icp_start.py` writes it)
     gicp      sg           small_gicp's whole GICP call (downsampling --size, --k, --max-dist)
     multiway  o3d          pose graph of all FILEs (voxel --size, pairwise point-to-plane ICP, LM)
     poisson   o3d          screened Poisson, --depth (normals estimated before timing if absent)
@@ -95,6 +96,18 @@ def read_sg(paths):
     return cloud, points, time.perf_counter() - start
 
 
+def read_init(path):
+    """The start pose: the identity, or a JSON 4×4 (nested rows, or an object with "transform")."""
+    if not path:
+        return np.identity(4)
+    with open(path) as f:
+        value = json.load(f)
+    m = np.asarray(value["transform"] if isinstance(value, dict) else value, dtype=np.float64)
+    if m.shape != (4, 4):
+        sys.exit(f"--init {path}: expected a 4×4")
+    return m
+
+
 # ---- Open3D ------------------------------------------------------------------------------
 
 def o3d_hybrid(a):
@@ -161,12 +174,15 @@ def run_o3d(a):
         extra = {"k": a.k} if a.k else {"radius": a.radius, "max_nn": a.max_nn}
     elif a.op == "icp":
         source, target = clouds[0], clouds[1]
+        t = time.perf_counter()
         target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=a.radius, max_nn=a.max_nn))
+        extra["normals_s"] = round(time.perf_counter() - t, 4)
         plane = o3d.pipelines.registration.TransformationEstimationPointToPlane()
-        run = lambda: o3d.pipelines.registration.registration_icp(source, target, a.max_dist, np.identity(4), plane)
+        start = read_init(a.init)
+        run = lambda: o3d.pipelines.registration.registration_icp(source, target, a.max_dist, start, plane)
         out, op_s = median_time(run, a.runs)
         n_out = len(out.correspondence_set)
-        extra = {"fitness": out.fitness, "rmse": out.inlier_rmse, "target_from_source": np.asarray(out.transformation).tolist()}
+        extra.update(fitness=out.fitness, rmse=out.inlier_rmse, target_from_source=np.asarray(out.transformation).tolist())
     elif a.op == "multiway":
         (graph, _), op_s = median_time(lambda: o3d_multiway(clouds, a.size, a.radius, a.max_nn), a.runs)
         n_out = len(graph.nodes)
@@ -260,6 +276,7 @@ def main():
     ap.add_argument("--max-nn", type=int, default=30)
     ap.add_argument("--k", type=int, default=0, help="k nearest neighbours (normals, gicp)")
     ap.add_argument("--max-dist", type=float, default=1.0, help="ICP correspondence distance, mm")
+    ap.add_argument("--init", help="icp: start pose, a JSON 4×4 (bench/icp_start.py)")
     ap.add_argument("--depth", type=int, default=9, help="Poisson octree depth")
     ap.add_argument("--stl", default="/tmp/peers_pipeline.stl", help="pipeline output")
     a = ap.parse_args()

@@ -22,6 +22,8 @@ pub struct CellGrid {
     sorted: Vec<[f32; 3]>,
     /// `sorted[k]` is the caller's point `index[k]`.
     index: Vec<u32>,
+    /// The inverse of `index`: caller's point `i` is `sorted[place[i]]`.
+    place: Vec<u32>,
     /// Cell key → the range of `sorted` it holds.
     cells: KeyMap<u64, (u32, u32)>,
     /// The ranges of `sorted` of the occupied cells, in order.
@@ -53,7 +55,11 @@ impl CellGrid {
         let mut keyed: Vec<(u64, u32)> = positions.par_iter().enumerate().map(|(i, p)| (key(coords(p, inverse)), i as u32)).collect();
         keyed.par_sort_unstable();
         let sorted = keyed.iter().map(|&(_, i)| positions[i as usize]).collect();
-        let index = keyed.iter().map(|&(_, i)| i).collect();
+        let index: Vec<u32> = keyed.iter().map(|&(_, i)| i).collect();
+        let mut place = vec![0u32; index.len()];
+        for (k, &i) in index.iter().enumerate() {
+            place[i as usize] = k as u32;
+        }
         let mut cells = KeyMap::with_capacity_and_hasher(keyed.len() / 4, Default::default());
         let mut ranges = Vec::with_capacity(keyed.len() / 4);
         let mut start = 0usize;
@@ -64,7 +70,7 @@ impl CellGrid {
                 start = k;
             }
         }
-        Self { cell, inverse, sorted, index, cells, ranges }
+        Self { cell, inverse, sorted, index, place, cells, ranges }
     }
 
     /// The cell side, mm.
@@ -75,7 +81,24 @@ impl CellGrid {
     /// The nearest point to `p` no farther than `sqrt(max2)` mm (≤ the cell side) as
     /// `(caller's index, squared distance mm²)`, or `None`.
     pub fn nearest_within(&self, p: &[f32; 3], max2: f32) -> Option<(usize, f32)> {
-        let best = Cell::new((usize::MAX, max2));
+        self.nearest_within_from(p, max2, None)
+    }
+
+    /// [`CellGrid::nearest_within`] started from a guess: `hint` (a caller's index, such as the
+    /// previous answer for a point that moved a little) is measured first, and when it lies
+    /// within the bound only cells that can hold a point at least as near are visited. The
+    /// answer is the same as without the hint (ties go to the same point).
+    pub fn nearest_within_from(&self, p: &[f32; 3], max2: f32, hint: Option<usize>) -> Option<(usize, f32)> {
+        let mut start = (usize::MAX, max2);
+        if let Some(&k) = hint.and_then(|i| self.place.get(i)) {
+            let q = self.sorted[k as usize];
+            let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+            let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            if d2 <= max2 {
+                start = (k as usize, d2);
+            }
+        }
+        let best = Cell::new(start);
         let better = |k: usize, d2: f32| {
             let (at, least) = best.get();
             if d2 < least || (d2 == least && (at == usize::MAX || k < at)) {
@@ -173,7 +196,15 @@ impl CellGrid {
 /// aliased cells only cost a few distance checks, never a wrong answer, since every candidate's
 /// distance is measured).
 fn coords(p: &[f32; 3], inverse: f32) -> [i32; 3] {
-    p.map(|v| (v * inverse).floor() as i32)
+    p.map(|v| floor(v * inverse))
+}
+
+/// `x.floor() as i32` without a call to libm's `floorf` (the baseline x86-64 target has no
+/// rounding instruction): truncate, then step down where truncation rounded up. Saturates
+/// as `as` does; NaN gives 0.
+fn floor(x: f32) -> i32 {
+    let t = x as i32;
+    t - i32::from((t as f32) > x)
 }
 
 /// 21 bits per axis.
@@ -185,6 +216,13 @@ fn key(c: [i32; 3]) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn floor_matches_std() {
+        for x in [-2.5f32, -2.0, -1e-7, -0.0, 0.0, 1e-7, 0.999_999_9, 1.0, 3.5, -3.5, 1e9, -1e9, 3e9, -3e9, f32::NAN] {
+            assert_eq!(floor(x), x.floor() as i32, "{x}");
+        }
+    }
 
     /// Brute force against the grid on a small random-ish cloud.
     #[test]
@@ -206,6 +244,10 @@ mod tests {
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let got = grid.nearest_within(&p, 1.0);
             assert_eq!(got.map(|g| g.1), brute.map(|b| b.1), "at {p:?}");
+            // Any hint, near, far or outside the bound, gives the same answer.
+            for hint in [got.map(|g| g.0), brute.map(|b| (b.0 + 1) % points.len()), Some(0), Some(points.len() + 5)] {
+                assert_eq!(grid.nearest_within_from(&p, 1.0, hint), got, "at {p:?} from {hint:?}");
+            }
             let mut inside = Vec::new();
             grid.within(&p, 0.81, |d2, i| inside.push((i, d2)));
             inside.sort_by_key(|h| h.0);

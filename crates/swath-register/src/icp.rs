@@ -209,12 +209,13 @@ pub fn icp_prepared(
         (sum / points.positions.len() as f64).sqrt()
     };
     let mut pose = *initial;
+    let mut hints = vec![NO_HINT; points.positions.len()];
     let mut iterations = 0;
     let mut last = (f64::INFINITY, f64::INFINITY);
     let mut converged = false;
     let mut degenerate = None;
     for _ in 0..options.max_iterations {
-        let sums = accumulate(&points, target, &pose, &c, options);
+        let sums = accumulate(&points, target, &pose, &c, options, &mut hints);
         if sums.count < 6 {
             break; // the final pass reports the missing overlap
         }
@@ -245,7 +246,7 @@ pub fn icp_prepared(
             break;
         }
     }
-    let fit = evaluate(&points, target, &pose, &c, options);
+    let fit = evaluate(&points, target, &pose, &c, options, &mut hints);
     let inlier_share = fit.count as f64 / points.finite as f64;
     let rms_mm = if fit.count > 0 { (fit.squares / fit.count as f64).sqrt() } else { f64::NAN };
     let max_dist = options.max_correspondence_mm;
@@ -385,8 +386,13 @@ fn plane_normal(points: &SourcePoints, i: usize, j: usize, pose: &Isometry3<f64>
     }
 }
 
+/// No partner known for a source point yet (see [`partner`]).
+const NO_HINT: u32 = u32::MAX;
+
 /// The nearest target point within `max_dist` of source point `i` (at `s32`, moved by `pose`)
-/// that passes the normal-angle check (when it applies).
+/// that passes the normal-angle check (when it applies). `hint` holds the previous iteration's
+/// nearest target point of `i` ([`NO_HINT`] if none), where the search starts (a warm start:
+/// poses change little between iterations, so few cells need a look), and is set to this one's.
 fn partner(
     points: &SourcePoints,
     i: usize,
@@ -394,8 +400,11 @@ fn partner(
     pose: &Isometry3<f64>,
     target: &PreparedTarget,
     max_dist: f32,
+    hint: &mut u32,
 ) -> Option<usize> {
-    let (j, _) = target.nearest_within(s32, max_dist)?;
+    let found = target.nearest_within_from(s32, max_dist, (*hint != NO_HINT).then_some(*hint as usize));
+    *hint = found.map_or(NO_HINT, |(j, _)| j as u32);
+    let (j, _) = found?;
     if let (Some(min_cos), Some(normals)) = (points.min_normal_cos, points.normals.as_ref()) {
         let ns = pose.rotation * f64v(normals[i]);
         let nt = f64v(target.normal(j)?);
@@ -413,40 +422,51 @@ fn accumulate(
     pose: &Isometry3<f64>,
     c: &Vector3<f64>,
     options: &IcpOptions,
+    hints: &mut [u32],
 ) -> NormalEquations {
     let max_dist = options.max_correspondence_mm as f32;
     let kernel = options.kernel;
-    (0..points.positions.len())
-        .into_par_iter()
-        .fold(NormalEquations::zero, |mut sums, i| {
-            let (s, s32) = moved(points, i, pose);
-            let Some(j) = partner(points, i, &s32, pose, target, max_dist) else {
-                return sums;
-            };
-            let (s, q) = (s - c, f64v(target.position(j)) - c);
-            match options.method {
-                Method::PointToPoint => {
-                    let w = kernel.weight((s - q).norm());
-                    sums.add_point_to_point(&s, &q, w);
-                }
-                Method::PointToPlane => {
-                    let Some(n) = plane_normal(points, i, j, pose, target) else { return sums };
-                    let w = kernel.weight(n.dot(&(s - q)));
-                    sums.add_point_to_plane(&s, &q, &n, w);
-                }
-                Method::Gicp => {
-                    let (Some(nq), Some(np)) = (target.normal(j).map(f64v), points.normals.as_ref().map(|n| f64v(n[i]))) else {
-                        return sums;
-                    };
-                    let Some(m) = mahalanobis(&nq, &(pose.rotation * np)) else { return sums };
-                    let w = kernel.weight(equivalent_residual(&(s - q), &m));
-                    sums.add_gicp(&s, &q, &m, w);
-                }
+    // One pair's contribution, added in place (the sums are ≈ 350 bytes: a fold returning them by
+    // value per point spent a tenth of the whole command copying them).
+    let add = |sums: &mut NormalEquations, i: usize, hint: &mut u32| {
+        let (s, s32) = moved(points, i, pose);
+        let Some(j) = partner(points, i, &s32, pose, target, max_dist, hint) else { return };
+        let (s, q) = (s - c, f64v(target.position(j)) - c);
+        match options.method {
+            Method::PointToPoint => {
+                let w = kernel.weight((s - q).norm());
+                sums.add_point_to_point(&s, &q, w);
+            }
+            Method::PointToPlane => {
+                let Some(n) = plane_normal(points, i, j, pose, target) else { return };
+                let w = kernel.weight(n.dot(&(s - q)));
+                sums.add_point_to_plane(&s, &q, &n, w);
+            }
+            Method::Gicp => {
+                let (Some(nq), Some(np)) = (target.normal(j).map(f64v), points.normals.as_ref().map(|n| f64v(n[i]))) else {
+                    return;
+                };
+                let Some(m) = mahalanobis(&nq, &(pose.rotation * np)) else { return };
+                let w = kernel.weight(equivalent_residual(&(s - q), &m));
+                sums.add_gicp(&s, &q, &m, w);
+            }
+        }
+    };
+    hints
+        .par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(chunk, hints)| {
+            let mut sums = NormalEquations::zero();
+            for (k, hint) in hints.iter_mut().enumerate() {
+                add(&mut sums, chunk * CHUNK + k, hint);
             }
             sums
         })
         .reduce(NormalEquations::zero, NormalEquations::merge)
 }
+
+/// Source points per parallel task of a matching pass.
+const CHUNK: usize = 2048;
 
 /// What the final matching pass measured.
 struct Fit {
@@ -462,26 +482,38 @@ struct Fit {
 }
 
 /// The final pass: inliers, their residuals and the information matrix.
-fn evaluate(points: &SourcePoints, target: &PreparedTarget, pose: &Isometry3<f64>, c: &Vector3<f64>, options: &IcpOptions) -> Fit {
+fn evaluate(
+    points: &SourcePoints,
+    target: &PreparedTarget,
+    pose: &Isometry3<f64>,
+    c: &Vector3<f64>,
+    options: &IcpOptions,
+    hints: &mut [u32],
+) -> Fit {
     let max_dist = options.max_correspondence_mm as f32;
     let zero = || (NormalEquations::zero(), NormalEquations::zero());
-    let (info, geometry) = (0..points.positions.len())
-        .into_par_iter()
-        .fold(zero, |(mut info, mut geometry), i| {
-            let (s, s32) = moved(points, i, pose);
-            let Some(j) = partner(points, i, &s32, pose, target, max_dist) else {
-                return (info, geometry);
-            };
-            let q = f64v(target.position(j));
-            match target.normal(j) {
-                Some(_) if options.method != Method::PointToPoint => {
-                    let Some(n) = plane_normal(points, i, j, pose, target) else { return (info, geometry) };
-                    geometry.add_point_to_plane(&(s - c), &(q - c), &n, 1.0);
-                }
-                _ => geometry.add_point_to_point(&(s - c), &(q - c), 1.0),
+    let add = |(info, geometry): &mut (NormalEquations, NormalEquations), i: usize, hint: &mut u32| {
+        let (s, s32) = moved(points, i, pose);
+        let Some(j) = partner(points, i, &s32, pose, target, max_dist, hint) else { return };
+        let q = f64v(target.position(j));
+        match target.normal(j) {
+            Some(_) if options.method != Method::PointToPoint => {
+                let Some(n) = plane_normal(points, i, j, pose, target) else { return };
+                geometry.add_point_to_plane(&(s - c), &(q - c), &n, 1.0);
             }
-            info.add_point_to_point(&q, &q, 1.0);
-            (info, geometry)
+            _ => geometry.add_point_to_point(&(s - c), &(q - c), 1.0),
+        }
+        info.add_point_to_point(&q, &q, 1.0);
+    };
+    let (info, geometry) = hints
+        .par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(chunk, hints)| {
+            let mut sums = zero();
+            for (k, hint) in hints.iter_mut().enumerate() {
+                add(&mut sums, chunk * CHUNK + k, hint);
+            }
+            sums
         })
         .reduce(zero, |a, b| (a.0.merge(b.0), a.1.merge(b.1)));
     Fit { count: geometry.count, squares: geometry.squares, information: info.hessian, geometry: geometry.hessian }

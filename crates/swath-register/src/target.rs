@@ -93,10 +93,17 @@ impl PreparedTarget {
     /// as `(index, squared distance mm²)`, or `None`. The first call builds a voxel grid with
     /// cells of `max_mm`; later calls with a larger bound fall back to the k-d tree.
     pub fn nearest_within(&self, p: &[f32; 3], max_mm: f32) -> Option<(usize, f32)> {
+        self.nearest_within_from(p, max_mm, None)
+    }
+
+    /// [`PreparedTarget::nearest_within`] started from a guess `hint` (an index of a held point,
+    /// such as the previous iteration's partner): the same answer, found sooner when the hint is
+    /// near (the grid then visits only cells that can hold a nearer point).
+    pub fn nearest_within_from(&self, p: &[f32; 3], max_mm: f32, hint: Option<usize>) -> Option<(usize, f32)> {
         let max2 = max_mm * max_mm;
         let grid = self.grid.get_or_init(|| CellGrid::new(&self.positions, max_mm));
         if max_mm <= grid.cell() {
-            grid.nearest_within(p, max2)
+            grid.nearest_within_from(p, max2, hint)
         } else {
             Some(self.nearest(p)).filter(|&(_, d2)| d2 <= max2)
         }
