@@ -16,7 +16,9 @@ OP / LIB:
                            multiway, merge, Poisson, Taubin, write --stl (one run, all timed)
 
 Every line: op, lib, n_in, n_out, read_s (reading the files), op_s (median of --runs runs, the
-operation alone), runs, peak_rss_mb (the process's peak resident set), plus op-specific fields.
+operation alone), runs, peak_rss_mb (the process's peak resident set), read_cpu_s / op_cpu_s
+(Open3D's read, any timed operation: CPU seconds of all threads, for loaded machines where wall
+times mostly measure waiting), plus op-specific fields.
 Compare Swath's whole process (`/usr/bin/time` or its `--json` "seconds") with read_s + op_s.
 Threads: every peer uses all cores (Open3D's OpenMP default; small_gicp num_threads = cores).
 """
@@ -37,12 +39,17 @@ def peak_rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def median_time(fn, runs):
-    out, times = None, []
+CPU_S = {}  # process CPU seconds (all threads) of the last median_time / read, by what was timed
+
+
+def median_time(fn, runs, what="op_cpu_s"):
+    out, times, cpu = None, [], []
     for _ in range(runs):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         out = fn()
         times.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
+    CPU_S[what] = statistics.median(cpu)
     return out, statistics.median(times)
 
 
@@ -83,8 +90,9 @@ def read_xyz_numpy(path):
 
 def read_o3d(paths):
     import open3d as o3d
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     clouds = [o3d.io.read_point_cloud(p) for p in paths]
+    CPU_S["read_cpu_s"] = time.process_time() - start_cpu
     return clouds, time.perf_counter() - start
 
 
@@ -283,7 +291,8 @@ def main():
     if a.op in ("multiway", "pipeline"):
         a.runs = 1 if a.op == "pipeline" else min(a.runs, 2)
     result = run_o3d(a) if a.lib == "o3d" else run_sg(a)
-    line = {"op": a.op, "lib": a.lib, **result, "runs": a.runs, "peak_rss_mb": round(peak_rss_mb(), 1)}
+    line = {"op": a.op, "lib": a.lib, **result, "runs": a.runs, "peak_rss_mb": round(peak_rss_mb(), 1),
+            **{k: round(v, 4) for k, v in CPU_S.items()}}
     for key in ("read_s", "op_s", "total_s"):
         if key in line:
             line[key] = round(line[key], 4)

@@ -28,6 +28,40 @@ pub struct CellGrid {
     cells: KeyMap<u64, (u32, u32)>,
     /// The ranges of `sorted` of the occupied cells, in order.
     ranges: Vec<(u32, u32)>,
+    /// Occupancy filter: bit [`Occupancy::slot`] of every occupied cell's key is set, so most
+    /// empty cells (a third of a query's 27 on a surface, all of them off the overlap, where
+    /// ICP's unmatched points search the whole bound) are skipped without a hash lookup.
+    occupancy: Occupancy,
+}
+
+/// A one-hash Bloom filter of cell keys: about 32 bits per occupied cell, so an empty cell
+/// passes as occupied about once in 32 (then the hash map answers).
+struct Occupancy {
+    bits: Vec<u64>,
+    shift: u32,
+}
+
+impl Occupancy {
+    fn new(keys: impl Iterator<Item = u64>, count: usize) -> Self {
+        let log2 = (count.max(1) * 32).next_power_of_two().trailing_zeros().clamp(10, 28);
+        let mut filter = Self { bits: vec![0; 1 << (log2 - 6)], shift: 64 - log2 };
+        for key in keys {
+            let slot = filter.slot(key);
+            filter.bits[slot >> 6] |= 1 << (slot & 63);
+        }
+        filter
+    }
+
+    /// Fibonacci hashing: the top bits of the key times 2⁶⁴/φ.
+    fn slot(&self, key: u64) -> usize {
+        (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> self.shift) as usize
+    }
+
+    /// False when no occupied cell has this key.
+    fn may_hold(&self, key: u64) -> bool {
+        let slot = self.slot(key);
+        self.bits[slot >> 6] & (1 << (slot & 63)) != 0
+    }
 }
 
 /// One occupied cell of a [`CellGrid`] for batch queries ([`CellGrid::par_cells`]): its points,
@@ -70,7 +104,8 @@ impl CellGrid {
                 start = k;
             }
         }
-        Self { cell, inverse, sorted, index, place, cells, ranges }
+        let occupancy = Occupancy::new(cells.keys().copied(), cells.len());
+        Self { cell, inverse, sorted, index, place, cells, ranges, occupancy }
     }
 
     /// The cell side, mm.
@@ -143,7 +178,7 @@ impl CellGrid {
                 for dx in [-1, 0, 1] {
                     for dy in [-1, 0, 1] {
                         for dz in [-1, 0, 1] {
-                            if let Some(&(s, e)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) {
+                            if let Some(&(s, e)) = self.lookup(key([c[0] + dx, c[1] + dy, c[2] + dz])) {
                                 batch.candidates.extend_from_slice(&self.sorted[s as usize..e as usize]);
                                 batch.candidate_index.extend(self.index[s as usize..e as usize].iter().copied());
                             }
@@ -154,6 +189,15 @@ impl CellGrid {
             })
             .flatten_iter()
             .collect()
+    }
+
+    /// The range of `sorted` of the cell `key`, when occupied.
+    fn lookup(&self, key: u64) -> Option<&(u32, u32)> {
+        if self.occupancy.may_hold(key) {
+            self.cells.get(&key)
+        } else {
+            None
+        }
     }
 
     /// Visits `(sorted place, squared distance)` of the points in the 27 cells around `p` whose
@@ -180,7 +224,7 @@ impl CellGrid {
                     if !open(by + lower_bound(dz, gaps[2])) {
                         continue;
                     }
-                    let Some(&(start, end)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) else { continue };
+                    let Some(&(start, end)) = self.lookup(key([c[0] + dx, c[1] + dy, c[2] + dz])) else { continue };
                     for k in start as usize..end as usize {
                         let q = self.sorted[k];
                         let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
