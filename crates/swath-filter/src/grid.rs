@@ -248,7 +248,7 @@ fn coords(p: &[f32; 3], inverse: f32) -> [i32; 3] {
 /// as `as` does; NaN gives 0.
 fn floor(x: f32) -> i32 {
     let t = x as i32;
-    t - i32::from((t as f32) > x)
+    t.saturating_sub(i32::from((t as f32) > x))
 }
 
 /// 21 bits per axis.

@@ -3,6 +3,7 @@
 use std::num::NonZeroUsize;
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use rayon::prelude::*;
 use swath_cloud::PointCloud;
 
 use crate::error::{positive, Error, Result};
@@ -128,13 +129,14 @@ impl PointTree {
     /// median distance to the k-th nearest point over up to 256 points spread through the tree.
     pub fn knn_radius_hint(&self, positions: &[[f32; 3]], k: usize) -> f64 {
         let step = (self.len() / 256).max(1);
-        let mut found = Vec::new();
-        let mut kth: Vec<f32> = (0..self.len())
-            .step_by(step)
-            .filter_map(|t| {
-                self.neighbours(&positions[self.index[t] as usize], Neighbourhood::Nearest { k }, &mut found);
+        // In parallel: on the k-nearest normals' serial path (the grid waits for this radius).
+        let mut kth: Vec<f32> = (0..self.len().div_ceil(step))
+            .into_par_iter()
+            .map_init(Vec::new, |found, s| {
+                self.neighbours(&positions[self.index[s * step] as usize], Neighbourhood::Nearest { k }, found);
                 found.last().map(|h| h.0)
             })
+            .flatten()
             .collect();
         if kth.is_empty() {
             return 0.0;
