@@ -7,7 +7,8 @@ OP / LIB:
     voxel     o3d | sg     voxel downsampling, --size mm
     normals   o3d | sg     o3d: hybrid search (--radius, --max-nn) or --k for k nearest; sg: --k
     icp       o3d          point-to-plane ICP of FILE[0] onto FILE[1] (--max-dist; target normals
-                           estimated before timing, hybrid --radius / --max-nn)
+                           estimated before timing, hybrid --radius / --max-nn, their time in
+                           normals_s; start --init FILE, a 4×4 as `bench/icp_start.py` writes it)
     gicp      sg           small_gicp's whole GICP call (downsampling --size, --k, --max-dist)
     multiway  o3d          pose graph of all FILEs (voxel --size, pairwise point-to-plane ICP, LM)
     poisson   o3d          screened Poisson, --depth (normals estimated before timing if absent)
@@ -15,7 +16,9 @@ OP / LIB:
                            multiway, merge, Poisson, Taubin, write --stl (one run, all timed)
 
 Every line: op, lib, n_in, n_out, read_s (reading the files), op_s (median of --runs runs, the
-operation alone), runs, peak_rss_mb (the process's peak resident set), plus op-specific fields.
+operation alone), runs, peak_rss_mb (the process's peak resident set), read_cpu_s / op_cpu_s
+(Open3D's read, any timed operation: CPU seconds of all threads, for loaded machines where wall
+times mostly measure waiting), plus op-specific fields.
 Compare Swath's whole process (`/usr/bin/time` or its `--json` "seconds") with read_s + op_s.
 Threads: every peer uses all cores (Open3D's OpenMP default; small_gicp num_threads = cores).
 """
@@ -36,12 +39,17 @@ def peak_rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def median_time(fn, runs):
-    out, times = None, []
+CPU_S = {}  # process CPU seconds (all threads) of the last median_time / read, by what was timed
+
+
+def median_time(fn, runs, what="op_cpu_s"):
+    out, times, cpu = None, [], []
     for _ in range(runs):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         out = fn()
         times.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
+    CPU_S[what] = statistics.median(cpu)
     return out, statistics.median(times)
 
 
@@ -82,8 +90,9 @@ def read_xyz_numpy(path):
 
 def read_o3d(paths):
     import open3d as o3d
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     clouds = [o3d.io.read_point_cloud(p) for p in paths]
+    CPU_S["read_cpu_s"] = time.process_time() - start_cpu
     return clouds, time.perf_counter() - start
 
 
@@ -93,6 +102,18 @@ def read_sg(paths):
     points = np.concatenate([read_xyz_numpy(p) for p in paths])
     cloud = small_gicp.PointCloud(points)
     return cloud, points, time.perf_counter() - start
+
+
+def read_init(path):
+    """The start pose: the identity, or a JSON 4×4 (nested rows, or an object with "transform")."""
+    if not path:
+        return np.identity(4)
+    with open(path) as f:
+        value = json.load(f)
+    m = np.asarray(value["transform"] if isinstance(value, dict) else value, dtype=np.float64)
+    if m.shape != (4, 4):
+        sys.exit(f"--init {path}: expected a 4×4")
+    return m
 
 
 # ---- Open3D ------------------------------------------------------------------------------
@@ -161,12 +182,15 @@ def run_o3d(a):
         extra = {"k": a.k} if a.k else {"radius": a.radius, "max_nn": a.max_nn}
     elif a.op == "icp":
         source, target = clouds[0], clouds[1]
+        t = time.perf_counter()
         target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=a.radius, max_nn=a.max_nn))
+        extra["normals_s"] = round(time.perf_counter() - t, 4)
         plane = o3d.pipelines.registration.TransformationEstimationPointToPlane()
-        run = lambda: o3d.pipelines.registration.registration_icp(source, target, a.max_dist, np.identity(4), plane)
+        start = read_init(a.init)
+        run = lambda: o3d.pipelines.registration.registration_icp(source, target, a.max_dist, start, plane)
         out, op_s = median_time(run, a.runs)
         n_out = len(out.correspondence_set)
-        extra = {"fitness": out.fitness, "rmse": out.inlier_rmse, "target_from_source": np.asarray(out.transformation).tolist()}
+        extra.update(fitness=out.fitness, rmse=out.inlier_rmse, target_from_source=np.asarray(out.transformation).tolist())
     elif a.op == "multiway":
         (graph, _), op_s = median_time(lambda: o3d_multiway(clouds, a.size, a.radius, a.max_nn), a.runs)
         n_out = len(graph.nodes)
@@ -260,13 +284,15 @@ def main():
     ap.add_argument("--max-nn", type=int, default=30)
     ap.add_argument("--k", type=int, default=0, help="k nearest neighbours (normals, gicp)")
     ap.add_argument("--max-dist", type=float, default=1.0, help="ICP correspondence distance, mm")
+    ap.add_argument("--init", help="icp: start pose, a JSON 4×4 (bench/icp_start.py)")
     ap.add_argument("--depth", type=int, default=9, help="Poisson octree depth")
     ap.add_argument("--stl", default="/tmp/peers_pipeline.stl", help="pipeline output")
     a = ap.parse_args()
     if a.op in ("multiway", "pipeline"):
         a.runs = 1 if a.op == "pipeline" else min(a.runs, 2)
     result = run_o3d(a) if a.lib == "o3d" else run_sg(a)
-    line = {"op": a.op, "lib": a.lib, **result, "runs": a.runs, "peak_rss_mb": round(peak_rss_mb(), 1)}
+    line = {"op": a.op, "lib": a.lib, **result, "runs": a.runs, "peak_rss_mb": round(peak_rss_mb(), 1),
+            **{k: round(v, 4) for k, v in CPU_S.items()}}
     for key in ("read_s", "op_s", "total_s"):
         if key in line:
             line[key] = round(line[key], 4)

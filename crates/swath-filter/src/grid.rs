@@ -22,10 +22,46 @@ pub struct CellGrid {
     sorted: Vec<[f32; 3]>,
     /// `sorted[k]` is the caller's point `index[k]`.
     index: Vec<u32>,
+    /// The inverse of `index`: caller's point `i` is `sorted[place[i]]`.
+    place: Vec<u32>,
     /// Cell key → the range of `sorted` it holds.
     cells: KeyMap<u64, (u32, u32)>,
     /// The ranges of `sorted` of the occupied cells, in order.
     ranges: Vec<(u32, u32)>,
+    /// Occupancy filter: bit [`Occupancy::slot`] of every occupied cell's key is set, so most
+    /// empty cells (a third of a query's 27 on a surface, all of them off the overlap, where
+    /// ICP's unmatched points search the whole bound) are skipped without a hash lookup.
+    occupancy: Occupancy,
+}
+
+/// A one-hash Bloom filter of cell keys: about 32 bits per occupied cell, so an empty cell
+/// passes as occupied about once in 32 (then the hash map answers).
+struct Occupancy {
+    bits: Vec<u64>,
+    shift: u32,
+}
+
+impl Occupancy {
+    fn new(keys: impl Iterator<Item = u64>, count: usize) -> Self {
+        let log2 = (count.max(1) * 32).next_power_of_two().trailing_zeros().clamp(10, 28);
+        let mut filter = Self { bits: vec![0; 1 << (log2 - 6)], shift: 64 - log2 };
+        for key in keys {
+            let slot = filter.slot(key);
+            filter.bits[slot >> 6] |= 1 << (slot & 63);
+        }
+        filter
+    }
+
+    /// Fibonacci hashing: the top bits of the key times 2⁶⁴/φ.
+    fn slot(&self, key: u64) -> usize {
+        (key.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> self.shift) as usize
+    }
+
+    /// False when no occupied cell has this key.
+    fn may_hold(&self, key: u64) -> bool {
+        let slot = self.slot(key);
+        self.bits[slot >> 6] & (1 << (slot & 63)) != 0
+    }
 }
 
 /// One occupied cell of a [`CellGrid`] for batch queries ([`CellGrid::par_cells`]): its points,
@@ -53,7 +89,11 @@ impl CellGrid {
         let mut keyed: Vec<(u64, u32)> = positions.par_iter().enumerate().map(|(i, p)| (key(coords(p, inverse)), i as u32)).collect();
         keyed.par_sort_unstable();
         let sorted = keyed.iter().map(|&(_, i)| positions[i as usize]).collect();
-        let index = keyed.iter().map(|&(_, i)| i).collect();
+        let index: Vec<u32> = keyed.iter().map(|&(_, i)| i).collect();
+        let mut place = vec![0u32; index.len()];
+        for (k, &i) in index.iter().enumerate() {
+            place[i as usize] = k as u32;
+        }
         let mut cells = KeyMap::with_capacity_and_hasher(keyed.len() / 4, Default::default());
         let mut ranges = Vec::with_capacity(keyed.len() / 4);
         let mut start = 0usize;
@@ -64,7 +104,8 @@ impl CellGrid {
                 start = k;
             }
         }
-        Self { cell, inverse, sorted, index, cells, ranges }
+        let occupancy = Occupancy::new(cells.keys().copied(), cells.len());
+        Self { cell, inverse, sorted, index, place, cells, ranges, occupancy }
     }
 
     /// The cell side, mm.
@@ -75,7 +116,24 @@ impl CellGrid {
     /// The nearest point to `p` no farther than `sqrt(max2)` mm (≤ the cell side) as
     /// `(caller's index, squared distance mm²)`, or `None`.
     pub fn nearest_within(&self, p: &[f32; 3], max2: f32) -> Option<(usize, f32)> {
-        let best = Cell::new((usize::MAX, max2));
+        self.nearest_within_from(p, max2, None)
+    }
+
+    /// [`CellGrid::nearest_within`] started from a guess: `hint` (a caller's index, such as the
+    /// previous answer for a point that moved a little) is measured first, and when it lies
+    /// within the bound only cells that can hold a point at least as near are visited. The
+    /// answer is the same as without the hint (ties go to the same point).
+    pub fn nearest_within_from(&self, p: &[f32; 3], max2: f32, hint: Option<usize>) -> Option<(usize, f32)> {
+        let mut start = (usize::MAX, max2);
+        if let Some(&k) = hint.and_then(|i| self.place.get(i)) {
+            let q = self.sorted[k as usize];
+            let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+            let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            if d2 <= max2 {
+                start = (k as usize, d2);
+            }
+        }
+        let best = Cell::new(start);
         let better = |k: usize, d2: f32| {
             let (at, least) = best.get();
             if d2 < least || (d2 == least && (at == usize::MAX || k < at)) {
@@ -120,7 +178,7 @@ impl CellGrid {
                 for dx in [-1, 0, 1] {
                     for dy in [-1, 0, 1] {
                         for dz in [-1, 0, 1] {
-                            if let Some(&(s, e)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) {
+                            if let Some(&(s, e)) = self.lookup(key([c[0] + dx, c[1] + dy, c[2] + dz])) {
                                 batch.candidates.extend_from_slice(&self.sorted[s as usize..e as usize]);
                                 batch.candidate_index.extend(self.index[s as usize..e as usize].iter().copied());
                             }
@@ -131,6 +189,15 @@ impl CellGrid {
             })
             .flatten_iter()
             .collect()
+    }
+
+    /// The range of `sorted` of the cell `key`, when occupied.
+    fn lookup(&self, key: u64) -> Option<&(u32, u32)> {
+        if self.occupancy.may_hold(key) {
+            self.cells.get(&key)
+        } else {
+            None
+        }
     }
 
     /// Visits `(sorted place, squared distance)` of the points in the 27 cells around `p` whose
@@ -157,7 +224,7 @@ impl CellGrid {
                     if !open(by + lower_bound(dz, gaps[2])) {
                         continue;
                     }
-                    let Some(&(start, end)) = self.cells.get(&key([c[0] + dx, c[1] + dy, c[2] + dz])) else { continue };
+                    let Some(&(start, end)) = self.lookup(key([c[0] + dx, c[1] + dy, c[2] + dz])) else { continue };
                     for k in start as usize..end as usize {
                         let q = self.sorted[k];
                         let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
@@ -173,7 +240,15 @@ impl CellGrid {
 /// aliased cells only cost a few distance checks, never a wrong answer, since every candidate's
 /// distance is measured).
 fn coords(p: &[f32; 3], inverse: f32) -> [i32; 3] {
-    p.map(|v| (v * inverse).floor() as i32)
+    p.map(|v| floor(v * inverse))
+}
+
+/// `x.floor() as i32` without a call to libm's `floorf` (the baseline x86-64 target has no
+/// rounding instruction): truncate, then step down where truncation rounded up. Saturates
+/// as `as` does; NaN gives 0.
+fn floor(x: f32) -> i32 {
+    let t = x as i32;
+    t.saturating_sub(i32::from((t as f32) > x))
 }
 
 /// 21 bits per axis.
@@ -185,6 +260,13 @@ fn key(c: [i32; 3]) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn floor_matches_std() {
+        for x in [-2.5f32, -2.0, -1e-7, -0.0, 0.0, 1e-7, 0.999_999_9, 1.0, 3.5, -3.5, 1e9, -1e9, 3e9, -3e9, f32::NAN] {
+            assert_eq!(floor(x), x.floor() as i32, "{x}");
+        }
+    }
 
     /// Brute force against the grid on a small random-ish cloud.
     #[test]
@@ -206,6 +288,10 @@ mod tests {
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let got = grid.nearest_within(&p, 1.0);
             assert_eq!(got.map(|g| g.1), brute.map(|b| b.1), "at {p:?}");
+            // Any hint, near, far or outside the bound, gives the same answer.
+            for hint in [got.map(|g| g.0), brute.map(|b| (b.0 + 1) % points.len()), Some(0), Some(points.len() + 5)] {
+                assert_eq!(grid.nearest_within_from(&p, 1.0, hint), got, "at {p:?} from {hint:?}");
+            }
             let mut inside = Vec::new();
             grid.within(&p, 0.81, |d2, i| inside.push((i, d2)));
             inside.sort_by_key(|h| h.0);
