@@ -14,6 +14,19 @@ use std::time::{Duration, Instant};
 /// How long [`EmbeddedBroker::start`] waits for the port to accept connections.
 pub const START_TIMEOUT: Duration = Duration::from_secs(10);
 
+/// Bytes of one segment of rumqttd's in-memory log of a subscription filter. rumqttd keeps
+/// every message published on a filter in that log until [`LOG_SEGMENTS`] segments are full,
+/// then drops the oldest segment: the log is all the broker's memory per filter, so it is
+/// kept small (with 100 MB × 10 segments, the setting before, `swath serve`'s RSS grew by the
+/// robot's 50 Hz states, ~0.8 MB every 30 s, for hours). 256 KiB × 4 is over a minute of
+/// 50 Hz robot states; a subscriber that falls further behind than that skips to the oldest
+/// message kept (rumqttd warns "jumping to head").
+pub const LOG_SEGMENT_BYTES: usize = 256 * 1024;
+
+/// Segments in a filter's log (the active one included): a filter's log holds at most
+/// `LOG_SEGMENTS × (LOG_SEGMENT_BYTES + one message)` bytes.
+pub const LOG_SEGMENTS: usize = 4;
+
 /// A running embedded broker.
 #[derive(Debug)]
 pub struct EmbeddedBroker {
@@ -95,8 +108,8 @@ fn config(addr: SocketAddr, auth: Option<HashMap<String, String>>) -> Config {
     let router = RouterConfig {
         max_connections: 10_010,
         max_outgoing_packet_count: 200,
-        max_segment_size: 100 * 1024 * 1024,
-        max_segment_count: 10,
+        max_segment_size: LOG_SEGMENT_BYTES,
+        max_segment_count: LOG_SEGMENTS,
         custom_segment: None,
         initialized_filters: None,
         shared_subscriptions_strategy: Default::default(),
