@@ -71,13 +71,14 @@ fn a_cell_captures_and_exports_over_tls_with_passwords_and_the_documented_acl() 
     assert_eq!(status["state"]["reconnects"], 0, "{status}");
 }
 
-/// Runs `swath ARGS…`, which must fail within 15 s: (exit code, stderr).
-fn refused(args: &[&str]) -> (Option<i32>, String) {
+/// Runs `swath ARGS…`, which must fail within 4 s, before the devices' 5 s start wait is
+/// over: a refusal ends the wait at once (exit code, stderr, how long it took).
+fn refused(args: &[&str]) -> (Option<i32>, String, Duration) {
     let started = Instant::now();
     let (exit, _, stderr) = swath_code(args);
     let took = started.elapsed();
-    assert!(took < Duration::from_secs(15), "{args:?} took {took:?} to give up");
-    (exit, stderr)
+    assert!(took < Duration::from_secs(4), "{args:?} took {took:?} to give up (the 5 s start wait instead of the refusal?)");
+    (exit, stderr, took)
 }
 
 #[test]
@@ -99,8 +100,8 @@ fn a_wrong_password_or_an_untrusted_ca_stops_the_device_with_a_clear_error() {
         let mut args = vec![device, "--broker", url.as_str()];
         args.extend(if device == "serve" { &ids[..] } else { &ids[2..] });
         args.extend(login_args.iter().map(String::as_str));
-        let (exit, stderr) = refused(&args);
-        eprintln!("{what}, {device}: exit {exit:?}: {}", stderr.trim());
+        let (exit, stderr, took) = refused(&args);
+        eprintln!("{what}, {device}: exit {exit:?} after {:.2} s: {}", took.as_secs_f64(), stderr.trim());
         assert_eq!(exit, Some(1), "{what}, {device}: {stderr}");
         assert!(stderr.contains(&url), "{what}, {device}: the message names no broker: {stderr}");
         let lower = stderr.to_lowercase();

@@ -18,7 +18,7 @@ pub mod url;
 
 pub use broker::EmbeddedBroker;
 pub use error::{Error, PayloadError, Result};
-pub use link::{Link, LinkConfig, LinkEvent, LinkStats};
+pub use link::{Link, LinkConfig, LinkEvent, LinkStats, Ready};
 pub use rumqttc::QoS;
 pub use url::{BrokerUrl, Scheme};
 

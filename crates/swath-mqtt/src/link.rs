@@ -167,6 +167,21 @@ struct Shared {
     changed: Condvar,
     counters: Counters,
     last_error: Mutex<Option<String>>,
+    /// Why the last attempt was refused for good (a ConnAck saying no, an untrusted
+    /// certificate); cleared by the next ConnAck.
+    refused: Mutex<Option<String>>,
+}
+
+/// What [`Link::wait_ready`] saw.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Ready {
+    /// Connected, every subscription acknowledged.
+    Connected,
+    /// The broker answered and said no (bad user name or password, not authorised), or its
+    /// certificate is not trusted: trying again will not help. The reason as a sentence.
+    Refused(String),
+    /// Neither within the timeout (no broker there yet, or no answer).
+    TimedOut,
 }
 
 impl Shared {
@@ -179,6 +194,17 @@ impl Shared {
             *c = value;
         }
         self.changed.notify_all();
+    }
+
+    fn set_refused(&self, reason: Option<String>) {
+        if let Ok(mut r) = self.refused.lock() {
+            *r = reason;
+        }
+        self.changed.notify_all();
+    }
+
+    fn refused(&self) -> Option<String> {
+        self.refused.lock().ok().and_then(|r| r.clone())
     }
 
     fn set_error(&self, error: String) {
@@ -278,6 +304,30 @@ impl Link {
             }
         }
         true
+    }
+
+    /// Waits until connected, refused for good, or `timeout` has passed: a wrong password
+    /// ends the wait at the broker's ConnAck instead of at the timeout. The link keeps trying
+    /// after a refusal (the broker's users may change) until it is dropped.
+    pub fn wait_ready(&self, timeout: Duration) -> Ready {
+        let deadline = Instant::now() + timeout;
+        let Ok(mut connected) = self.shared.connected.lock() else { return Ready::TimedOut };
+        loop {
+            if *connected {
+                return Ready::Connected;
+            }
+            if let Some(reason) = self.shared.refused() {
+                return Ready::Refused(reason);
+            }
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                return Ready::TimedOut;
+            }
+            match self.shared.changed.wait_timeout(connected, left) {
+                Ok((guard, _)) => connected = guard,
+                Err(_) => return Ready::TimedOut,
+            }
+        }
     }
 
     /// The counters.
@@ -411,6 +461,7 @@ impl Driver {
             match event {
                 Ok(Event::Incoming(Incoming::ConnAck(_))) => {
                     backoff = MIN_BACKOFF;
+                    self.shared.set_refused(None);
                     if connected_once {
                         self.shared.counters.reconnects.fetch_add(1, Ordering::Relaxed);
                     }
@@ -467,6 +518,9 @@ impl Driver {
                     awaiting_suback = false;
                     let reason = describe(&error, &self.authority);
                     self.shared.set_error(reason.clone());
+                    if is_refusal(&error) {
+                        self.shared.set_refused(Some(reason.clone()));
+                    }
                     let was_connected = self.shared.is_connected();
                     self.shared.set_connected(false);
                     if was_connected || last_reported.as_ref() != Some(&reason) {
@@ -500,6 +554,20 @@ impl Driver {
             }
             std::thread::sleep(left.min(Duration::from_millis(20)));
         }
+    }
+}
+
+/// Is `error` a definite no: the broker's ConnAck refusing the client (bad credentials, not
+/// authorised, …) or the broker's certificate not trusted? Network errors are not.
+fn is_refusal(error: &ConnectionError) -> bool {
+    let untrusted = |e: &rustls::Error| matches!(e, rustls::Error::InvalidCertificate(_) | rustls::Error::NoCertificatesPresented);
+    match error {
+        ConnectionError::ConnectionRefused(_) => true,
+        ConnectionError::Tls(rumqttc::TlsError::TLS(e)) => untrusted(e),
+        ConnectionError::Tls(rumqttc::TlsError::Io(e)) | ConnectionError::Io(e) => {
+            e.get_ref().and_then(|inner| inner.downcast_ref::<rustls::Error>()).is_some_and(untrusted)
+        }
+        _ => false,
     }
 }
 

@@ -4,7 +4,7 @@ mod common;
 
 use common::{broker, link, next_message, url_of, wait_for};
 use std::time::Duration;
-use swath_mqtt::{now_nanos, Link, LinkConfig, LinkEvent, QoS};
+use swath_mqtt::{now_nanos, Link, LinkConfig, LinkEvent, QoS, Ready};
 
 const WAIT: Duration = Duration::from_secs(5);
 
@@ -46,10 +46,14 @@ fn users_and_passwords_are_checked_by_the_broker() {
     let port = broker.addr().port();
     let good = swath_mqtt::BrokerUrl::parse(&format!("mqtt://scanner:s3cret@127.0.0.1:{port}")).unwrap();
     let (ok, _) = Link::connect(LinkConfig::new(good, "good")).unwrap();
-    assert!(ok.wait_connected(WAIT));
+    assert_eq!(ok.wait_ready(WAIT), Ready::Connected);
     let config =
         LinkConfig { username: Some("scanner".into()), password: Some("wrong".into()), ..LinkConfig::new(url_of(broker.addr()), "bad") };
     let (bad, events) = Link::connect(config).unwrap();
+    // rumqttd closes the socket without a ConnAck: that is no definite refusal to the link
+    // (a broker going down looks the same), so the wait runs out (Mosquitto's ConnAck refusal
+    // ends it at once: swath-testdata's link_mosquitto).
+    assert_eq!(bad.wait_ready(Duration::from_millis(600)), Ready::TimedOut);
     let (event, _) = wait_for(&events, WAIT, |e| matches!(e, LinkEvent::Disconnected { .. })).expect("a refusal");
     assert!(!bad.is_connected(), "{event:?}");
     assert!(

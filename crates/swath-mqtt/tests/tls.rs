@@ -74,4 +74,7 @@ fn mqtts_refuses_a_certificate_of_another_ca() {
     let LinkEvent::Disconnected { reason } = event else { unreachable!() };
     assert!(reason.to_lowercase().contains("certificate"), "{reason}");
     assert!(!link.wait_connected(Duration::from_millis(500)));
+    // An untrusted certificate is a refusal for good: the start wait ends at once.
+    let ready = link.wait_ready(Duration::from_secs(5));
+    assert!(matches!(&ready, swath_mqtt::Ready::Refused(why) if why.to_lowercase().contains("certificate")), "{ready:?}");
 }

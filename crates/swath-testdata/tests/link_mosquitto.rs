@@ -93,7 +93,11 @@ fn the_link_works_over_tls_with_a_password_under_the_docs_acl() {
         ..LinkConfig::new(url(&m.url()), "scanner-1-wrong")
     };
     let (link, events) = Link::connect(wrong).expect("link");
-    assert!(!link.wait_connected(Duration::from_secs(2)));
+    // Mosquitto's ConnAck says no: the wait ends at once, not after its 5 s.
+    let asked = std::time::Instant::now();
+    let ready = link.wait_ready(Duration::from_secs(5));
+    assert!(matches!(&ready, swath_mqtt::Ready::Refused(why) if why.contains("refused")), "{ready:?}");
+    assert!(asked.elapsed() < Duration::from_secs(2), "the refusal took {:?}", asked.elapsed());
     match events.recv_timeout(Duration::from_secs(3)) {
         Ok(LinkEvent::Disconnected { reason }) => assert!(reason.contains("refused"), "{reason}"),
         other => panic!("{other:?}"),

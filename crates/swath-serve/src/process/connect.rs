@@ -4,14 +4,15 @@
 use std::sync::mpsc::Receiver;
 use std::time::Duration;
 
-use swath_mqtt::{BrokerUrl, Link, LinkConfig, LinkEvent, QoS};
+use swath_mqtt::{BrokerUrl, Link, LinkConfig, LinkEvent, QoS, Ready};
 
 use super::{Credentials, ProcessError};
 
 /// How long a process waits for the broker at start before it gives up.
 pub const START_WAIT: Duration = Duration::from_secs(5);
 
-/// Connects to `url` as `client_id` with `subscriptions`, waiting up to [`START_WAIT`].
+/// Connects to `url` as `client_id` with `subscriptions`, waiting up to [`START_WAIT`]; a
+/// broker that refuses the login (or a certificate not trusted) fails at once.
 pub fn join(
     url: &str,
     client_id: &str,
@@ -32,9 +33,12 @@ pub fn join(
         config.tls_ca = credentials.ca.clone();
     }
     let (link, events) = Link::connect(config).map_err(|e| broker_error(e.to_string()))?;
-    if !link.wait_connected(START_WAIT) {
-        let why = link.stats().last_error.unwrap_or_else(|| "no answer".to_string());
-        return Err(broker_error(format!("not connected after {} s: {why}", START_WAIT.as_secs())));
+    match link.wait_ready(START_WAIT) {
+        Ready::Connected => Ok((link, events)),
+        Ready::Refused(why) => Err(broker_error(why)),
+        Ready::TimedOut => {
+            let why = link.stats().last_error.unwrap_or_else(|| "no answer".to_string());
+            Err(broker_error(format!("not connected after {} s: {why}", START_WAIT.as_secs())))
+        }
     }
-    Ok((link, events))
 }
