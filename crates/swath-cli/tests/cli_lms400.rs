@@ -12,6 +12,7 @@ mod common;
 use std::path::PathBuf;
 
 use common::{failure, run_json, s};
+use swath_measure::register_footprints;
 
 #[test]
 fn the_hexagon_gives_the_encoder_scale() {
@@ -81,14 +82,19 @@ fn xy(v: &Value) -> [f64; 2] {
     [f(&v[0]), f(&v[1])]
 }
 
-/// The 2D rigid motion taking `a0 → b0` and the direction `a0→a1` onto `b0→b1`.
-fn align(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> impl Fn([f64; 2]) -> [f64; 2] {
-    let angle = (b1[1] - b0[1]).atan2(b1[0] - b0[0]) - (a1[1] - a0[1]).atan2(a1[0] - a0[0]);
+/// The 2D rigid motion, after reflecting x when `mirror`, taking `a0 → b0` and the direction
+/// `a0→a1` onto `b0→b1`; and its rotation angle (rad, in (−π, π]).
+fn align(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2], mirror: bool) -> (impl Fn([f64; 2]) -> [f64; 2], f64) {
+    let m = if mirror { -1.0 } else { 1.0 };
+    let (a0, a1) = ([m * a0[0], a0[1]], [m * a1[0], a1[1]]);
+    let turn = (b1[1] - b0[1]).atan2(b1[0] - b0[0]) - (a1[1] - a0[1]).atan2(a1[0] - a0[0]);
+    let angle = (turn + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
     let (c, sn) = (angle.cos(), angle.sin());
-    move |p: [f64; 2]| {
-        let (x, y) = (p[0] - a0[0], p[1] - a0[1]);
+    let motion = move |p: [f64; 2]| {
+        let (x, y) = (m * p[0] - a0[0], p[1] - a0[1]);
         [b0[0] + c * x - sn * y, b0[1] + sn * x + c * y]
-    }
+    };
+    (motion, angle)
 }
 
 /// Median border distance per 10° bin about the object's centre, after `to_reference`.
@@ -160,11 +166,25 @@ fn three_scanners_see_the_board_and_three_objects_and_agree() {
     }
 
     // Mounting: align scanners 1 and 2 onto scanner 3 in the board plane by the cylinder's
-    // and the prism's centres (a 2D rigid motion: 3 unknowns from 4 coordinates).
+    // and the prism's centres (a 2D rigid motion: 3 unknowns from 4 coordinates), after
+    // reflecting x: scanner 3's fan sweeps the other way round across the belt (its cloud is
+    // the mirror image of 1's and 2's). Evidence, independent of the centres' distance: every
+    // cloud's y is the same encoder, so the belt is y in every frame and the rotation left
+    // between frames must be ≈ 0 — with the reflection it is −0.09° / −0.04°, without it
+    // 1.2° (and the hexagon's orientation mod 60° agrees within 0.6° only when reflected:
+    // docs/measure.md).
     let centre = |k: usize, o: usize| xy(&answers[k]["objects"][o]["center"]);
     let reference = |p: [f64; 2]| p;
     for k in [0, 1] {
-        let to3 = align(centre(k, 0), centre(k, 2), centre(2, 0), centre(2, 2));
+        let (_, direct_angle) = align(centre(k, 0), centre(k, 2), centre(2, 0), centre(2, 2), false);
+        let (to3, angle) = align(centre(k, 0), centre(k, 2), centre(2, 0), centre(2, 2), true);
+        println!(
+            "scanner {} onto 3: rotation {:+.3}° reflected, {:+.3}° not",
+            k + 1,
+            angle.to_degrees(),
+            direct_angle.to_degrees()
+        );
+        assert!(angle.to_degrees().abs() < 0.2 && (direct_angle.to_degrees().abs() - 1.22).abs() < 0.2, "{angle} {direct_angle}");
         let span = |j: usize| {
             let (a, b) = (centre(j, 0), centre(j, 2));
             (a[0] - b[0]).hypot(a[1] - b[1])
@@ -174,10 +194,13 @@ fn three_scanners_see_the_board_and_three_objects_and_agree() {
         let box_error = (box_centre[0] - centre(2, 1)[0]).hypot(box_centre[1] - centre(2, 1)[1]);
         println!("scanner {} vs 3: cylinder–prism distance {:+.2} mm; box centre {box_error:.1} mm apart", k + 1, span_error);
         // Pinned: +2.80 mm (scanner 1), +1.32 mm (scanner 2) — scanner 1 misses the 2 mm target.
+        // The distance runs along the belt (1608 mm of it along y, 17 mm across), which no
+        // mounting parameter changes: every scanner's y is the same encoder.
         let pinned_span = if k == 0 { 2.80 } else { 1.32 };
         assert!((span_error - pinned_span).abs() < 0.5, "{span_error}");
-        // The box: scanners 1 and 2 see only its higher part (pinned, not within 2 mm).
-        let pinned_box = if k == 0 { 104.9 } else { 60.5 };
+        // The box: scanners 1 and 2 see only its higher part, the same part (83.3 / 82.2 mm
+        // from scanner 3's centre); pinned, not within 2 mm.
+        let pinned_box = if k == 0 { 83.3 } else { 82.2 };
         assert!((box_error - pinned_box).abs() < 10.0, "{box_error}");
         for (o, name) in [(0, "cylinder"), (2, "hexagonal prism")] {
             let a = profile(&answers[k]["objects"][o], &to3);
@@ -189,9 +212,42 @@ fn three_scanners_see_the_board_and_three_objects_and_agree() {
                 "  {name}: border distance per 10° bin vs scanner 3: median |Δ| {median:.2} mm, P90 {p90:.2} mm over {} bins",
                 d.len()
             );
-            // Pinned near 2.2–3.0 mm: above the 2 mm target per 10° of border (docs/measure.md).
-            assert!(median <= 3.5 && p90 <= 11.0, "{name}: {median} {p90}");
+            // Pinned near the measured medians, cylinder 1.96 / 2.16 mm and prism 2.66 / 2.29 mm
+            // (scanner 1 / 2; P90 6.1 / 7.4 and 5.0 / 5.6 mm): only scanner 1's cylinder is
+            // within the 2 mm target per 10° of border (docs/measure.md).
+            let pinned = match (k, o) {
+                (0, 0) => 1.96,
+                (1, 0) => 2.16,
+                (0, _) => 2.66,
+                _ => 2.29,
+            };
+            assert!((median - pinned).abs() < 0.4 && p90 <= 8.0, "{name}: {median} {p90}");
         }
+        // The mounting from the borders themselves (swath-measure `mounting`): both
+        // reflections tried, point-to-border Gauss–Newton, with and without the relative
+        // yaw's shear. The reflection wins by its residual, and the yaw is not resolved: its
+        // shear is small and lowers the residual by nothing.
+        let borders = |j: usize| -> Vec<Vec<[f64; 2]>> {
+            [0, 2].iter().map(|&o| answers[j]["objects"][o]["border"].as_array().expect("border").iter().map(xy).collect()).collect()
+        };
+        let (source, target) = (borders(k), borders(2));
+        let rigid = register_footprints(&source, &target, false).expect("rigid registration");
+        let yawed = register_footprints(&source, &target, true).expect("registration with yaw");
+        println!(
+            "  borders onto 3: reflected {}, rotation {:+.3}°, median {:.2} mm (other reflection {:.2} mm); with yaw: tan θ {:+.4}, median {:.2} mm",
+            rigid.mirrored,
+            rigid.angle_rad.to_degrees(),
+            rigid.median_residual_mm,
+            rigid.other_reflection_median_mm,
+            yawed.shear,
+            yawed.median_residual_mm
+        );
+        assert!(rigid.mirrored && yawed.mirrored && rigid.angle_rad.to_degrees().abs() < 0.2, "{rigid:?}");
+        // Pinned near the measured 2.10 / 2.24 mm (unreflected 2.57 / 2.67 mm).
+        let pinned_residual = if k == 0 { 2.10 } else { 2.24 };
+        assert!((rigid.median_residual_mm - pinned_residual).abs() < 0.2, "{rigid:?}");
+        assert!(rigid.other_reflection_median_mm > rigid.median_residual_mm + 0.3, "{rigid:?}");
+        assert!(yawed.shear.abs() < 0.01 && yawed.median_residual_mm > rigid.median_residual_mm - 0.1, "{yawed:?}");
         // The footprints' size: the radius of a disc of the same area agrees within 2 mm.
         for o in [0, 2] {
             let r = |j: usize| (f(&answers[j]["objects"][o]["area_mm2"]) / std::f64::consts::PI).sqrt();

@@ -11,6 +11,7 @@
 //! | [`surface`] | the support plane fitted by the data (RANSAC + least squares), its frame |
 //! | [`scene`] | a board and the objects on it, heights above the fitted support |
 //! | [`regular`] | a regular polygon with an along-y scale fitted to a border (encoder scale) |
+//! | [`mounting`] | one scanner's footprints registered onto another's (reflection, yaw, rigid) |
 //!
 //! Lengths in mm, in the input cloud's frame; x, y on the grid, z the height.
 
@@ -19,6 +20,7 @@ pub mod components;
 pub mod error;
 pub mod heightmap;
 pub mod median;
+pub mod mounting;
 pub mod part;
 pub mod regular;
 pub mod scene;
@@ -26,6 +28,7 @@ pub mod surface;
 
 pub use error::{Error, Result};
 pub use heightmap::HeightMap;
+pub use mounting::{register_footprints, Mounting};
 pub use part::{measure_parts, MeasureOptions, PartMeasurement};
 pub use regular::{fit_regular_polygon, RegularFit};
 pub use scene::{measure_scene, SceneMeasurement, SceneOptions};
