@@ -37,3 +37,44 @@ fn bounded_search_matches_brute_force_and_the_tree() {
         assert_eq!(wide, Some(target.nearest(&p)).filter(|&(_, d2)| d2 <= 4.0).map(|t| t.1));
     }
 }
+
+/// Estimated target normals are computed only where asked (a cell at a time), and ICP gives
+/// bit for bit the pose it gives onto the same target with all normals estimated up front
+/// (`estimate_normals` attached): the same points held, normals and correspondences. A
+/// sparse outlier (no normal) is left out either way.
+#[test]
+fn lazy_target_normals_give_the_eager_registration() {
+    use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+    use swath_filter::{estimate_normals, NormalOptions, Orientation};
+    use swath_register::{icp_prepared, IcpOptions};
+    let surface = |x0: f32, cols: usize| {
+        let mut points: Vec<[f32; 3]> = (0..cols * 60)
+            .map(|k| {
+                let (x, y) = (x0 + (k % cols) as f32 * 0.5, (k / cols) as f32 * 0.5);
+                [x, y, (x * 0.15).sin() * 2.0 + (y * 0.2).cos() * 1.5]
+            })
+            .collect();
+        points.push([500.0, 500.0, 500.0]);
+        PointCloud::from_positions(points)
+    };
+    let (target, source) = (surface(0.0, 60), surface(12.0, 60));
+    let options = IcpOptions::default();
+    let lazy = PreparedTarget::new(&target, true, options.normals).expect("lazy target");
+    let mut with_normals = target.clone();
+    let normal_options = NormalOptions { neighbourhood: options.normals, orientation: Orientation::SensorOr([0.0; 3]) };
+    estimate_normals(&target, &normal_options).expect("normals").attach(&mut with_normals, false);
+    let eager = PreparedTarget::new(&with_normals, true, options.normals).expect("eager target");
+    assert_eq!(lazy.len(), eager.len());
+    assert_eq!(lazy.len(), target.len() - 1, "the outlier has no normal");
+    assert_eq!(lazy.centroid(), eager.centroid());
+    let start = Isometry3::from_parts(Translation3::new(0.3, -0.2, 0.1), UnitQuaternion::from_scaled_axis(Vector3::new(0.002, -0.003, 0.004)));
+    let a = icp_prepared(&source, &lazy, &start, &options).expect("lazy icp");
+    let (done, all) = lazy.computed_normal_cells().expect("estimated lazily");
+    assert!(done < all, "only the matched cells: {done} of {all}");
+    let b = icp_prepared(&source, &eager, &start, &options).expect("eager icp");
+    assert_eq!(a.target_from_source, b.target_from_source);
+    assert_eq!((a.rms_mm, a.correspondences, a.iterations), (b.rms_mm, b.correspondences, b.iterations));
+    for i in 0..lazy.len() {
+        assert_eq!(lazy.normal(i).map(|n| n.map(f32::to_bits)), eager.normal(i).map(|n| n.map(f32::to_bits)), "{i}");
+    }
+}
