@@ -178,12 +178,7 @@ fn three_scanners_see_the_board_and_three_objects_and_agree() {
     for k in [0, 1] {
         let (_, direct_angle) = align(centre(k, 0), centre(k, 2), centre(2, 0), centre(2, 2), false);
         let (to3, angle) = align(centre(k, 0), centre(k, 2), centre(2, 0), centre(2, 2), true);
-        println!(
-            "scanner {} onto 3: rotation {:+.3}° reflected, {:+.3}° not",
-            k + 1,
-            angle.to_degrees(),
-            direct_angle.to_degrees()
-        );
+        println!("scanner {} onto 3: rotation {:+.3}° reflected, {:+.3}° not", k + 1, angle.to_degrees(), direct_angle.to_degrees());
         assert!(angle.to_degrees().abs() < 0.2 && (direct_angle.to_degrees().abs() - 1.22).abs() < 0.2, "{angle} {direct_angle}");
         let span = |j: usize| {
             let (a, b) = (centre(j, 0), centre(j, 2));

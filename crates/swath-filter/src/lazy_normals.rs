@@ -164,7 +164,7 @@ mod tests {
                 assert_eq!(want.map(f32::to_bits), got.map(f32::to_bits), "{hood:?} {i}");
                 assert_eq!(lazy.is_determined(i), want[0].is_finite(), "{hood:?} {i}");
             }
-            assert!(eager.undetermined > 2, "{hood:?}: the case of no normal is covered");
+            assert!(eager.undetermined >= 2, "{hood:?}: the case of no normal is covered (the NaN point, the NaN sensor position)");
             let (done, all) = lazy.computed_cells();
             assert_eq!(done, all);
         }
@@ -174,7 +174,10 @@ mod tests {
     #[test]
     fn one_normal_computes_one_cell() {
         let points: Vec<[f32; 3]> = (0..400).map(|i| [(i % 20) as f32 * 0.25, (i / 20) as f32 * 0.25, 0.0]).collect();
-        let options = NormalOptions { neighbourhood: Neighbourhood::Hybrid { radius_mm: 1.0, max_nn: 30 }, orientation: Orientation::Viewpoint([0.0, 0.0, 10.0]) };
+        let options = NormalOptions {
+            neighbourhood: Neighbourhood::Hybrid { radius_mm: 1.0, max_nn: 30 },
+            orientation: Orientation::Viewpoint([0.0, 0.0, 10.0]),
+        };
         let lazy = LazyNormals::new(&PointCloud::from_positions(points), &options).expect("lazy");
         let n = lazy.normal(210);
         assert!((n[2] - 1.0).abs() < 1e-6, "{n:?}");

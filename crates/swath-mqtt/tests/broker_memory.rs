@@ -17,8 +17,16 @@ const BATCH: usize = 100;
 
 /// Resident set of this process, MB (Linux /proc).
 fn rss_mb() -> f64 {
-    let status = std::fs::read_to_string("/proc/self/status").unwrap();
-    let kb: f64 = status.lines().find_map(|l| l.strip_prefix("VmRSS:")).unwrap().trim().trim_end_matches("kB").trim().parse().unwrap();
+    let status = std::fs::read_to_string("/proc/self/status").expect("/proc/self/status (Linux)");
+    let kb: f64 = status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .expect("a VmRSS line")
+        .trim()
+        .trim_end_matches("kB")
+        .trim()
+        .parse()
+        .expect("VmRSS in kB");
     kb / 1024.0
 }
 
@@ -27,7 +35,7 @@ fn stream(publisher: &Link, events: &Receiver<LinkEvent>, topic: &str, batches: 
     let payload = vec![b'x'; PAYLOAD];
     for _ in 0..batches {
         for _ in 0..BATCH {
-            publisher.publish(topic, payload.clone(), QoS::AtLeastOnce, false).unwrap();
+            publisher.publish(topic, payload.clone(), QoS::AtLeastOnce, false).expect("publish");
         }
         let deadline = Instant::now() + Duration::from_secs(10);
         let mut got = 0;

@@ -30,7 +30,7 @@ enum Normals {
     /// One per held point.
     Given(Vec<[f32; 3]>),
     /// Estimated lazily over the whole cloud; `held[i]` is held point `i`'s cloud index.
-    Lazy { normals: LazyNormals, held: Vec<u32> },
+    Lazy { normals: Box<LazyNormals>, held: Vec<u32> },
 }
 
 impl PreparedTarget {
@@ -69,7 +69,7 @@ impl PreparedTarget {
         let positions: Vec<[f32; 3]> = keep.iter().map(|&i| target.positions[i]).collect();
         let normals = match (own, lazy) {
             (Some(n), _) => Some(Normals::Given(keep.iter().map(|&i| unit(n[i])).collect())),
-            (None, Some(normals)) => Some(Normals::Lazy { normals, held: keep.iter().map(|&i| i as u32).collect() }),
+            (None, Some(normals)) => Some(Normals::Lazy { normals: Box::new(normals), held: keep.iter().map(|&i| i as u32).collect() }),
             (None, None) => None,
         };
         let sum = positions.iter().fold(Vector3::zeros(), |s, p| s + Vector3::from(p.map(f64::from)));

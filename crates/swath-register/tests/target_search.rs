@@ -67,7 +67,8 @@ fn lazy_target_normals_give_the_eager_registration() {
     assert_eq!(lazy.len(), eager.len());
     assert_eq!(lazy.len(), target.len() - 1, "the outlier has no normal");
     assert_eq!(lazy.centroid(), eager.centroid());
-    let start = Isometry3::from_parts(Translation3::new(0.3, -0.2, 0.1), UnitQuaternion::from_scaled_axis(Vector3::new(0.002, -0.003, 0.004)));
+    let start =
+        Isometry3::from_parts(Translation3::new(0.3, -0.2, 0.1), UnitQuaternion::from_scaled_axis(Vector3::new(0.002, -0.003, 0.004)));
     let a = icp_prepared(&source, &lazy, &start, &options).expect("lazy icp");
     let (done, all) = lazy.computed_normal_cells().expect("estimated lazily");
     assert!(done < all, "only the matched cells: {done} of {all}");
