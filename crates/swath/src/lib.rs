@@ -20,4 +20,5 @@ pub use swath_cloud as cloud;
 pub use swath_geom as geom;
 pub use swath_io as io;
 pub use swath_mesh as mesh;
+pub use swath_plan as plan;
 pub use swath_twin as twin;
