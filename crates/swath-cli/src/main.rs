@@ -57,6 +57,10 @@ enum Command {
     /// Robot pose conventions.
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
+    /// Planning: `script` expands a trajectory script into targets, `export` writes a plan as a
+    /// robot program (KRL, RAPID, URScript, FANUC TP, CSV).
+    #[command(subcommand)]
+    Plan(cmd::plan::PlanCommand),
     /// Filter a cloud: voxel downsampling, outlier removal, crop box.
     #[command(subcommand)]
     Filter(cmd::filter::FilterCommand),
@@ -114,6 +118,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Info(args) => cmd::info::run(&args, json),
         Command::Convert(args) => cmd::convert::run(&args, json),
         Command::Pose(command) => cmd::pose::run(&command, json),
+        Command::Plan(command) => cmd::plan::run(&command, json),
         Command::Demo(args) => cmd::demo::run(&args, json),
         Command::Simulate(args) => cmd::simulate::run(&args, json),
         Command::Build(args) => cmd::build::run(&args, json),

@@ -2,7 +2,7 @@
 //! calibration that runs for minutes must not fail at its last step on a typo in `--out`.
 //!
 //! One rule for every command, read from the parsed command line itself: the arguments named
-//! `out`, `report`, `svg`, `cloud_out` (files; `swath demo --out` is a folder) and `output` (`swath
+//! `out`, `report`, `svg`, `png`, `cloud_out` (files; `swath demo`'s, `register icp`'s and `plan export`'s `--out` are folders) and `output` (`swath
 //! convert`'s second file) are outputs.
 
 use std::fs::OpenOptions;
@@ -12,10 +12,10 @@ use anyhow::{bail, Context, Result};
 use clap::ArgMatches;
 
 /// Argument ids that name a file the command writes.
-const OUTPUT_FILES: [&str; 5] = ["out", "svg", "cloud_out", "output", "report"];
+const OUTPUT_FILES: [&str; 6] = ["out", "svg", "cloud_out", "output", "report", "png"];
 
 /// Commands whose `--out` is a folder.
-const OUTPUT_FOLDERS: [&str; 2] = ["demo", "icp"];
+const OUTPUT_FOLDERS: [&str; 3] = ["demo", "icp", "export"];
 
 /// Checks every output of the (sub)command in `matches`, innermost subcommand first.
 pub fn check_outputs(matches: &ArgMatches) -> Result<()> {

@@ -26,11 +26,11 @@ pub struct Preview {
     pub arrow_mm: f64,
 }
 
-/// The preview of `targets` over `part` (when given). Arrows are `arrow_mm` long, or a fifth
+/// The preview of `targets` over `part` (when given). Arrows are `arrow_mm` long, or 15 %
 /// of the scene's extent when `None`.
 pub fn preview(targets: &[ResolvedTarget], part: Option<&TriMesh>, arrow_mm: Option<f64>) -> Preview {
     let extent = scene_extent_mm(targets, part).max(1.0);
-    let arrow_mm = arrow_mm.unwrap_or(0.2 * extent);
+    let arrow_mm = arrow_mm.unwrap_or(0.15 * extent);
     let mut p =
         Preview { mesh: TriMesh { vertices: Vec::new(), triangles: Vec::new(), vertex_normals: None }, values: Vec::new(), arrow_mm };
     if let Some(part) = part {

@@ -18,6 +18,7 @@ pub mod mesh_delaunay;
 pub mod mesh_tsdf;
 pub mod normals;
 pub mod obstacles;
+pub mod plan;
 pub mod pose;
 pub mod register;
 pub mod register_cad;

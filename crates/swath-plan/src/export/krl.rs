@@ -1,6 +1,7 @@
 //! KUKA KRL: `swath_plan.src` (the moves) and `swath_plan.dat` (the frames). Positions X Y Z
 //! in mm, orientations A B C in degrees (R = Rz(A)·Ry(B)·Rx(C)), speeds `$VEL.CP` in m/s.
-//! `$BASE` is the robot base (the plan's frame) and `$TOOL` the plan's `flange_from_tcp`.
+//! `BAS(#INITMOV, 0)` sets the controller's default accelerations, then `$BASE` is the robot
+//! base (the plan's frame) and `$TOOL` the plan's `flange_from_tcp`.
 
 use std::fmt::Write;
 
@@ -22,6 +23,7 @@ fn src(moves: &Moves) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "&ACCESS RVP\nDEF {PROGRAM_NAME}( )");
     let _ = writeln!(s, "  ; Swath plan: {} targets, base_from_tcp in the robot base, mm and degrees", moves.moves.len());
+    let _ = writeln!(s, "  BAS(#INITMOV, 0) ; default velocities and accelerations for $ACC and $VEL.ORI");
     let _ = writeln!(s, "  $BASE = BASE_PLAN");
     let (mut speed, mut tool) = (f64::NAN, usize::MAX);
     for (i, m) in moves.moves.iter().enumerate() {
