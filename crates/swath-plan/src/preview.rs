@@ -93,3 +93,32 @@ fn push(p: &mut Preview, corners: &[Vector3], faces: &[[u32; 3]], value: f32) {
     p.mesh.triangles.extend(faces.iter().map(|f| f.map(|k| base + k)));
     p.values.resize(p.mesh.vertices.len(), value);
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use swath_geom::UnitQuat;
+
+    #[test]
+    fn each_target_gets_a_dot_at_its_tcp_and_an_arrow_along_its_view() {
+        let looking_down = UnitQuat::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+        let targets: Vec<ResolvedTarget> = [0.0, 100.0]
+            .iter()
+            .map(|&x| ResolvedTarget {
+                base_from_tcp: Iso3::from_parts(swath_geom::Vector3::new(x, 0.0, 400.0).into(), looking_down),
+                profiles: 0,
+                speed_mm_s: None,
+                tool: None,
+            })
+            .collect();
+        let p = preview(&targets, None, Some(50.0));
+        assert_eq!(p.mesh.vertices.len(), 2 * (6 + 13));
+        assert_eq!(p.values.len(), p.mesh.vertices.len());
+        assert_eq!(p.values.iter().filter(|v| **v == DOT).count(), 12);
+        // The arrow's tip (its last vertex) is 50 mm below the TCP: the view is base −z.
+        let tip = p.mesh.vertices[6 + 12];
+        let off = (tip[0].powi(2) + tip[1].powi(2) + (tip[2] - 350.0).powi(2)).sqrt();
+        assert!(off < 1e-4, "tip {tip:?}"); // mm (f32 storage)
+        assert!(p.mesh.triangles.iter().flatten().all(|&k| (k as usize) < p.mesh.vertices.len()));
+    }
+}

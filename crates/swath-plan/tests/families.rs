@@ -79,11 +79,19 @@ fn arc_waypoints_lie_on_the_circle_and_look_perpendicular_to_it() {
     }
     assert_eq!(total, 1000);
     assert!((split(&plan.targets[k].pose).1 - c).norm() < 1e-9, "ends at P3");
-    // Every chord's middle within 0.05 mm of the circle.
+    // Every chord's middle within 0.05 mm of the circle, and on the straight move along a chord
+    // the view is within half the chord's turn of perpendicular to it: 120° / 53 / 2 = 1.13°.
     for w in plan.targets.windows(2) {
-        let mid = (split(&w[0].pose).1 + split(&w[1].pose).1) / 2.0;
+        let ((r0, p0), (r1, p1)) = (split(&w[0].pose), split(&w[1].pose));
+        let mid = (p0 + p1) / 2.0;
         let sag = 250.0 - (mid - centre_test).norm();
         assert!((0.0..=0.05).contains(&sag), "sagitta {sag} mm");
+        let turn = common::angle_between_deg(&r0, &r1);
+        assert!((turn - 120.0 / 53.0).abs() < 1e-9, "{turn}°");
+        for r in [r0, r1] {
+            let off = (r.column(2).angle(&(p1 - p0)).to_degrees() - 90.0).abs();
+            assert!((off - turn / 2.0).abs() < 1e-6, "view {off}° off perpendicular to the chord");
+        }
     }
 }
 

@@ -1,8 +1,8 @@
 //! FANUC TP (ASCII `.ls`): `L P[i] V mm/sec FINE` per target, positions in `/POS` as X Y Z
 //! (mm) and W P R (degrees; R = Rz(R)·Ry(P)·Rx(W)) in user frame 0 (the robot base) with tool
 //! frames 1, 2, … in the order the plan uses its tools. FANUC's tool frames are taught on the
-//! controller: the frame the plan expects for each UTOOL is stated in a remark. The configuration is `N U T, 0, 0, 0` (no reachability
-//! check yet).
+//! controller: the frame the plan expects for each UTOOL is stated in a remark. The
+//! configuration is `N U T, 0, 0, 0` (no reachability check yet).
 
 use std::fmt::Write;
 

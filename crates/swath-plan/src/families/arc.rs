@@ -2,8 +2,11 @@
 //! orientation is P1's, turned with the motion about the circle's axis, so a view direction
 //! perpendicular to the motion at P1 stays perpendicular all the way. The arc is written as K
 //! straight chords (robot programs move LIN); by default K is the least whose chords stay
-//! within [`CHORD_TOLERANCE_MM`] of the circle. P2 and P3 may be full poses (their
-//! orientations must then agree with the carried one) or positions.
+//! within [`CHORD_TOLERANCE_MM`] of the circle. At every way-point the view is perpendicular
+//! to the circle; on the straight move along a chord it is within half the chord's turn of
+//! perpendicular to the chord (exactly at its middle): 1.1° for a 120° arc of 250 mm in 53
+//! chords; give `segments K` for finer. P2 and P3 may be full poses (their orientations must
+//! then agree with the carried one) or positions.
 
 use swath_geom::{Iso3, Point3, UnitQuat, Vector3};
 
