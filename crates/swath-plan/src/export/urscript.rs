@@ -1,6 +1,6 @@
-//! URScript: `swath_plan.script`, a function that sets the TCP and moves linearly to every
-//! target: `movel(p[x, y, z, rx, ry, rz], a=1.2, v=…)` with positions in metres, the rotation
-//! as a rotation vector in radians (swath-geom's, exact near θ = π), speed in m/s and UR's
+//! URScript: `swath_plan.script`, one `def` (the controller runs it as it arrives) that sets the
+//! TCP and moves linearly to every target: `movel(p[x, y, z, rx, ry, rz], a=1.2, v=…)` with
+//! positions in metres, the rotation as a rotation vector in radians (swath-geom's, exact near θ = π), speed in m/s and UR's
 //! default tool acceleration 1.2 m/s².
 
 use std::fmt::Write;
@@ -32,7 +32,7 @@ pub fn urscript(moves: &Moves) -> ProgramFile {
             m.target.profiles
         );
     }
-    let _ = writeln!(s, "end\n{PROGRAM_NAME}()");
+    let _ = writeln!(s, "end");
     ProgramFile { name: format!("{PROGRAM_NAME}.script"), text: s }
 }
 
