@@ -1,7 +1,7 @@
 //! URScript: `swath_plan.script`, one `def` (the controller runs it as it arrives) that sets the
 //! TCP and moves linearly to every target: `movel(p[x, y, z, rx, ry, rz], a=1.2, v=…)` with
-//! positions in metres, the rotation as a rotation vector in radians (swath-geom's, exact near θ = π), speed in m/s and UR's
-//! default tool acceleration 1.2 m/s².
+//! positions in metres, the rotation as a rotation vector in radians (swath-geom's, exact near
+//! θ = π), speed in m/s and UR's default tool acceleration 1.2 m/s².
 
 use std::fmt::Write;
 
