@@ -84,6 +84,9 @@ enum Command {
     Serve(cmd::serve::Args),
     /// A simulated robot on an MQTT broker: MoveLinear, RunPath, its state at 50 Hz.
     RobotSim(cmd::robot_sim::Args),
+    /// Modbus TCP for the ceramic cell: `serve` the latest part measurement to the robot.
+    #[command(subcommand)]
+    Modbus(cmd::modbus::ModbusCommand),
 }
 
 fn main() -> ExitCode {
@@ -133,6 +136,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Thickness(command) => cmd::thickness::run(&command, json),
         Command::Serve(args) => cmd::serve::run(&args, json),
         Command::RobotSim(args) => cmd::robot_sim::run(&args, json),
+        Command::Modbus(command) => cmd::modbus::run(&command, json),
     }
 }
 

@@ -115,7 +115,8 @@ mod tests {
 
     #[test]
     fn parts_list_skips_the_board_and_honours_part() {
-        let text = format!(r#"{{"parts": [{}, {}]}}"#, ONE.replace("\"center\"", "\"role\": \"board\", \"center\""), ONE.replace("1.5", "7.0"));
+        let text =
+            format!(r#"{{"parts": [{}, {}]}}"#, ONE.replace("\"center\"", "\"role\": \"board\", \"center\""), ONE.replace("1.5", "7.0"));
         assert_eq!(parse_measurement(&text, None).expect("parses").center, [7.0, -2.0]);
         assert_eq!(parse_measurement(&text, Some(1)).expect("parses").center, [1.5, -2.0]);
         let err = parse_measurement(&text, Some(3)).expect_err("no third part").to_string();

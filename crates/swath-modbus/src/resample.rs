@@ -50,10 +50,12 @@ mod tests {
     #[test]
     fn circle_points_stay_on_the_polygon() {
         // A 720-gon of radius 100: resampled points lie within the chord sagitta r(1 − cos(π/720)).
-        let poly: Vec<[f64; 2]> = (0..720).map(|i| {
-            let a = -(i as f64) * std::f64::consts::TAU / 720.0;
-            [100.0 * a.cos(), 100.0 * a.sin()]
-        }).collect();
+        let poly: Vec<[f64; 2]> = (0..720)
+            .map(|i| {
+                let a = -(i as f64) * std::f64::consts::TAU / 720.0;
+                [100.0 * a.cos(), 100.0 * a.sin()]
+            })
+            .collect();
         let sagitta = 100.0 * (1.0 - (std::f64::consts::PI / 720.0).cos());
         for p in resample_closed(&poly, 37) {
             let r = p[0].hypot(p[1]);

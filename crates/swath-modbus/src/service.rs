@@ -28,9 +28,7 @@ impl RegisterService {
     pub fn answer(&self, request: Request<'_>) -> Result<Response, ExceptionCode> {
         let mut registers = self.registers.lock().unwrap_or_else(PoisonError::into_inner);
         match request {
-            Request::ReadHoldingRegisters(address, quantity) => {
-                registers.read(address, quantity).map(Response::ReadHoldingRegisters)
-            }
+            Request::ReadHoldingRegisters(address, quantity) => registers.read(address, quantity).map(Response::ReadHoldingRegisters),
             Request::WriteSingleRegister(address, value) => {
                 registers.write(address, &[value]).map(|()| Response::WriteSingleRegister(address, value))
             }

@@ -11,7 +11,8 @@
 //!   ACL, passwords, TLS with a throw-away CA from [`tls`], restart on the same port) and an
 //!   independent MQTT client, paho-mqtt 2.x in the same Python ([`paho`]); a whole cell —
 //!   `swath serve` + `swath robot-sim` in the background on one broker ([`cell`]); a TCP proxy a
-//!   test can cut to drop one client's connection ([`proxy`]).
+//!   test can cut to drop one client's connection ([`proxy`]);
+//! * the independent Modbus client, pymodbus 3.x in the same Python ([`pymodbus`]).
 
 use std::path::PathBuf;
 
@@ -20,6 +21,7 @@ pub mod cell;
 pub mod mosquitto;
 pub mod paho;
 pub mod proxy;
+pub mod pymodbus;
 pub mod tls;
 
 pub use mosquitto::{Mosquitto, MosquittoConfig, MosquittoTls};
