@@ -252,7 +252,12 @@ fn bad_requests_get_modbus_exception_codes() {
 
 /// Runs `swath modbus serve` on a bad file: it must end by itself with exit 1 (10 s at most).
 fn fails(file: &Path, extra: &[&str]) -> String {
-    let mut argv = vec![env!("CARGO_BIN_EXE_swath"), "modbus", "serve", "--port", "0", "--measurement", s(file)];
+    fails_on(file, "0", extra)
+}
+
+/// As [`fails`], on `port`.
+fn fails_on(file: &Path, port: &str, extra: &[&str]) -> String {
+    let mut argv = vec![env!("CARGO_BIN_EXE_swath"), "modbus", "serve", "--port", port, "--measurement", s(file)];
     argv.extend_from_slice(extra);
     let mut server = Background::spawn("swath modbus serve", &argv).unwrap();
     let began = Instant::now();
@@ -301,8 +306,81 @@ fn a_malformed_measurement_is_a_clear_error_and_exit_1() {
     }
     let missing = file.with_file_name("no-such.json");
     assert!(fails(&missing, &[]).contains("cannot read the measurement"));
+    // A port already taken: the address named.
+    std::fs::write(&file, good.to_string()).unwrap();
+    let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = taken.local_addr().unwrap().port().to_string();
+    let log = fails_on(&file, &port, &[]);
+    assert!(log.contains(&format!("Modbus server on 127.0.0.1:{port}")), "{log}");
     // With --json the error is also a JSON object on stdout.
     std::fs::write(&file, "nope").unwrap();
     let log = fails(&file, &["--json"]);
     assert!(log.contains("\"kind\":\"failure\""), "{log}");
+}
+
+/// A belt z = 0 sampled every 0.25 mm (as cli_measure.rs): a disc r = 30 mm, 20 mm high at
+/// (0, 0) and a 20 × 40 mm block 12 mm high centred at (80, 0).
+fn write_belt(path: &Path) {
+    let mut text = String::new();
+    for i in 0..600 {
+        for j in 0..320 {
+            let (x, y) = (-40.0 + 0.125 + 0.25 * f64::from(i), -40.0 + 0.125 + 0.25 * f64::from(j));
+            let z = if x.hypot(y) < 30.0 {
+                20.0
+            } else if (x - 80.0).abs() < 10.0 && y.abs() < 20.0 {
+                12.0
+            } else {
+                0.0
+            };
+            text += &format!("{x} {y} {z}\n");
+        }
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// Twice the signed area of a polygon (negative: clockwise with x right, y up).
+fn twice_signed_area(rim: &[Value]) -> f64 {
+    (0..rim.len())
+        .map(|i| {
+            let (p, q) = (&rim[i], &rim[(i + 1) % rim.len()]);
+            f(&p[0]) * f(&q[1]) - f(&q[0]) * f(&p[1])
+        })
+        .sum()
+}
+
+#[test]
+fn swath_measure_parts_output_reaches_the_robot_against_the_true_shapes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (cloud, file) = (dir.path().join("belt.xyz"), dir.path().join("parts.json"));
+    write_belt(&cloud);
+    let (ok, stdout, stderr) = common::swath(&["measure", "part", s(&cloud), "--threshold", "9", "--all", "--json"]);
+    assert!(ok, "{stderr}");
+    std::fs::write(&file, &stdout).unwrap();
+    let list: Value = serde_json::from_str(&stdout).unwrap();
+
+    // Default: the first part, the disc (the largest). Its rim on the true circle r = 30 mm.
+    let (mut server, port) = start(&file, &["--rim-points", "36"]);
+    let read = client(&["read", "--port", &port], &mut server);
+    assert_holds(&read, &list["parts"][0], &file, 36, &[]);
+    assert!(f(&read["center"][0]).hypot(f(&read["center"][1])) < 0.05, "{read}");
+    assert!((f(&read["rim_height_mm"]) - 20.0).abs() < 1e-3);
+    let rim = read["rim"].as_array().unwrap();
+    let radial = rim.iter().map(|p| (f(&p[0]).hypot(f(&p[1])) - 30.0).abs()).fold(0.0, f64::max);
+    eprintln!("disc: largest |r − 30| over 36 rim points = {radial:.4} mm");
+    assert!(radial < 0.15, "{radial}"); // measured 0.107: half a 0.25 mm sample and the chords
+    assert!(twice_signed_area(rim) < 0.0, "the rim is not clockwise");
+    server.kill();
+
+    // --part 2: the block; every rim point on the true 20 × 40 rectangle's outline.
+    let (mut server, port) = start(&file, &["--rim-points", "24", "--part", "2"]);
+    let read = client(&["read", "--port", &port], &mut server);
+    assert_holds(&read, &list["parts"][1], &file, 24, &["--part", "2"]);
+    assert!((f(&read["rim_height_mm"]) - 12.0).abs() < 1e-3);
+    let outline = |p: &Value| {
+        let (dx, dy) = ((f(&p[0]) - 80.0).abs(), f(&p[1]).abs());
+        (dx - 10.0).max(dy - 20.0).abs() // distance to the outline for points near it
+    };
+    let worst = read["rim"].as_array().unwrap().iter().map(outline).fold(0.0, f64::max);
+    eprintln!("block: largest distance of 24 rim points to the true outline = {worst:.4} mm");
+    assert!(worst < 0.15, "{worst}"); // measured 0.125: half a sample
 }
