@@ -244,6 +244,8 @@ fn bad_requests_get_modbus_exception_codes() {
         "garbage_closed": true, "still_serving": true,
     });
     assert_eq!(got, want, "{}", server.report());
+    // The undecodable frame's connection is reported, and the server goes on.
+    assert!(server.log().contains("\"event\":\"connection_error\""), "{}", server.report());
     // Nothing the refused writes asked for happened.
     let read = client(&["read", "--port", &port], &mut server);
     assert_eq!((&read["ready"], &read["job"], &read["ack"]), (&json!(1), &json!(1), &json!(0)), "{read}");

@@ -49,6 +49,12 @@ pub enum Event {
         /// Whether it waits for the robot's acknowledgement of the current job.
         pending: bool,
     },
+    /// A client's connection was closed on a frame that is not Modbus TCP, or accepting one failed;
+    /// the server goes on.
+    ConnectionError {
+        /// What happened.
+        error: String,
+    },
     /// The file changed but could not be used; the registers keep the last good measurement.
     Rejected {
         /// Why.
@@ -57,7 +63,8 @@ pub enum Event {
 }
 
 /// Reads the measurement (a bad one is an error before anything listens), binds, publishes it
-/// as job 1 and serves until the process is stopped, re-reading the file every `poll`.
+/// as job 1 and serves until the process is stopped, re-reading the file every `poll`. Only the
+/// start can fail: once listening, errors are reported as events and serving goes on.
 ///
 /// # Errors
 /// The first measurement unreadable or malformed, a bad rim count, the address not bindable.
@@ -68,17 +75,29 @@ pub fn serve(options: &ServeOptions, report: Arc<dyn Fn(&Event) + Send + Sync>) 
     registers.offer(part);
     let shared: Shared = Arc::new(Mutex::new(registers));
     let runtime = tokio::runtime::Builder::new_current_thread().enable_all().build().map_err(|e| serve_error(options, e))?;
+    let report_watch = report.clone();
     runtime.block_on(async {
         let listener = TcpListener::bind(options.bind).await.map_err(|e| serve_error(options, e))?;
         let addr = listener.local_addr().map_err(|e| serve_error(options, e))?;
         report(&Event::Listening { addr, rim_points: options.rim_points });
-        tokio::spawn(watch(options.clone(), bytes, shared.clone(), report));
+        tokio::spawn(watch(options.clone(), bytes, shared.clone(), report_watch));
         let on_connected = |stream, _addr| {
             let service = RegisterService::new(shared.clone());
             async move { Ok::<_, std::io::Error>(Some((service, stream))) }
         };
-        // A connection that sends a frame tokio-modbus cannot decode is closed; the server goes on.
-        Server::new(listener).serve(&on_connected, |_err: std::io::Error| {}).await.map_err(|e| serve_error(options, e))
+        // A connection that sends a frame tokio-modbus cannot decode is closed and reported; a
+        // failed accept (e.g. out of file descriptors) is reported and listening resumes.
+        let server = Server::new(listener);
+        loop {
+            let on_error = {
+                let report = report.clone();
+                move |e: std::io::Error| report(&Event::ConnectionError { error: format!("connection closed: {e}") })
+            };
+            if let Err(e) = server.serve(&on_connected, on_error).await {
+                report(&Event::ConnectionError { error: format!("accept failed: {e}") });
+                tokio::time::sleep(Duration::from_millis(100)).await;
+            }
+        }
     })
 }
 

@@ -82,6 +82,8 @@ fn report(event: &Event, json: bool) {
         (Event::Measurement { sequence, job, pending: false }, false) => {
             format!("swath modbus: measurement {sequence} published as job {job}")
         }
+        (Event::ConnectionError { error }, true) => serde_json::json!({ "event": "connection_error", "error": error }).to_string(),
+        (Event::ConnectionError { error }, false) => format!("swath modbus: {error}"),
         (Event::Rejected { error }, true) => serde_json::json!({ "event": "rejected", "error": error }).to_string(),
         (Event::Rejected { error }, false) => format!("swath modbus: measurement ignored, the last good one stays: {error}"),
     };
