@@ -81,24 +81,30 @@ pub fn serve(options: &ServeOptions, report: Arc<dyn Fn(&Event) + Send + Sync>) 
         let addr = listener.local_addr().map_err(|e| serve_error(options, e))?;
         report(&Event::Listening { addr, rim_points: options.rim_points });
         tokio::spawn(watch(options.clone(), bytes, shared.clone(), report_watch));
-        let on_connected = |stream, _addr| {
-            let service = RegisterService::new(shared.clone());
-            async move { Ok::<_, std::io::Error>(Some((service, stream))) }
-        };
-        // A connection that sends a frame tokio-modbus cannot decode is closed and reported; a
-        // failed accept (e.g. out of file descriptors) is reported and listening resumes.
-        let server = Server::new(listener);
-        loop {
-            let on_error = {
-                let report = report.clone();
-                move |e: std::io::Error| report(&Event::ConnectionError { error: format!("connection closed: {e}") })
-            };
-            if let Err(e) = server.serve(&on_connected, on_error).await {
-                report(&Event::ConnectionError { error: format!("accept failed: {e}") });
-                tokio::time::sleep(Duration::from_millis(100)).await;
-            }
-        }
+        accept_forever(listener, shared, report).await
     })
+}
+
+/// Serves every connection on `listener` from `shared`. A connection that sends a frame
+/// tokio-modbus cannot decode is closed and reported; a failed accept (e.g. out of file
+/// descriptors) is reported and listening resumes (tokio-modbus closes the open connections
+/// then; clients reconnect).
+async fn accept_forever(listener: TcpListener, shared: Shared, report: Arc<dyn Fn(&Event) + Send + Sync>) -> Result<()> {
+    let on_connected = |stream, _addr| {
+        let service = RegisterService::new(shared.clone());
+        async move { Ok::<_, std::io::Error>(Some((service, stream))) }
+    };
+    let server = Server::new(listener);
+    loop {
+        let on_error = {
+            let report = report.clone();
+            move |e: std::io::Error| report(&Event::ConnectionError { error: format!("connection closed: {e}") })
+        };
+        if let Err(e) = server.serve(&on_connected, on_error).await {
+            report(&Event::ConnectionError { error: format!("accept failed: {e}") });
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
 }
 
 /// Polls the file; a changed, well-formed measurement is offered to the registers.
