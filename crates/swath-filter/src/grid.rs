@@ -164,53 +164,31 @@ impl CellGrid {
     /// in no particular order. 27 cell lookups per cell instead of per query, and the
     /// candidates' positions at hand in one contiguous list.
     pub fn par_cells<T: Send>(&self, visit: impl Fn(&mut CellBatch) -> Vec<T> + Sync + Send) -> Vec<T> {
-        (0..self.ranges.len())
-            .into_par_iter()
-            .map_init(CellBatch::default, |batch, cell| {
-                self.fill_batch(cell, batch);
+        self.ranges
+            .par_iter()
+            .map_init(CellBatch::default, |batch, &(start, end)| {
+                let (start, end) = (start as usize, end as usize);
+                batch.members.clear();
+                batch.members.extend_from_slice(&self.sorted[start..end]);
+                batch.member_index.clear();
+                batch.member_index.extend(self.index[start..end].iter().copied());
+                batch.candidates.clear();
+                batch.candidate_index.clear();
+                let c = coords(&self.sorted[start], self.inverse);
+                for dx in [-1, 0, 1] {
+                    for dy in [-1, 0, 1] {
+                        for dz in [-1, 0, 1] {
+                            if let Some(&(s, e)) = self.lookup(key([c[0] + dx, c[1] + dy, c[2] + dz])) {
+                                batch.candidates.extend_from_slice(&self.sorted[s as usize..e as usize]);
+                                batch.candidate_index.extend(self.index[s as usize..e as usize].iter().copied());
+                            }
+                        }
+                    }
+                }
                 visit(batch)
             })
             .flatten_iter()
             .collect()
-    }
-
-    /// Number of occupied cells; [`CellGrid::fill_batch`] and [`CellGrid::cell_points`] take
-    /// a cell number below it (the order of [`CellGrid::par_cells`]'s batches).
-    pub fn cell_count(&self) -> usize {
-        self.ranges.len()
-    }
-
-    /// The points of occupied cell `cell` (< [`CellGrid::cell_count`]): positions (mm) and
-    /// caller's indices, in the order [`CellBatch::members`] holds them.
-    pub fn cell_points(&self, cell: usize) -> (&[[f32; 3]], &[u32]) {
-        let (start, end) = self.ranges[cell];
-        let range = start as usize..end as usize;
-        (&self.sorted[range.clone()], &self.index[range])
-    }
-
-    /// Fills `batch` with occupied cell `cell` (< [`CellGrid::cell_count`]) as
-    /// [`CellGrid::par_cells`] does (the same members and candidates, in the same order), so
-    /// one cell can be answered on its own (lazily, as ICP's target normals are).
-    pub fn fill_batch(&self, cell: usize, batch: &mut CellBatch) {
-        let (start, end) = self.ranges[cell];
-        let (start, end) = (start as usize, end as usize);
-        batch.members.clear();
-        batch.members.extend_from_slice(&self.sorted[start..end]);
-        batch.member_index.clear();
-        batch.member_index.extend(self.index[start..end].iter().copied());
-        batch.candidates.clear();
-        batch.candidate_index.clear();
-        let c = coords(&self.sorted[start], self.inverse);
-        for dx in [-1, 0, 1] {
-            for dy in [-1, 0, 1] {
-                for dz in [-1, 0, 1] {
-                    if let Some(&(s, e)) = self.lookup(key([c[0] + dx, c[1] + dy, c[2] + dz])) {
-                        batch.candidates.extend_from_slice(&self.sorted[s as usize..e as usize]);
-                        batch.candidate_index.extend(self.index[s as usize..e as usize].iter().copied());
-                    }
-                }
-            }
-        }
     }
 
     /// The range of `sorted` of the cell `key`, when occupied.

@@ -7,7 +7,6 @@
 //! - [`statistical`] and [`radius`]: outlier removal;
 //! - [`normals`]: PCA normals from k nearest or hybrid radius neighbourhoods, oriented toward
 //!   each point's recorded sensor position, with covariance eigenvalues and surface variation;
-//! - [`lazy_normals`]: the same normals computed per grid cell on first use (ICP's target);
 //! - [`neighbours`]: the neighbourhood choice and the k-d tree (kiddo) they share;
 //! - [`grid`]: a voxel-hash grid for searches bounded by a distance (hybrid normals, ICP's
 //!   correspondences), faster there than the tree;
@@ -26,7 +25,6 @@ pub mod error;
 pub mod grid;
 pub mod keep;
 mod key_hash;
-pub mod lazy_normals;
 pub mod neighbours;
 pub mod normals;
 pub mod radius;
@@ -39,7 +37,6 @@ pub use crop::{crop, crop_mask, OrientedBox};
 pub use error::{Error, Result};
 pub use grid::CellGrid;
 pub use keep::keep_mask;
-pub use lazy_normals::LazyNormals;
 pub use neighbours::{Neighbourhood, PointTree};
 pub use normals::{estimate_normals, Features, NormalOptions, Orientation};
 pub use radius::{radius_outlier_mask, remove_radius_outliers, RadiusOptions};

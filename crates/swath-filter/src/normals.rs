@@ -19,7 +19,7 @@ use swath_cloud::{PointCloud, Scalar};
 
 use crate::eigen3::smallest_eigen;
 use crate::error::{Error, Result};
-use crate::grid::{CellBatch, CellGrid};
+use crate::grid::CellGrid;
 use crate::neighbours::{Neighbourhood, PointTree};
 
 /// Which way a normal is turned.
@@ -81,11 +81,39 @@ impl Features {
 pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<Features> {
     options.neighbourhood.validate()?;
     cloud.validate()?;
-    let aim = Aim::new(cloud, options.orientation)?;
+    let sensors = cloud.sensor_position.as_deref();
+    let viewpoint = match options.orientation {
+        Orientation::Sensor if sensors.is_none() => {
+            return Err(Error::MissingAttribute {
+                stage: "normals",
+                attribute: "sensor positions (sensor_x/y/z)",
+                hint: "give a viewpoint to orient the normals toward instead",
+            })
+        }
+        Orientation::Sensor => None,
+        Orientation::SensorOr(v) => sensors.is_none().then_some(v),
+        Orientation::Viewpoint(v) => Some(v),
+    };
+    if let Some(v) = viewpoint.filter(|v| !v.iter().all(|x| x.is_finite())) {
+        return Err(Error::InvalidParameter { name: "viewpoint", value: format!("{v:?}"), rule: "must be finite" });
+    }
     let search = Search::new(cloud, options.neighbourhood)?;
+    // The direction a point's normal is turned toward (None: not finite, no features).
+    let toward = |i: usize| -> Option<Vector3<f64>> {
+        let t = match (viewpoint, sensors) {
+            (Some(v), _) => v,
+            (None, Some(s)) => s[i].map(f64::from),
+            (None, None) => return None,
+        };
+        t.iter().all(|v| v.is_finite()).then(|| Vector3::from(t) - Vector3::from(cloud.positions[i].map(f64::from)))
+    };
+    let oriented = |normal: Vector3<f64>, to_sensor: Vector3<f64>| -> [f32; 3] {
+        let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
+        (normal * sign).map(|v| v as f32).into()
+    };
     let per_point: Vec<Option<PointFeatures>> = if let Some((grid, index, r2)) = search.batched() {
         let mut per_point = vec![None; cloud.len()];
-        for (i, features) in by_cells(cloud, &search, grid, index, r2, &aim) {
+        for (i, features) in by_cells(cloud, &search, grid, index, r2, &toward, &oriented) {
             per_point[i as usize] = features;
         }
         per_point
@@ -97,7 +125,7 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
                 if !p.iter().all(|v| v.is_finite()) {
                     return None;
                 }
-                let to_sensor = aim.toward(cloud, i)?;
+                let to_sensor = toward(i)?;
                 let (normal, eigenvalues) = pca(cloud, &search, &p, found)?;
                 Some((oriented(normal, to_sensor), eigenvalues))
             })
@@ -125,64 +153,18 @@ pub fn estimate_normals(cloud: &PointCloud, options: &NormalOptions) -> Result<F
     })
 }
 
-/// Which way each point's normal is turned: toward a fixed viewpoint, or (`None`) toward the
-/// point's own sensor position.
-pub(crate) struct Aim {
-    viewpoint: Option<[f64; 3]>,
-}
-
-impl Aim {
-    /// Checks `orientation` against `cloud` (sensor positions present, a finite viewpoint).
-    pub(crate) fn new(cloud: &PointCloud, orientation: Orientation) -> Result<Self> {
-        let sensors = cloud.sensor_position.as_deref();
-        let viewpoint = match orientation {
-            Orientation::Sensor if sensors.is_none() => {
-                return Err(Error::MissingAttribute {
-                    stage: "normals",
-                    attribute: "sensor positions (sensor_x/y/z)",
-                    hint: "give a viewpoint to orient the normals toward instead",
-                })
-            }
-            Orientation::Sensor => None,
-            Orientation::SensorOr(v) => sensors.is_none().then_some(v),
-            Orientation::Viewpoint(v) => Some(v),
-        };
-        if let Some(v) = viewpoint.filter(|v| !v.iter().all(|x| x.is_finite())) {
-            return Err(Error::InvalidParameter { name: "viewpoint", value: format!("{v:?}"), rule: "must be finite" });
-        }
-        Ok(Self { viewpoint })
-    }
-
-    /// The direction point `i`'s normal is turned toward (mm, from the point), `None` where it
-    /// is not finite (then the point gets no features).
-    pub(crate) fn toward(&self, cloud: &PointCloud, i: usize) -> Option<Vector3<f64>> {
-        let t = match (self.viewpoint, cloud.sensor_position.as_deref()) {
-            (Some(v), _) => v,
-            (None, Some(s)) => s[i].map(f64::from),
-            (None, None) => return None,
-        };
-        t.iter().all(|v| v.is_finite()).then(|| Vector3::from(t) - Vector3::from(cloud.positions[i].map(f64::from)))
-    }
-}
-
-/// `normal` (unit) turned toward `to_sensor`, as f32.
-pub(crate) fn oriented(normal: Vector3<f64>, to_sensor: Vector3<f64>) -> [f32; 3] {
-    let sign = if normal.dot(&to_sensor) < 0.0 { -1.0 } else { 1.0 };
-    (normal * sign).map(|v| v as f32).into()
-}
-
 /// The neighbour search: a [`CellGrid`] of radius-wide cells over the finite points (a bounded
 /// search: hybrid 1.5 mm / 30 normals of 91 k points took 0.12 s against 0.28 s with kiddo's
 /// `within`, the same normals; BENCHMARKS.md, "Registration, pairwise"). For k nearest the
 /// radius is the k-d tree's hint (about k points or a few more around most points): where the
 /// grid finds at least k within it those are the k nearest, elsewhere the tree answers.
-pub(crate) enum Search {
+enum Search {
     Nearest { tree: PointTree, k: usize, grid: Option<CellGrid>, index: Vec<u32>, r2: f32 },
     Grid { grid: CellGrid, index: Vec<u32>, r2: f32, max_nn: usize },
 }
 
 impl Search {
-    pub(crate) fn new(cloud: &PointCloud, hood: Neighbourhood) -> Result<Self> {
+    fn new(cloud: &PointCloud, hood: Neighbourhood) -> Result<Self> {
         match hood {
             Neighbourhood::Nearest { k } => {
                 let tree = PointTree::new(cloud, "normals")?;
@@ -209,7 +191,7 @@ impl Search {
 
     /// The grid, the cloud index of each grid slot and the squared search radius, when the
     /// search runs through a grid (then [`by_cells`] answers every point).
-    pub(crate) fn batched(&self) -> Option<(&CellGrid, &[u32], f32)> {
+    fn batched(&self) -> Option<(&CellGrid, &[u32], f32)> {
         match self {
             Self::Grid { grid, index, r2, .. } => Some((grid, index, *r2)),
             Self::Nearest { grid: Some(grid), index, r2, .. } => Some((grid, index, *r2)),
@@ -219,7 +201,7 @@ impl Search {
 
     /// How many of the neighbours within the radius are kept, and whether fewer than that
     /// means asking the tree (k nearest) or is the answer (hybrid).
-    pub(crate) fn cap(&self, points: usize) -> (usize, bool) {
+    fn cap(&self, points: usize) -> (usize, bool) {
         match self {
             Self::Grid { max_nn, .. } => (*max_nn, false),
             Self::Nearest { k, .. } => ((*k).min(points).max(1), true),
@@ -256,62 +238,59 @@ impl Search {
 }
 
 /// One point's oriented unit normal and ascending covariance eigenvalues (mm²).
-pub(crate) type PointFeatures = ([f32; 3], [f32; 3]);
+type PointFeatures = ([f32; 3], [f32; 3]);
 
 /// Features `(cloud index, Some((oriented normal, eigenvalues)))` of every finite point through
 /// the grid's cell batches (the same neighbours as [`Search::neighbours`]: those within the
 /// radius, cut to the cap; k nearest with fewer than k within the radius ask the tree).
-fn by_cells(cloud: &PointCloud, search: &Search, grid: &CellGrid, index: &[u32], r2: f32, aim: &Aim) -> Vec<(u32, Option<PointFeatures>)> {
-    grid.par_cells(|batch| cell_features(cloud, search, batch, index, r2, aim))
-}
-
-/// Features `(cloud index, features)` of the members of one filled `batch` of the search's
-/// grid (see [`by_cells`]; `index` and `r2` from [`Search::batched`]), in the members' order.
-pub(crate) fn cell_features(
+fn by_cells(
     cloud: &PointCloud,
     search: &Search,
-    batch: &mut CellBatch,
+    grid: &CellGrid,
     index: &[u32],
     r2: f32,
-    aim: &Aim,
+    toward: &(impl Fn(usize) -> Option<Vector3<f64>> + Sync),
+    oriented: &(impl Fn(Vector3<f64>, Vector3<f64>) -> [f32; 3] + Sync),
 ) -> Vec<(u32, Option<PointFeatures>)> {
     let (cap, tree_below_cap) = search.cap(index.len());
-    let mut out = Vec::with_capacity(batch.members.len());
-    let mut fallback = Vec::new();
-    for m in 0..batch.members.len() {
-        let (p, i) = (batch.members[m], index[batch.member_index[m] as usize]);
-        let found = &mut batch.scratch;
-        found.clear();
-        for (slot, q) in batch.candidates.iter().enumerate() {
-            let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
-            let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-            if d2 <= r2 {
-                found.push((d2, slot as u32));
+    grid.par_cells(|batch| {
+        let mut out = Vec::with_capacity(batch.members.len());
+        let mut fallback = Vec::new();
+        for m in 0..batch.members.len() {
+            let (p, i) = (batch.members[m], index[batch.member_index[m] as usize]);
+            let found = &mut batch.scratch;
+            found.clear();
+            for (slot, q) in batch.candidates.iter().enumerate() {
+                let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+                let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                if d2 <= r2 {
+                    found.push((d2, slot as u32));
+                }
             }
+            let Some(to_sensor) = toward(i as usize) else {
+                out.push((i, None));
+                continue;
+            };
+            let features = if found.len() >= cap || !tree_below_cap {
+                if found.len() > cap {
+                    found.select_nth_unstable_by(cap - 1, |a, b| a.0.total_cmp(&b.0));
+                    found.truncate(cap);
+                }
+                pca_of(&p, found.iter().map(|&(_, slot)| batch.candidates[slot as usize]))
+            } else {
+                search.neighbours(&p, &mut fallback);
+                pca_of(&p, fallback.iter().map(|&(_, j)| cloud.positions[j]))
+            };
+            out.push((i, features.map(|(normal, values)| (oriented(normal, to_sensor), values))));
         }
-        let Some(to_sensor) = aim.toward(cloud, i as usize) else {
-            out.push((i, None));
-            continue;
-        };
-        let features = if found.len() >= cap || !tree_below_cap {
-            if found.len() > cap {
-                found.select_nth_unstable_by(cap - 1, |a, b| a.0.total_cmp(&b.0));
-                found.truncate(cap);
-            }
-            pca_of(&p, found.iter().map(|&(_, slot)| batch.candidates[slot as usize]))
-        } else {
-            search.neighbours(&p, &mut fallback);
-            pca_of(&p, fallback.iter().map(|&(_, j)| cloud.positions[j]))
-        };
-        out.push((i, features.map(|(normal, values)| (oriented(normal, to_sensor), values))));
-    }
-    out
+        out
+    })
 }
 
 /// Unit normal (smallest-eigenvalue eigenvector) and ascending eigenvalues of the covariance of
 /// `p`'s neighbours (k nearest through a radius search of `radius_hint` mm first); `None` with
 /// fewer than three neighbours.
-pub(crate) fn pca(cloud: &PointCloud, search: &Search, p: &[f32; 3], found: &mut Vec<(f32, usize)>) -> Option<(Vector3<f64>, [f32; 3])> {
+fn pca(cloud: &PointCloud, search: &Search, p: &[f32; 3], found: &mut Vec<(f32, usize)>) -> Option<(Vector3<f64>, [f32; 3])> {
     search.neighbours(p, found);
     pca_of(p, found.iter().map(|&(_, j)| cloud.positions[j]))
 }

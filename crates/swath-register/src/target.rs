@@ -1,5 +1,4 @@
-//! A target cloud prepared once for many registrations: its unit normals (estimated ones a
-//! grid cell at a time where a correspondence first asks, [`swath_filter::LazyNormals`]), the centroid the
+//! A target cloud prepared once for many registrations: its unit normals, the centroid the
 //! solver linearises about, and (built on first use) a voxel grid for searches bounded by the
 //! correspondence distance and a k-d tree for unbounded ones.
 
@@ -8,7 +7,7 @@ use std::sync::OnceLock;
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use nalgebra::Vector3;
 use swath_cloud::PointCloud;
-use swath_filter::{CellGrid, LazyNormals, Neighbourhood, NormalOptions, Orientation};
+use swath_filter::{estimate_normals, CellGrid, Neighbourhood, NormalOptions, Orientation};
 
 use crate::error::{Error, Result};
 
@@ -21,24 +20,15 @@ pub struct PreparedTarget {
     /// Cells as wide as the first bounded search asked for.
     grid: OnceLock<CellGrid>,
     positions: Vec<[f32; 3]>,
-    normals: Option<Normals>,
+    normals: Option<Vec<[f32; 3]>>,
     centroid: Vector3<f64>,
-}
-
-/// The held points' unit normals: the cloud's own, or estimated per grid cell on first use.
-enum Normals {
-    /// One per held point.
-    Given(Vec<[f32; 3]>),
-    /// Estimated lazily over the whole cloud; `held[i]` is held point `i`'s cloud index.
-    Lazy { normals: Box<LazyNormals>, held: Vec<u32> },
 }
 
 impl PreparedTarget {
     /// Prepares `target`; with `with_normals` also its unit normals: the cloud's own when it has
     /// them, else estimated from `neighbourhood` (oriented toward the sensor positions when the
-    /// cloud has them; ICP and GICP do not need an orientation) on first use, per grid cell —
-    /// the same normals as estimating all up front. Points without a finite position (or
-    /// normal, when asked for) are left out.
+    /// cloud has them; ICP and GICP do not need an orientation). Points without a finite
+    /// position (or normal, when asked for) are left out.
     pub fn new(target: &PointCloud, with_normals: bool, neighbourhood: Neighbourhood) -> Result<Self> {
         if u32::try_from(target.len()).is_err() {
             return Err(Error::BadParameter { what: "target points", value: target.len() as f64, why: "at most 2^32 points".into() });
@@ -47,31 +37,22 @@ impl PreparedTarget {
         if target.valid_count() == 0 {
             return Err(empty());
         }
-        let finite = |v: &[f32; 3]| v.iter().all(|c| c.is_finite());
-        let own = target.normals.as_ref().filter(|n| n.len() == target.len() && with_normals);
-        // Estimated normals are computed only where a correspondence asks (by cells: the
-        // same normals as estimating all of them); which points get one is known up front.
-        let lazy = if with_normals && own.is_none() {
-            let options = NormalOptions { neighbourhood, orientation: Orientation::SensorOr([0.0; 3]) };
-            Some(LazyNormals::new(target, &options)?)
-        } else {
+        let normals = if !with_normals {
             None
+        } else if let Some(n) = target.normals.as_ref().filter(|n| n.len() == target.len()) {
+            Some(n.clone())
+        } else {
+            let options = NormalOptions { neighbourhood, orientation: Orientation::SensorOr([0.0; 3]) };
+            Some(estimate_normals(target, &options)?.normals)
         };
-        let has_normal = |i: usize| match (own, &lazy) {
-            (Some(n), _) => finite(&n[i]),
-            (None, Some(lazy)) => lazy.is_determined(i),
-            (None, None) => true,
-        };
-        let keep: Vec<usize> = (0..target.len()).filter(|&i| target.is_valid(i) && has_normal(i)).collect();
+        let finite = |v: &[f32; 3]| v.iter().all(|c| c.is_finite());
+        let keep: Vec<usize> =
+            (0..target.len()).filter(|&i| target.is_valid(i) && normals.as_ref().is_none_or(|n| finite(&n[i]))).collect();
         if keep.is_empty() {
             return Err(empty());
         }
         let positions: Vec<[f32; 3]> = keep.iter().map(|&i| target.positions[i]).collect();
-        let normals = match (own, lazy) {
-            (Some(n), _) => Some(Normals::Given(keep.iter().map(|&i| unit(n[i])).collect())),
-            (None, Some(normals)) => Some(Normals::Lazy { normals: Box::new(normals), held: keep.iter().map(|&i| i as u32).collect() }),
-            (None, None) => None,
-        };
+        let normals = normals.map(|n| keep.iter().map(|&i| unit(n[i])).collect());
         let sum = positions.iter().fold(Vector3::zeros(), |s, p| s + Vector3::from(p.map(f64::from)));
         let centroid = sum / positions.len() as f64;
         Ok(Self { tree: OnceLock::new(), grid: OnceLock::new(), positions, normals, centroid })
@@ -134,21 +115,8 @@ impl PreparedTarget {
     }
 
     /// Unit normal of held point `i`, when normals were prepared.
-    /// Estimated normals are computed on first use, a grid cell at a time.
     pub fn normal(&self, i: usize) -> Option<[f32; 3]> {
-        self.normals.as_ref().map(|n| match n {
-            Normals::Given(n) => n[i],
-            Normals::Lazy { normals, held } => unit(normals.normal(held[i] as usize)),
-        })
-    }
-
-    /// With estimated normals, how many of their grid cells have been computed, of how many
-    /// (`None` with the cloud's own normals or none).
-    pub fn computed_normal_cells(&self) -> Option<(usize, usize)> {
-        match &self.normals {
-            Some(Normals::Lazy { normals, .. }) => Some(normals.computed_cells()),
-            _ => None,
-        }
+        self.normals.as_ref().map(|n| n[i])
     }
 }
 
