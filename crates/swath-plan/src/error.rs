@@ -31,6 +31,14 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// A raster setting that cannot be used (`spacing`, `plane`, `direction`, …).
+    #[error("raster {field}: {message}")]
+    Raster {
+        /// The setting, as the CLI flag names it (without `--`).
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The plan lacks what a robot program needs (a speed, a tool, a tool mass).
     #[error("{robot} program: {message}")]
     Export {
@@ -45,5 +53,10 @@ impl Error {
     /// A script error at `line`, `column` (both from 1).
     pub fn script(line: usize, column: usize, message: impl Into<String>) -> Self {
         Error::Script { line, column, message: message.into() }
+    }
+
+    /// A raster setting error naming `field`.
+    pub fn raster(field: &str, message: impl Into<String>) -> Self {
+        Error::Raster { field: field.to_string(), message: message.into() }
     }
 }

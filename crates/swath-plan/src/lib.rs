@@ -10,6 +10,8 @@
 //! * [`Plan`] is PLAN.json: targets `base_from_tcp` (4×4 rows, base frame, mm), the profiles
 //!   taken on the move into each, the speed (mm/s) and the tool (`flange_from_tcp`, mm).
 //! * [`export`] writes a plan as KUKA KRL, ABB RAPID, URScript, FANUC TP or CSV.
+//! * [`raster`] lays a grid over a plane, a cylinder or a mesh, projects it by ray casting and
+//!   gives every point a tool frame (z into the surface, serpentine order, misses reported).
 //! * [`preview`] builds a picture's geometry: a dot at every scanner position, an arrow where it
 //!   looks.
 //!
@@ -32,6 +34,7 @@ pub mod export;
 pub mod families;
 pub mod plan;
 pub mod preview;
+pub mod raster;
 pub mod script;
 
 pub use error::{Error, Result};

@@ -24,6 +24,9 @@ pub enum PlanCommand {
     /// Write a plan (PLAN.json) as a robot program: krl (.src + .dat), rapid (.mod), urscript
     /// (.script), fanuc (.ls) or csv.
     Export(ExportArgs),
+    /// A raster tool path over a plane, a cylinder or a mesh (the NDE system): grid points
+    /// projected by ray casting, tool z into the surface, serpentine; misses skipped and listed.
+    Raster(crate::cmd::plan_raster::RasterArgs),
 }
 
 /// Arguments of `swath plan script`.
@@ -79,6 +82,7 @@ pub fn run(command: &PlanCommand, json: bool) -> Result<()> {
     match command {
         PlanCommand::Script(args) => script(args, json),
         PlanCommand::Export(args) => export_plan(args, json),
+        PlanCommand::Raster(args) => crate::cmd::plan_raster::run(args, json),
     }
 }
 
