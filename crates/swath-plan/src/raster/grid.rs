@@ -152,7 +152,7 @@ fn positions(field: &str, length: f64, step: f64) -> Result<Vec<f64>> {
     }
     let ratio = length / step + 1e-9;
     if ratio > MAX_POINTS as f64 {
-        return Err(Error::raster(field, format!("{length} mm / {step} mm is too many points")));
+        return Err(Error::raster(field, format!("{length} mm / {step} mm: too many grid points")));
     }
     let n = ratio.floor() as usize + 1;
     let first = -0.5 * (n - 1) as f64 * step;
