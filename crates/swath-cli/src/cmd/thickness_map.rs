@@ -30,6 +30,10 @@ pub struct MapArgs {
     /// Raster extent along y, mm: Y0,Y1.
     #[arg(long, value_delimiter = ',', num_args = 1..=2, allow_negative_numbers = true)]
     pub y: Vec<f64>,
+    /// Read at the targets of a plan instead of --x/--y's serpentine: PLAN.json as `swath plan
+    /// raster --json` prints it (each target's x, y; its z axis, into the part, is the beam).
+    #[arg(long, conflicts_with_all = ["x", "y"])]
+    pub plan: Option<PathBuf>,
     /// Distance between readings along a line, mm.
     #[arg(long, default_value_t = 4.0, allow_hyphen_values = true)]
     pub step: f64,
@@ -54,6 +58,20 @@ pub struct MapArgs {
     pub picture: Option<PathBuf>,
 }
 
+/// The probe poses: the targets of --plan, or the serpentine over --x, --y.
+fn probe_poses(args: &MapArgs) -> Result<Vec<swath_geom::Iso3>> {
+    if let Some(path) = &args.plan {
+        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+        let plan = swath::plan::Plan::from_json(&text).with_context(|| format!("--plan {}", path.display()))?;
+        return Ok(plan.resolve()?.into_iter().map(|t| t.base_from_tcp).collect());
+    }
+    let (x, y) = match (args.x.as_slice(), args.y.as_slice()) {
+        ([a, b], [c, d]) => ([*a, *b], [*c, *d]),
+        _ => bail!("--x X0,X1 and --y Y0,Y1 (or --plan PLAN.json) are needed"),
+    };
+    Ok(serpentine(x, y, 0.0, args.step, args.line)?)
+}
+
 /// Runs `swath thickness map`.
 pub fn run(args: &MapArgs, json: bool) -> Result<()> {
     swath_thickness::check_velocity(args.velocity).context("--velocity")?;
@@ -61,13 +79,9 @@ pub fn run(args: &MapArgs, json: bool) -> Result<()> {
     if let Some(picture) = &args.picture {
         picture_format(picture)?;
     }
-    let (x, y) = match (args.x.as_slice(), args.y.as_slice()) {
-        ([a, b], [c, d]) => ([*a, *b], [*c, *d]),
-        _ => bail!("--x X0,X1 and --y Y0,Y1 are needed"),
-    };
+    let poses = probe_poses(args)?;
     let scene = load_scene(&args.scene)?;
     let raycaster = scene.raycaster()?;
-    let poses = serpentine(x, y, 0.0, args.step, args.line)?;
     let gauge = Gauge::default();
     let bar = count_bar(poses.len() as u64, "readings", json);
     let (mut placed, mut readings) = (Vec::with_capacity(poses.len()), Vec::with_capacity(poses.len()));
