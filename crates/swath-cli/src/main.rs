@@ -58,7 +58,7 @@ enum Command {
     #[command(subcommand)]
     Pose(cmd::pose::PoseCommand),
     /// Planning: `script` expands a trajectory script into targets, `export` writes a plan as a
-    /// robot program (KRL, RAPID, URScript, FANUC TP, CSV).
+    /// robot program (KRL, RAPID, URScript, FANUC TP, CSV), `raster` a tool path over a surface.
     #[command(subcommand)]
     Plan(cmd::plan::PlanCommand),
     /// Filter a cloud: voxel downsampling, outlier removal, crop box.

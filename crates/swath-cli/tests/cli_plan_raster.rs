@@ -30,13 +30,27 @@ fn sheet_with_hole_stl() -> String {
 }
 
 fn pose(target: &serde_json::Value) -> Vec<Vec<f64>> {
-    target["pose"].as_array().unwrap().iter().map(|r| r.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect()).collect()
+    let rows = target["pose"].as_array().expect("pose rows");
+    rows.iter().map(|r| r.as_array().expect("a row").iter().map(|v| v.as_f64().expect("a number")).collect()).collect()
 }
 
 #[test]
 fn plane_raster_is_plan_json() {
     // 2z − 20 = 0 is the plane z = 10; the centre projects to (800, 5, 10).
-    let plan = run_json(&["plan", "raster", "--plane", "0,0,2,-20", "--center", "800,5,99", "--size", "40,20", "--spacing", "10", "--standoff", "5"]);
+    let plan = run_json(&[
+        "plan",
+        "raster",
+        "--plane",
+        "0,0,2,-20",
+        "--center",
+        "800,5,99",
+        "--size",
+        "40,20",
+        "--spacing",
+        "10",
+        "--standoff",
+        "5",
+    ]);
     let targets = plan["targets"].as_array().unwrap();
     assert_eq!((targets.len(), plan["skipped"].as_u64()), (15, Some(0)));
     // First line at tool y = −base y offset 10 mm: (780, 15, 15); x = base x, z = −base z.
@@ -83,8 +97,8 @@ fn movels(script: &str) -> Vec<[f64; 6]> {
         .lines()
         .filter_map(|l| l.trim().strip_prefix("movel(p["))
         .map(|rest| {
-            let inside = &rest[..rest.find(']').unwrap()];
-            let v: Vec<f64> = inside.split(',').map(|x| x.trim().parse().unwrap()).collect();
+            let inside = &rest[..rest.find(']').expect("movel's closing ]")];
+            let v: Vec<f64> = inside.split(',').map(|x| x.trim().parse().expect("a number")).collect();
             [v[0], v[1], v[2], v[3], v[4], v[5]]
         })
         .collect()
@@ -114,7 +128,20 @@ fn thickness_map_reads_at_the_raster() {
     let dir = tempfile::tempdir().expect("tempdir");
     // Over the NDE plate's slot: x 661 … 941 (71 points 4 mm apart), y −28 … 28 (15 lines),
     // stand-off 20 mm; no reading on the slot's edges (x = 700, 900; y = ±10).
-    let plan = run_json(&["plan", "raster", "--mesh", "nde-plate", "--center", "801,0,10", "--size", "280,56", "--spacing", "4", "--standoff", "20"]);
+    let plan = run_json(&[
+        "plan",
+        "raster",
+        "--mesh",
+        "nde-plate",
+        "--center",
+        "801,0,10",
+        "--size",
+        "280,56",
+        "--spacing",
+        "4",
+        "--standoff",
+        "20",
+    ]);
     assert_eq!((plan["targets"].as_array().unwrap().len(), plan["skipped"].as_u64()), (71 * 15, Some(0)));
     let path = dir.path().join("raster.json");
     std::fs::write(&path, plan.to_string()).unwrap();

@@ -211,7 +211,7 @@ fn a_hole_gives_skipped_segments_not_targets() {
     assert_eq!(r.skipped_segments.len(), 5);
     for (k, s) in r.skipped_segments.iter().enumerate() {
         assert_eq!((s.line, s.points), (8 + k, 5));
-        let (first, last) = if s.line % 2 == 0 { (-10.0, 10.0) } else { (10.0, -10.0) };
+        let (first, last) = if s.line.is_multiple_of(2) { (-10.0, 10.0) } else { (10.0, -10.0) };
         assert!((s.from[0] - first).abs() < 1e-9 && (s.to[0] - last).abs() < 1e-9, "{s:?}");
         assert!((s.from[1] - (10.0 - 5.0 * k as f64)).abs() < 1e-9, "{s:?}");
     }
@@ -241,6 +241,8 @@ fn bad_settings_name_the_setting() {
     let empty = swath_mesh::TriMesh { vertices: vec![], triangles: vec![], vertex_normals: None };
     assert!(Surface::mesh(&empty, -Vector3::z(), None, None, &Direction::Default).unwrap_err().to_string().contains("mesh"));
     // A mesh the grid misses entirely: an error, not an empty plan.
-    let far = Surface::mesh(&sheet_with_hole(), -Vector3::z(), Some(Vector3::new(1000.0, 0.0, 0.0)), Some([10.0, 10.0]), &Direction::Default).unwrap();
+    let far =
+        Surface::mesh(&sheet_with_hole(), -Vector3::z(), Some(Vector3::new(1000.0, 0.0, 0.0)), Some([10.0, 10.0]), &Direction::Default)
+            .unwrap();
     assert!(raster(&far, &spec(5.0, 0.0, Direction::Default)).unwrap_err().to_string().contains("none of the 9 grid points"));
 }

@@ -26,7 +26,7 @@ pub enum PlanCommand {
     Export(ExportArgs),
     /// A raster tool path over a plane, a cylinder or a mesh (the NDE system): grid points
     /// projected by ray casting, tool z into the surface, serpentine; misses skipped and listed.
-    Raster(crate::cmd::plan_raster::RasterArgs),
+    Raster(Box<crate::cmd::plan_raster::RasterArgs>),
 }
 
 /// Arguments of `swath plan script`.

@@ -149,9 +149,11 @@ fn numbers<const N: usize>(flag: &str, form: &str, text: &str) -> Result<[f64; N
     }
     let mut out = [0.0; N];
     for (k, part) in parts.iter().enumerate() {
-        out[k] = part.parse::<f64>().ok().filter(|v| v.is_finite()).with_context(|| {
-            format!("--{flag} \"{text}\": number {} ('{part}') of {form} is not a finite number", k + 1)
-        })?;
+        out[k] = part
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .with_context(|| format!("--{flag} \"{text}\": number {} ('{part}') of {form} is not a finite number", k + 1))?;
     }
     Ok(out)
 }
@@ -162,11 +164,8 @@ fn raster_json(r: &Raster) -> Result<serde_json::Value> {
     value["skipped"] = r.skipped.into();
     value["grid_points"] = r.grid_points.into();
     value["lines"] = r.lines.into();
-    value["skipped_segments"] = r
-        .skipped_segments
-        .iter()
-        .map(|s| serde_json::json!({ "line": s.line, "points": s.points, "from": s.from, "to": s.to }))
-        .collect();
+    value["skipped_segments"] =
+        r.skipped_segments.iter().map(|s| serde_json::json!({ "line": s.line, "points": s.points, "from": s.from, "to": s.to })).collect();
     Ok(value)
 }
 

@@ -89,7 +89,7 @@ fn planar(center: &Vector3, view: &Vector3, size: [f64; 2], reach: f64, spec: &R
     let across = positions("size (across)", size[1] - 2.0 * spec.margin_mm, spec.spacing_mm)?;
     check_count(along.len(), across.len())?;
     let line = |l: usize, b: f64| {
-        let travel = if l % 2 == 0 { u } else { -u };
+        let travel = if l.is_multiple_of(2) { u } else { -u };
         let ray = |a: &f64| {
             let grid_point = center + u * *a + w * b;
             GridRay { origin: grid_point - view * reach, dir: *view, grid_point, travel }
@@ -117,7 +117,7 @@ fn cylindrical(p: &Vector3, a: &Vector3, r: f64, length: f64, spec: &RasterSpec,
             let n = around_count(spec.spacing_mm);
             check_count(axial.len(), n)?;
             let line = |l: usize, t: f64| {
-                let travel = if l % 2 == 0 { *a } else { -a };
+                let travel = if l.is_multiple_of(2) { *a } else { -a };
                 serpentine(l, axial.iter().map(|s| ray(*s, t, travel)).collect())
             };
             Ok(angles(n).enumerate().map(|(l, t)| line(l, t)).collect())
@@ -127,7 +127,7 @@ fn cylindrical(p: &Vector3, a: &Vector3, r: f64, length: f64, spec: &RasterSpec,
             let n = around_count(step);
             check_count(axial.len(), n)?;
             let line = |l: usize, s: f64| {
-                let sign = if l % 2 == 0 { 1.0 } else { -1.0 };
+                let sign = if l.is_multiple_of(2) { 1.0 } else { -1.0 };
                 let points = angles(n).map(|t| ray(s, t, a.cross(&radial(t)) * sign)).collect();
                 serpentine(l, points)
             };
@@ -139,7 +139,7 @@ fn cylindrical(p: &Vector3, a: &Vector3, r: f64, length: f64, spec: &RasterSpec,
 
 /// Every other line reversed (its travel direction already flipped).
 fn serpentine(line: usize, mut rays: Vec<GridRay>) -> Vec<GridRay> {
-    if line % 2 == 1 {
+    if !line.is_multiple_of(2) {
         rays.reverse();
     }
     rays

@@ -104,7 +104,13 @@ impl Surface {
     /// # Errors
     /// [`Error::Raster`] naming `mesh`, `view`, `center` or `size` for an empty or non-finite
     /// mesh, a zero view direction, a non-finite centre or a size not > 0.
-    pub fn mesh(mesh: &TriMesh, view: Vector3, center: Option<Vector3>, size_mm: Option<[f64; 2]>, travel: &super::Direction) -> Result<Self> {
+    pub fn mesh(
+        mesh: &TriMesh,
+        view: Vector3,
+        center: Option<Vector3>,
+        size_mm: Option<[f64; 2]>,
+        travel: &super::Direction,
+    ) -> Result<Self> {
         let caster = Raycaster::new(mesh).map_err(|e| Error::raster("mesh", e.to_string()))?;
         let view = view
             .try_normalize(1e-12)
