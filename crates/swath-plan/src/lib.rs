@@ -32,6 +32,7 @@ pub mod export;
 pub mod families;
 pub mod plan;
 pub mod preview;
+pub mod robot;
 pub mod script;
 
 pub use error::{Error, Result};

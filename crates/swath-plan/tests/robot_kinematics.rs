@@ -1,0 +1,144 @@
+//! Forward kinematics of the robot table against an independent implementation
+//! (tests/fk_reference.py: screw axes for the OPW arms, UR's DH table for the UR5e; numpy, run
+//! with $SWATH_PYTHON) and against the manufacturers' published figures; inverse kinematics
+//! round trips over random reachable poses; the reachability check's reasons and continuity.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use nalgebra::{Matrix4, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use swath_geom::Iso3;
+use swath_plan::robot::reach::{check_plan, ReachOptions, Unreachable};
+use swath_plan::robot::{Arm, ROBOTS};
+use swath_plan::ResolvedTarget;
+
+fn python_fk(robot: &str, joints: &[[f64; 6]]) -> Vec<Matrix4<f64>> {
+    let python = std::env::var("SWATH_PYTHON").expect("SWATH_PYTHON must name a python with numpy (./scripts/test sets it)");
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fk_reference.py");
+    let mut child = Command::new(python).arg(script).stdin(Stdio::piped()).stdout(Stdio::piped()).spawn().expect("python runs");
+    let request = serde_json::json!({ "robot": robot, "joints": joints });
+    child.stdin.take().expect("stdin").write_all(request.to_string().as_bytes()).expect("write");
+    let out = child.wait_with_output().expect("python ends");
+    assert!(out.status.success(), "fk_reference.py failed");
+    let rows: Vec<[[f64; 4]; 4]> = serde_json::from_slice(&out.stdout).expect("json");
+    rows.iter().map(|r| Matrix4::from_fn(|i, j| r[i][j])).collect()
+}
+
+fn random_joints(arm: &Arm, rng: &mut ChaCha8Rng) -> [f64; 6] {
+    arm.limits_rad().map(|[lo, hi]| rng.random_range(lo..hi))
+}
+
+fn deg(q: [f64; 6]) -> [f64; 6] {
+    q.map(f64::to_radians)
+}
+
+#[test]
+fn forward_kinematics_agrees_with_the_independent_script_to_1e6_mm() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    for spec in ROBOTS {
+        let arm = Arm::new(spec);
+        let mut joints: Vec<[f64; 6]> = (0..300).map(|_| random_joints(&arm, &mut rng)).collect();
+        joints.push([0.0; 6]);
+        let reference = python_fk(spec.name, &joints);
+        let mut worst_mm: f64 = 0.0;
+        let mut worst_rot: f64 = 0.0;
+        for (q, want) in joints.iter().zip(&reference) {
+            let got = arm.forward(q).expect("finite").to_homogeneous();
+            worst_mm = worst_mm.max((got.fixed_view::<3, 1>(0, 3) - want.fixed_view::<3, 1>(0, 3)).norm());
+            worst_rot = worst_rot.max((got.fixed_view::<3, 3>(0, 0) - want.fixed_view::<3, 3>(0, 0)).abs().max());
+        }
+        println!("{}: worst position {worst_mm:e} mm, worst rotation entry {worst_rot:e}", spec.name);
+        assert!(worst_mm < 1e-6, "{}: {worst_mm} mm", spec.name);
+        assert!(worst_rot < 1e-9, "{}: {worst_rot}", spec.name);
+    }
+}
+
+fn position(arm: &Arm, q_deg: [f64; 6]) -> Vector3<f64> {
+    arm.forward(&deg(q_deg)).expect("finite").translation.vector
+}
+
+fn assert_printed(got: Vector3<f64>, want: [f64; 3], step: f64) {
+    for (g, w) in got.iter().zip(want) {
+        assert!(((g / step).round() * step - w).abs() < 1e-9, "{got:?} vs printed {want:?}");
+    }
+}
+
+#[test]
+fn forward_kinematics_meets_the_datasheets() {
+    // KR 30-3 HOME (A2 −90°, A3 +90°): the flange 350 + 820 + 170 forward and 815 + 850 + 145
+    // up, by the dimension drawing; the reach to the wrist point is printed as 2033 mm.
+    let kr = Arm::named("kr30-3").expect("table");
+    assert_printed(position(&kr, [0.0, -90.0, 90.0, 0.0, 0.0, 0.0]), [1340.0, 0.0, 1810.0], 1.0);
+    let a3 = (145.0f64 / 820.0).atan().to_degrees();
+    let flange = kr.forward(&deg([0.0, 0.0, a3, 0.0, 0.0, 0.0])).expect("finite");
+    let wrist = flange.translation.vector - (flange.rotation * Vector3::z()) * 170.0;
+    assert_eq!(wrist.x.round(), 2033.0);
+    assert!((wrist.z - 815.0).abs() < 1e-9);
+    // IRB 2400/10 at its calibration position: tool0 at x 940, z 1455 mm.
+    let abb = Arm::named("irb2400-10").expect("table");
+    assert_printed(position(&abb, [0.0; 6]), [940.0, 0.0, 1455.0], 1.0);
+    // UR5e at all joints 0: (a2 + a3, −(d4 + d6), d1 − d5) of UR's table, printed to 0.1 mm.
+    let ur = Arm::named("ur5e").expect("table");
+    assert_printed(position(&ur, [0.0; 6]), [-817.2, -232.9, 62.8], 0.1);
+}
+
+fn angle_between(a: &Iso3, b: &Iso3) -> f64 {
+    (a.rotation.inverse() * b.rotation).angle()
+}
+
+#[test]
+fn inverse_kinematics_round_trips_over_random_reachable_poses() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    for spec in ROBOTS {
+        let arm = Arm::new(spec);
+        let (mut poses, mut solutions, mut worst_mm, mut worst_rad) = (0, 0, 0.0f64, 0.0f64);
+        while poses < 500 {
+            let q = random_joints(&arm, &mut rng);
+            if q[4].sin().abs() < 0.05 {
+                continue; // at the wrist singularity j4 and j6 are not unique
+            }
+            poses += 1;
+            let t = arm.forward(&q).expect("finite");
+            let all = arm.inverse(&t);
+            assert!(!all.is_empty(), "{}: no solution for {q:?}", spec.name);
+            let mut found_own = false;
+            for s in &all {
+                let back = arm.forward(s).expect("finite");
+                worst_mm = worst_mm.max((back.translation.vector - t.translation.vector).norm());
+                worst_rad = worst_rad.max(angle_between(&back, &t));
+                let same = s.iter().zip(&q).all(|(a, b)| ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs() < 1e-6);
+                found_own |= same;
+            }
+            assert!(found_own, "{}: the generating joints {q:?} are not among {all:?}", spec.name);
+            solutions += all.len();
+        }
+        println!("{}: {poses} poses, {solutions} solutions, worst {worst_mm:e} mm, {worst_rad:e} rad", spec.name);
+        assert!(worst_mm < 1e-6 && worst_rad < 1e-6, "{}: {worst_mm} mm {worst_rad} rad", spec.name);
+    }
+}
+
+fn target(base_from_tcp: Iso3) -> ResolvedTarget {
+    ResolvedTarget { base_from_tcp, profiles: 0, speed_mm_s: None, tool: None }
+}
+
+#[test]
+fn the_check_names_every_unreachable_target_and_its_reason() {
+    let kr = Arm::named("kr30-3").expect("table");
+    let home = kr.forward(&deg([0.0, -90.0, 90.0, 0.0, 45.0, 0.0])).expect("finite");
+    let far = Iso3::translation(3000.0, 0.0, 1000.0) * home.rotation;
+    let singular = kr.forward(&deg([0.0, -90.0, 90.0, 0.0, 1.0, 0.0])).expect("finite");
+    let targets = [target(home), target(far), target(singular)];
+    let report = check_plan(&kr, &targets, &ReachOptions::default());
+    println!("{}", serde_json::to_string_pretty(&report).expect("json"));
+    assert!(!report.all_reachable);
+    let reasons: Vec<(usize, &Unreachable)> = report.unreachable.iter().map(|u| (u.index, &u.detail)).collect();
+    assert_eq!(reasons[0], (1, &Unreachable::OutOfReach));
+    assert_eq!(reasons[1].0, 2);
+    assert!(matches!(reasons[1].1, Unreachable::WristSingularity { .. }), "{reasons:?}");
+    let q0 = report.targets[0].joints_deg.expect("reachable");
+    for (got, want) in q0.iter().zip([0.0, -90.0, 90.0, 0.0, 45.0, 0.0]) {
+        assert!((got - want).abs() < 1e-6, "{q0:?}");
+    }
+}
