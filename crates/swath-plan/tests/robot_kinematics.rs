@@ -125,20 +125,78 @@ fn target(base_from_tcp: Iso3) -> ResolvedTarget {
 
 #[test]
 fn the_check_names_every_unreachable_target_and_its_reason() {
+    // Near full stretch (A3 = 13°, 3° past the stretched 9.97°) the two elbow solutions nearly
+    // coincide and the shoulder-back ones are out of reach (the wrist is 1.9 m out, the arm
+    // reaches 1683 mm from the shoulder, which is then 350 mm behind the base axis): every
+    // solution keeps j5 near the generating one, up to the sign of a wrist flip.
     let kr = Arm::named("kr30-3").expect("table");
-    let home = kr.forward(&deg([0.0, -90.0, 90.0, 0.0, 45.0, 0.0])).expect("finite");
+    let pose = |q| kr.forward(&deg(q)).expect("finite");
+    let home = pose([0.0, -90.0, 90.0, 0.0, 45.0, 0.0]);
     let far = Iso3::translation(3000.0, 0.0, 1000.0) * home.rotation;
-    let singular = kr.forward(&deg([0.0, -90.0, 90.0, 0.0, 1.0, 0.0])).expect("finite");
-    let targets = [target(home), target(far), target(singular)];
+    let singular = pose([0.0, -45.0, 13.0, 0.0, 1.0, 0.0]);
+    let limit = pose([0.0, -45.0, 13.0, 0.0, 130.0, 0.0]);
+    let targets = [target(home), target(far), target(singular), target(limit)];
     let report = check_plan(&kr, &targets, &ReachOptions::default());
     println!("{}", serde_json::to_string_pretty(&report).expect("json"));
     assert!(!report.all_reachable);
     let reasons: Vec<(usize, &Unreachable)> = report.unreachable.iter().map(|u| (u.index, &u.detail)).collect();
+    assert_eq!(reasons.len(), 3, "{reasons:?}");
     assert_eq!(reasons[0], (1, &Unreachable::OutOfReach));
     assert_eq!(reasons[1].0, 2);
     assert!(matches!(reasons[1].1, Unreachable::WristSingularity { .. }), "{reasons:?}");
+    assert_eq!(reasons[2].0, 3);
+    assert!(matches!(reasons[2].1, Unreachable::JointLimit { joint: 5, .. }), "{reasons:?}");
     let q0 = report.targets[0].joints_deg.expect("reachable");
     for (got, want) in q0.iter().zip([0.0, -90.0, 90.0, 0.0, 45.0, 0.0]) {
         assert!((got - want).abs() < 1e-6, "{q0:?}");
     }
+}
+
+#[test]
+fn the_configuration_stays_continuous_along_a_smooth_path() {
+    // A smooth joint path away from the singularity: the check must pick, at every target, the
+    // joints that generated it (the nearest solution to the one before), with no flip.
+    let kr = Arm::named("kr30-3").expect("table");
+    let (from, to) = ([0.0, -90.0, 90.0, 0.0, 45.0, 0.0], [70.0, -60.0, 110.0, 150.0, 60.0, -200.0]);
+    let path: Vec<[f64; 6]> = (0..=40).map(|i| std::array::from_fn(|j| from[j] + (to[j] - from[j]) * f64::from(i) / 40.0)).collect();
+    let targets: Vec<ResolvedTarget> = path.iter().map(|q| target(kr.forward(&deg(*q)).expect("finite"))).collect();
+    let report = check_plan(&kr, &targets, &ReachOptions::default());
+    assert!(report.all_reachable && report.flips.is_empty(), "{:?}", report.flips);
+    for (t, q) in report.targets.iter().zip(&path) {
+        let got = t.joints_deg.expect("reachable");
+        assert!(got.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-6), "target {}: {got:?} vs {q:?}", t.index);
+    }
+}
+
+#[test]
+fn a_wrist_flip_is_reported() {
+    // j5 +30° then −30° at the same arm pose: the nearest solution crosses j5 = 0 (60° on j5;
+    // the other wrist solution would turn j4 and j6 by 180°).
+    let kr = Arm::named("kr30-3").expect("table");
+    let a = kr.forward(&deg([0.0, -90.0, 90.0, 0.0, 30.0, 0.0])).expect("finite");
+    let b = kr.forward(&deg([0.0, -90.0, 90.0, 0.0, -30.0, 0.0])).expect("finite");
+    let report = check_plan(&kr, &[target(a), target(b)], &ReachOptions::default());
+    assert!(report.all_reachable);
+    assert_eq!(report.flips.len(), 1, "{:?}", report.flips);
+    let f = &report.flips[0];
+    assert_eq!((f.from, f.to, f.joint, f.wrist_flip), (0, 1, 5, true));
+    assert!((f.jump_deg - 60.0).abs() < 1e-6, "{f:?}");
+}
+
+#[test]
+fn the_tool_and_the_robot_base_enter_the_flange_pose() {
+    // A tool 200 mm along the flange's z and a robot standing at x = 500 in the plan's frame:
+    // the flange must come out where the independent arithmetic puts it.
+    let kr = Arm::named("kr30-3").expect("table");
+    let q = [10.0, -80.0, 95.0, 20.0, 40.0, 30.0];
+    let robot_from_flange = kr.forward(&deg(q)).expect("finite");
+    let flange_from_tcp = Iso3::translation(0.0, 0.0, 200.0);
+    let base_from_robot = Iso3::translation(500.0, 0.0, 0.0);
+    let base_from_tcp = base_from_robot * robot_from_flange * flange_from_tcp;
+    let tool = swath_plan::ResolvedTool { name: "scanner".into(), flange_from_tcp, mass_kg: None };
+    let t = ResolvedTarget { base_from_tcp, profiles: 0, speed_mm_s: None, tool: Some(tool) };
+    let options = ReachOptions { base_from_robot, ..ReachOptions::default() };
+    let report = check_plan(&kr, &[t], &options);
+    let got = report.targets[0].joints_deg.expect("reachable");
+    assert!(got.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6), "{got:?}");
 }
