@@ -20,6 +20,7 @@ pub mod modbus;
 pub mod normals;
 pub mod obstacles;
 pub mod plan;
+pub mod plan_check;
 pub mod pose;
 pub mod register;
 pub mod register_cad;

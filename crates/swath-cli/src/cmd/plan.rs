@@ -24,6 +24,9 @@ pub enum PlanCommand {
     /// Write a plan (PLAN.json) as a robot program: krl (.src + .dat), rapid (.mod), urscript
     /// (.script), fanuc (.ls) or csv.
     Export(ExportArgs),
+    /// Check that the robot reaches every target (inverse kinematics, joint limits, wrist
+    /// singularity, continuity): unreachable targets listed with the reason; exit 3 if any.
+    Check(super::plan_check::CheckArgs),
 }
 
 /// Arguments of `swath plan script`.
@@ -79,6 +82,7 @@ pub fn run(command: &PlanCommand, json: bool) -> Result<()> {
     match command {
         PlanCommand::Script(args) => script(args, json),
         PlanCommand::Export(args) => export_plan(args, json),
+        PlanCommand::Check(args) => super::plan_check::run(args, json),
     }
 }
 
