@@ -38,7 +38,10 @@ fn a_reachable_plan_exits_0_and_its_joints_reproduce_every_pose() {
     for (robot, joints_deg) in [
         ("kr30-3", [[0.0, -90.0, 90.0, 0.0, 45.0, 0.0], [20.0, -70.0, 100.0, 30.0, 60.0, -40.0], [-30.0, -50.0, 80.0, -60.0, -50.0, 90.0]]),
         ("irb2400-10", [[0.0, 0.0, 0.0, 0.0, 45.0, 0.0], [30.0, 20.0, -10.0, 40.0, 70.0, 10.0], [-40.0, 10.0, 30.0, -20.0, -60.0, 50.0]]),
-        ("ur5e", [[0.0, -90.0, 90.0, -90.0, -90.0, 0.0], [30.0, -100.0, 80.0, -70.0, -80.0, 20.0], [60.0, -80.0, 100.0, -100.0, -60.0, 40.0]]),
+        (
+            "ur5e",
+            [[0.0, -90.0, 90.0, -90.0, -90.0, 0.0], [30.0, -100.0, 80.0, -70.0, -80.0, 20.0], [60.0, -80.0, 100.0, -100.0, -60.0, 40.0]],
+        ),
     ] {
         let q: Vec<[f64; 6]> = joints_deg.iter().map(|q| q.map(f64::to_radians)).collect();
         let poses = python_fk(robot, &q);
@@ -52,7 +55,8 @@ fn a_reachable_plan_exits_0_and_its_joints_reproduce_every_pose() {
         let back = python_fk(robot, &chosen);
         for (want, got) in poses.iter().zip(&back) {
             let worst = (0..3).map(|r| (want[r][3] - got[r][3]).abs()).fold(0.0, f64::max);
-            let worst_rot = (0..3).flat_map(|r| (0..3).map(move |c| (r, c))).map(|(r, c)| (want[r][c] - got[r][c]).abs()).fold(0.0, f64::max);
+            let worst_rot =
+                (0..3).flat_map(|r| (0..3).map(move |c| (r, c))).map(|(r, c)| (want[r][c] - got[r][c]).abs()).fold(0.0, f64::max);
             assert!(worst < 1e-6 && worst_rot < 1e-9, "{robot}: {worst} mm, {worst_rot}");
         }
     }

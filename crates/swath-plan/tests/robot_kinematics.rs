@@ -108,7 +108,10 @@ fn inverse_kinematics_round_trips_over_random_reachable_poses() {
                 let back = arm.forward(s).expect("finite");
                 worst_mm = worst_mm.max((back.translation.vector - t.translation.vector).norm());
                 worst_rad = worst_rad.max(angle_between(&back, &t));
-                let same = s.iter().zip(&q).all(|(a, b)| ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs() < 1e-6);
+                let same = s
+                    .iter()
+                    .zip(&q)
+                    .all(|(a, b)| ((a - b + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs() < 1e-6);
                 found_own |= same;
             }
             assert!(found_own, "{}: the generating joints {q:?} are not among {all:?}", spec.name);

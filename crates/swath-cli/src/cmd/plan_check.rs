@@ -53,7 +53,14 @@ pub fn run(args: &CheckArgs, json: bool) -> Result<()> {
     } else {
         summary(&report).print();
         for f in &report.flips {
-            println!("flip between targets {} and {}: j{} moves {:.1}°{}", f.from, f.to, f.joint, f.jump_deg, if f.wrist_flip { " (wrist flip)" } else { "" });
+            println!(
+                "flip between targets {} and {}: j{} moves {:.1}°{}",
+                f.from,
+                f.to,
+                f.joint,
+                f.jump_deg,
+                if f.wrist_flip { " (wrist flip)" } else { "" }
+            );
         }
     }
     if !report.all_reachable {
@@ -84,7 +91,13 @@ fn kuka_pose(text: &str) -> Result<swath::geom::Iso3> {
     let values: Vec<f64> = text
         .split(',')
         .enumerate()
-        .map(|(i, v)| v.trim().parse::<f64>().ok().filter(|v| v.is_finite()).with_context(|| format!("value {} ({:?}) is not a finite number", i + 1, v.trim())))
+        .map(|(i, v)| {
+            v.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .with_context(|| format!("value {} ({:?}) is not a finite number", i + 1, v.trim()))
+        })
         .collect::<Result<_>>()?;
     let xyzabc: [f64; 6] = values.try_into().map_err(|v: Vec<f64>| anyhow::anyhow!("needs 6 values X,Y,Z,A,B,C, got {}", v.len()))?;
     Ok(swath::geom::pose::iso_from_kuka(xyzabc))

@@ -131,7 +131,13 @@ pub fn check_plan(arm: &Arm, targets: &[ResolvedTarget], options: &ReachOptions)
     let robot_from_base = options.base_from_robot.inverse();
     let mut previous: Option<(usize, [f64; 6])> = None;
     let home = arm.spec.home_deg.map(f64::to_radians);
-    let mut report = ReachReport { robot: arm.spec.name.to_string(), all_reachable: true, targets: Vec::new(), unreachable: Vec::new(), flips: Vec::new() };
+    let mut report = ReachReport {
+        robot: arm.spec.name.to_string(),
+        all_reachable: true,
+        targets: Vec::new(),
+        unreachable: Vec::new(),
+        flips: Vec::new(),
+    };
     for (index, target) in targets.iter().enumerate() {
         let tcp_from_flange = target.tool.as_ref().map_or(Iso3::identity(), |t| t.flange_from_tcp.inverse());
         let robot_from_flange = robot_from_base * target.base_from_tcp * tcp_from_flange;
@@ -203,7 +209,11 @@ fn nearest_limit(raw: &[[f64; 6]], limits: &[[f64; 2]; 6]) -> Unreachable {
     }
     let (_, joint, angle) = best;
     let [lo, hi] = limits[joint];
-    Unreachable::JointLimit { joint: joint + 1, angle_deg: angle.to_degrees(), range_deg: [lo.to_degrees().round(), hi.to_degrees().round()] }
+    Unreachable::JointLimit {
+        joint: joint + 1,
+        angle_deg: angle.to_degrees(),
+        range_deg: [lo.to_degrees().round(), hi.to_degrees().round()],
+    }
 }
 
 /// Total violation of a solution (rad, after the best whole-turn shift of each joint) and its

@@ -6,8 +6,8 @@
 //! base and tool0 frames).
 
 use nalgebra::Matrix4;
-use swath_geom::Iso3;
 use swath_geom::pose::iso_from_matrix;
+use swath_geom::Iso3;
 
 use super::table::UrDhMm;
 
