@@ -54,8 +54,9 @@ impl Arm {
         }
     }
 
-    /// Every joint solution (rad, each joint in (−π, π], limits not applied) that puts the
-    /// flange at `robot_from_flange` (mm); empty when the pose is out of reach.
+    /// Every joint solution (rad, as the solver gives them; limits not applied, whole turns
+    /// not tried) that puts the flange at `robot_from_flange` (mm); empty when the pose is out
+    /// of reach.
     pub fn inverse(&self, robot_from_flange: &Iso3) -> Vec<[f64; 6]> {
         match &self.solver {
             Solver::Opw(s) => opw::inverse(s, robot_from_flange),

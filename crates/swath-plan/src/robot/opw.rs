@@ -34,7 +34,7 @@ pub fn forward(solver: &OPWKinematics, q: &[f64; 6]) -> Option<Iso3> {
     solver.try_forward(q).ok().map(|p| iso_from_pose(&p))
 }
 
-/// Every joint solution (rad, each joint in (−π, π]) that puts the flange at
+/// Every joint solution (rad, as rs-opw gives them) that puts the flange at
 /// `robot_from_flange` (mm); empty when out of reach.
 pub fn inverse(solver: &OPWKinematics, robot_from_flange: &Iso3) -> Vec<[f64; 6]> {
     match pose_from_iso(robot_from_flange) {

@@ -209,11 +209,12 @@ fn nearest_limit(raw: &[[f64; 6]], limits: &[[f64; 2]; 6]) -> Unreachable {
     }
     let (_, joint, angle) = best;
     let [lo, hi] = limits[joint];
-    Unreachable::JointLimit {
-        joint: joint + 1,
-        angle_deg: angle.to_degrees(),
-        range_deg: [lo.to_degrees().round(), hi.to_degrees().round()],
-    }
+    Unreachable::JointLimit { joint: joint + 1, angle_deg: angle.to_degrees(), range_deg: [micro(lo.to_degrees()), micro(hi.to_degrees())] }
+}
+
+/// `v` rounded to 1e-6 (a limit back from radians prints as the table wrote it).
+fn micro(v: f64) -> f64 {
+    (v * 1e6).round() / 1e6
 }
 
 /// Total violation of a solution (rad, after the best whole-turn shift of each joint) and its
