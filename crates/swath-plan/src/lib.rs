@@ -35,6 +35,7 @@ pub mod families;
 pub mod plan;
 pub mod preview;
 pub mod raster;
+pub mod robot;
 pub mod script;
 
 pub use error::{Error, Result};

@@ -27,6 +27,9 @@ pub enum PlanCommand {
     /// A raster tool path over a plane, a cylinder or a mesh (the NDE system): grid points
     /// projected by ray casting, tool z into the surface, serpentine; misses skipped and listed.
     Raster(Box<crate::cmd::plan_raster::RasterArgs>),
+    /// Check that the robot reaches every target (inverse kinematics, joint limits, wrist
+    /// singularity, continuity): unreachable targets listed with the reason; exit 3 if any.
+    Check(super::plan_check::CheckArgs),
 }
 
 /// Arguments of `swath plan script`.
@@ -83,6 +86,7 @@ pub fn run(command: &PlanCommand, json: bool) -> Result<()> {
         PlanCommand::Script(args) => script(args, json),
         PlanCommand::Export(args) => export_plan(args, json),
         PlanCommand::Raster(args) => crate::cmd::plan_raster::run(args, json),
+        PlanCommand::Check(args) => super::plan_check::run(args, json),
     }
 }
 
