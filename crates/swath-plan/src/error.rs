@@ -39,6 +39,17 @@ pub enum Error {
         /// What is missing and how to give it.
         message: String,
     },
+    /// A field of a tool-path input (seams.json, a part measurement) or an option that cannot
+    /// be used, e.g. `seams[0].normals[3]`.
+    #[error("{input}: {field}: {message}")]
+    Input {
+        /// Which input: `seams.json`, `measurement`, `options`.
+        input: &'static str,
+        /// The field's JSON path or the option's name.
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
 }
 
 impl Error {

@@ -9,6 +9,8 @@
 //!   (swath-geom's parsing). Errors name the line and the column.
 //! * [`Plan`] is PLAN.json: targets `base_from_tcp` (4×4 rows, base frame, mm), the profiles
 //!   taken on the move into each, the speed (mm/s) and the tool (`flange_from_tcp`, mm).
+//! * [`weld`] turns detected seams into torch paths, [`polish`] a part's measured rim into a
+//!   polishing path (both PLAN.json, with a role per target).
 //! * [`export`] writes a plan as KUKA KRL, ABB RAPID, URScript, FANUC TP or CSV.
 //! * [`preview`] builds a picture's geometry: a dot at every scanner position, an arrow where it
 //!   looks.
@@ -30,9 +32,12 @@ pub mod error;
 pub mod expand;
 pub mod export;
 pub mod families;
+pub mod path_target;
 pub mod plan;
+pub mod polish;
 pub mod preview;
 pub mod script;
+pub mod weld;
 
 pub use error::{Error, Result};
 pub use expand::plan_from_script;

@@ -20,6 +20,8 @@ pub mod modbus;
 pub mod normals;
 pub mod obstacles;
 pub mod plan;
+pub mod plan_polish;
+pub mod plan_weld;
 pub mod pose;
 pub mod register;
 pub mod register_cad;

@@ -24,6 +24,12 @@ pub enum PlanCommand {
     /// Write a plan (PLAN.json) as a robot program: krl (.src + .dat), rapid (.mod), urscript
     /// (.script), fanuc (.ls) or csv.
     Export(ExportArgs),
+    /// A torch path per seam of `swath seams --json`: approach, the torch at every seam point
+    /// (frame from the two surface normals, work and travel angles), retreat (docs/trajectory.md).
+    Weld(crate::cmd::plan_weld::WeldArgs),
+    /// A polishing path round a measured rim (`swath measure part --json`): the tool's centre
+    /// radius − offset outward, at the rim height, clockwise (docs/trajectory.md).
+    Polish(crate::cmd::plan_polish::PolishArgs),
 }
 
 /// Arguments of `swath plan script`.
@@ -79,6 +85,8 @@ pub fn run(command: &PlanCommand, json: bool) -> Result<()> {
     match command {
         PlanCommand::Script(args) => script(args, json),
         PlanCommand::Export(args) => export_plan(args, json),
+        PlanCommand::Weld(args) => crate::cmd::plan_weld::weld(args, json),
+        PlanCommand::Polish(args) => crate::cmd::plan_polish::polish(args, json),
     }
 }
 

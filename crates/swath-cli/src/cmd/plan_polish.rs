@@ -1,0 +1,77 @@
+//! `swath plan polish MEASUREMENT.json --tool-radius MM`: the tool held against the measured
+//! rim, clockwise; `--json` prints PLAN.json with a role per target.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use swath::plan::path_target::Role;
+use swath::plan::polish::input::read_part;
+use swath::plan::polish::{polish_plan, PolishOptions};
+
+use crate::cmd::plan_weld::{role_count, ToolArgs};
+use crate::output::{print_json, Table};
+
+/// Arguments of `swath plan polish`.
+#[derive(Debug, clap::Args)]
+pub struct PolishArgs {
+    /// The measurement: what `swath measure part --json` printed (one part or `{"parts": …}`).
+    measurement: PathBuf,
+    /// Tool (disc) radius, mm.
+    #[arg(long)]
+    tool_radius: f64,
+    /// How far the tool presses into the rim, mm: its centre is radius − offset from the rim.
+    #[arg(long, default_value_t = 0.5)]
+    contact_offset: f64,
+    /// Which part of a `{"parts": [...]}` file, from 1 (default: the first that is not the board).
+    #[arg(long)]
+    part: Option<usize>,
+    /// Approach and retreat: this much further outward than the first contact, mm (0: none).
+    #[arg(long, default_value_t = 20.0)]
+    approach: f64,
+    /// Speed along the rim, mm/s.
+    #[arg(long, default_value_t = 20.0)]
+    speed: f64,
+    /// Speed of the approach, the move onto the rim and the retreat, mm/s.
+    #[arg(long, default_value_t = 100.0)]
+    approach_speed: f64,
+    /// Largest turn between two centres rolling round a corner, degrees.
+    #[arg(long, default_value_t = 5.0)]
+    max_turn: f64,
+    #[command(flatten)]
+    tool: ToolArgs,
+}
+
+/// Runs `swath plan polish`.
+pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
+    let name = args.measurement.display().to_string();
+    let text = std::fs::read_to_string(&args.measurement).with_context(|| format!("cannot read {name}"))?;
+    let (number, rim) = read_part(&text, args.part).with_context(|| name.clone())?;
+    let options = PolishOptions {
+        tool_radius_mm: args.tool_radius,
+        contact_offset_mm: args.contact_offset,
+        max_turn_rad: args.max_turn.to_radians(),
+        approach_mm: args.approach,
+        speed_mm_s: args.speed,
+        approach_speed_mm_s: args.approach_speed,
+        tool: args.tool.tool("polisher")?,
+    };
+    let plan = polish_plan(number, &rim, &options).with_context(|| name.clone())?;
+    plan.plan().resolve()?;
+    if json {
+        print_json(&serde_json::to_value(&plan)?);
+        return Ok(());
+    }
+    let mut t = Table::new(&["part", "border points", "contacts", "centre distance mm", "rim height mm", "targets", "gouging", "worst overcut mm"]);
+    t.row(&[
+        plan.part.to_string(),
+        plan.border_points.to_string(),
+        role_count(&plan.targets, Role::Polish).to_string(),
+        format!("{:.3}", plan.centre_distance_mm),
+        format!("{:.3}", plan.rim_height_mm),
+        plan.targets.len().to_string(),
+        plan.gouging.to_string(),
+        format!("{:.3}", plan.worst_overcut_mm),
+    ]);
+    t.print();
+    Ok(())
+}
