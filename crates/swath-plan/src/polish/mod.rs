@@ -7,9 +7,9 @@
 pub mod input;
 pub mod offset;
 
-use nalgebra::Translation3;
+use nalgebra::{Quaternion, Translation3};
 use serde::Serialize;
-use swath_geom::{Iso3, UnitQuat, Vector3};
+use swath_geom::{Iso3, UnitQuat};
 
 use crate::error::{Error, Result};
 use crate::path_target::{plan_of, PathTarget, Role};
@@ -113,7 +113,7 @@ pub fn polish_plan(number: usize, rim: &PartRim, options: &PolishOptions) -> Res
 /// The tool at centre `c` (mm) and height `h` (mm): axis vertical pointing down (z = −z of the
 /// frame), x along +x, y = z × x = −y — one orientation all round, so the wrist never winds up.
 fn tool_pose(c: [f64; 2], h: f64) -> Iso3 {
-    let down = UnitQuat::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+    let down = UnitQuat::new_unchecked(Quaternion::new(0.0, 1.0, 0.0, 0.0)); // Rx(180°), exactly
     Iso3::from_parts(Translation3::new(c[0], c[1], h), down)
 }
 
