@@ -18,7 +18,8 @@ fn options() -> PolishOptions {
     PolishOptions {
         tool_radius_mm: R,
         contact_offset_mm: OFFSET,
-        max_turn_rad: 5f64.to_radians(),
+        normal_window_mm: 0.0,
+        chord_tolerance_mm: 0.01,
         approach_mm: 20.0,
         speed_mm_s: 20.0,
         approach_speed_mm_s: 100.0,
@@ -64,34 +65,26 @@ fn disc_every_centre_r_minus_offset_from_the_circle_clockwise_at_rim_height() {
     assert_eq!((first.role, last.role), (Role::Approach, Role::Retreat));
     let a = xyz(first);
     assert!(((a[0] - o[0]).hypot(a[1] - o[1]) - (r + D + 20.0)).abs() < 1e-9, "approach 20 mm further out");
-    assert_eq!(plan.gouging, 0);
+    assert_eq!(plan.pushed, 0);
 }
 
 #[test]
-fn jittered_disc_centres_where_the_chord_bisectors_put_them() {
-    // Uneven spacing (2° ± up to 1.2°): a vertex's normal is the bisector of its two chords'
-    // normals, at (θ₋ + 2θ + θ₊)/4, off the radius by ε = (θ₋ + θ₊ − 2θ)/4, so the centre is
-    // √(r² + d² + 2rd cos ε) − r from the circle — computed here from the angles alone.
+fn jittered_disc_centres_between_the_circle_and_its_chords() {
+    // Uneven spacing (2° ± up to 1.2°). The rim polygon lies inside the circle, within the
+    // largest sagitta r(1 − cos(Δmax/2)) of it, and every centre is d from the polygon: so its
+    // distance to the circle is in [d − sagitta, d].
     let (o, r) = ([0.0, 0.0], 100.0);
     let angles: Vec<f64> =
         (0..180).map(|k| -2.0 * f64::from(k) + if k % 2 == 0 { 0.6 } else { -0.6 } * f64::from(k % 3)).map(f64::to_radians).collect();
+    let n = angles.len();
+    let widest = (0..n).map(|k| (angles[k] - angles[(k + 1) % n]).rem_euclid(TAU)).fold(0.0, f64::max);
+    let sagitta = r * (1.0 - (0.5 * widest).cos());
     let border: Vec<[f64; 2]> = angles.iter().map(|a| [r * a.cos(), r * a.sin()]).collect();
     let plan = polish_plan(1, &PartRim { center: o, border, border_height_mm: 5.0 }, &options()).expect("plan");
-    let n = angles.len();
-    let (mut worst_model, mut worst_d) = (0.0_f64, 0.0_f64);
-    for t in polish_targets(&plan.targets) {
-        let k = t.point.expect("point");
-        let (prev, next) = (angles[(k + n - 1) % n], angles[(k + 1) % n]);
-        let next = if k + 1 == n { next - TAU } else { next };
-        let prev = if k == 0 { prev + TAU } else { prev };
-        let eps = (prev + next - 2.0 * angles[k]) / 4.0;
-        let expected = (r * r + D * D + 2.0 * r * D * eps.cos()).sqrt() - r;
-        let got = xyz(t)[0].hypot(xyz(t)[1]) - r;
-        worst_model = worst_model.max((got - expected).abs());
-        worst_d = worst_d.max((got - D).abs());
-    }
-    assert!(worst_model < 1e-9, "against the bisector model: {worst_model} mm");
-    assert!(worst_d < 2.5e-3 && worst_d > 1e-3, "the price of uneven spacing, measured 0.00195 mm: {worst_d}");
+    let gaps: Vec<f64> = polish_targets(&plan.targets).iter().map(|t| xyz(t)[0].hypot(xyz(t)[1]) - r).collect();
+    let (lo, hi) = gaps.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), g| (a.min(*g), b.max(*g)));
+    assert!(lo >= D - sagitta - 1e-9 && hi <= D + 1e-9, "[{lo}, {hi}] against [{}, {D}]", D - sagitta);
+    assert!(plan.worst_distance_error_mm < 1e-9);
 }
 
 #[test]
@@ -112,11 +105,11 @@ fn rectangle_every_centre_and_every_chord_r_minus_offset_from_the_true_rim() {
     }
     let plan = polish_plan(1, &PartRim { center: o, border: border.clone(), border_height_mm: h }, &options()).expect("plan");
     let contacts = polish_targets(&plan.targets);
-    assert_eq!(plan.contacts, border.len() - 4 + 4 * 19, "each corner rolled in 18 steps of 5°");
+    assert!(plan.contacts > border.len() + 4 * 8, "each corner rolled: {} contacts", plan.contacts);
     let worst = contacts.iter().map(|t| (dist(xyz(t)) - D).abs()).fold(0.0, f64::max);
     assert!(worst < 1e-9, "centre distance error {worst} mm");
-    // Between centres the tool moves straight: at most d(1 − cos 2.5°) closer.
-    let sag = D * (1.0 - 2.5f64.to_radians().cos());
+    // Between centres the tool moves straight: at most the chord tolerance closer.
+    let sag = 0.01;
     for w in contacts.windows(2) {
         let (p, q) = (xyz(w[0]), xyz(w[1]));
         let mid = dist([0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.0]);
@@ -126,15 +119,27 @@ fn rectangle_every_centre_and_every_chord_r_minus_offset_from_the_true_rim() {
     let (turn, monotone) = total_turn(&pts, o);
     assert!(monotone && (turn + TAU).abs() < 1e-9, "once round clockwise: {turn}");
     assert!(contacts.iter().all(|t| xyz(t)[2] == h));
-    assert_eq!(plan.gouging, 0);
+    assert_eq!(plan.pushed, 0);
 }
 
 #[test]
-fn concave_notch_narrower_than_the_tool_is_reported_as_gouging() {
+fn concave_notch_narrower_than_the_tool_is_bridged_and_reported() {
     // A 100 × 100 square (clockwise) with a 10 mm wide, 20 mm deep notch in its top edge.
     let border = vec![[0.0, 0.0], [0.0, 100.0], [45.0, 100.0], [45.0, 80.0], [55.0, 80.0], [55.0, 100.0], [100.0, 100.0], [100.0, 0.0]];
     let plan = polish_plan(1, &PartRim { center: [50.0, 50.0], border, border_height_mm: 3.0 }, &options()).expect("plan");
-    assert!(plan.gouging > 0 && plan.worst_overcut_mm > 1.0, "{} {}", plan.gouging, plan.worst_overcut_mm);
+    assert!(plan.pushed >= 4 && plan.worst_push_mm > 19.0, "{} {}", plan.pushed, plan.worst_push_mm);
+    // Never deeper than the offset: every centre d from the whole rim (the true square with its
+    // notch, the distance by brute force over its edges).
+    let edges = [[0.0, 0.0, 0.0, 100.0], [0.0, 100.0, 45.0, 100.0], [45.0, 100.0, 45.0, 80.0], [45.0, 80.0, 55.0, 80.0], [55.0, 80.0, 55.0, 100.0], [55.0, 100.0, 100.0, 100.0], [100.0, 100.0, 100.0, 0.0], [100.0, 0.0, 0.0, 0.0]];
+    for t in polish_targets(&plan.targets) {
+        let c = xyz(t);
+        let d = edges.iter().map(|e: &[f64; 4]| {
+            let (ex, ey) = (e[2] - e[0], e[3] - e[1]);
+            let s = (((c[0] - e[0]) * ex + (c[1] - e[1]) * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
+            (c[0] - e[0] - s * ex).hypot(c[1] - e[1] - s * ey)
+        }).fold(f64::INFINITY, f64::min);
+        assert!((d - D).abs() < 1e-9, "centre {c:?} at {d} mm");
+    }
 }
 
 #[test]

@@ -34,9 +34,13 @@ pub struct PolishArgs {
     /// Speed of the approach, the move onto the rim and the retreat, mm/s.
     #[arg(long, default_value_t = 100.0)]
     approach_speed: f64,
-    /// Largest turn between two centres rolling round a corner, degrees.
-    #[arg(long, default_value_t = 5.0)]
-    max_turn: f64,
+    /// Arc length either side of a border point over which its normal is taken, mm (0: its
+    /// neighbours; a measured rim is jagged at its cell size).
+    #[arg(long, default_value_t = 2.0)]
+    normal_window: f64,
+    /// The straight moves between centres stay within this of radius − offset from the rim, mm.
+    #[arg(long, default_value_t = 0.01)]
+    chord_tolerance: f64,
     #[command(flatten)]
     tool: ToolArgs,
 }
@@ -49,7 +53,8 @@ pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
     let options = PolishOptions {
         tool_radius_mm: args.tool_radius,
         contact_offset_mm: args.contact_offset,
-        max_turn_rad: args.max_turn.to_radians(),
+        normal_window_mm: args.normal_window,
+        chord_tolerance_mm: args.chord_tolerance,
         approach_mm: args.approach,
         speed_mm_s: args.speed,
         approach_speed_mm_s: args.approach_speed,
@@ -61,7 +66,7 @@ pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
         print_json(&serde_json::to_value(&plan)?);
         return Ok(());
     }
-    let mut t = Table::new(&["part", "border points", "contacts", "centre distance mm", "rim height mm", "targets", "gouging", "worst overcut mm"]);
+    let mut t = Table::new(&["part", "border points", "contacts", "centre distance mm", "rim height mm", "targets", "pushed out", "worst push mm"]);
     t.row(&[
         plan.part.to_string(),
         plan.border_points.to_string(),
@@ -69,8 +74,8 @@ pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
         format!("{:.3}", plan.centre_distance_mm),
         format!("{:.3}", plan.rim_height_mm),
         plan.targets.len().to_string(),
-        plan.gouging.to_string(),
-        format!("{:.3}", plan.worst_overcut_mm),
+        plan.pushed.to_string(),
+        format!("{:.3}", plan.worst_push_mm),
     ]);
     t.print();
     Ok(())

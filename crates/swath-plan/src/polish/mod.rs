@@ -1,6 +1,7 @@
 //! Polishing paths from a part measurement (docs/trajectory.md, "Polishing paths"): a disc or
 //! cylinder tool of radius R, its axis vertical, held against the rim at the rim height — its
-//! centre R − contact offset outward from the rim along the border's 2D normal ([`offset`]) —
+//! centre R − contact offset outward from the rim along the border's 2D normal, and from the
+//! whole rim polygon ([`offset`]) —
 //! around the border in its clockwise order, back to the first contact; an approach and a
 //! retreat further outward. The measurement's frame (x, y on the support, z height), mm, mm/s.
 
@@ -15,18 +16,21 @@ use crate::error::{Error, Result};
 use crate::path_target::{plan_of, PathTarget, Role};
 use crate::plan::{Plan, Target, Tool};
 use input::PartRim;
-use offset::{clean_border, contacts, distance_to_border, Contact};
+use offset::{clean_border, contacts, distance_to_border, Contact, ContactRule};
 
 /// How to polish: the tool's radius and how far it presses into the rim (mm), the largest turn
-/// between centres rolling round a corner (rad), approach distance (mm), speeds (mm/s), the tool.
+/// the normal's window and chord tolerance (mm), approach distance (mm), speeds (mm/s), the tool.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PolishOptions {
     /// Tool (disc) radius R, mm, > 0.
     pub tool_radius_mm: f64,
     /// Contact offset δ, mm, 0 ≤ δ < R: the tool centre is R − δ from the rim.
     pub contact_offset_mm: f64,
-    /// The largest turn of the normal between two centres at a corner, rad (> 0).
-    pub max_turn_rad: f64,
+    /// Arc length either side of a border point over which its normal is taken, mm (≥ 0; 0:
+    /// its two neighbours). A measured rim is jagged at its cell size: a few cells smooth it.
+    pub normal_window_mm: f64,
+    /// The straight moves between centres stay within this of R − δ from the rim, mm (> 0).
+    pub chord_tolerance_mm: f64,
     /// Approach and retreat: this much further outward than the first/last contact, mm (≥ 0).
     pub approach_mm: f64,
     /// Speed along the rim, mm/s.
@@ -52,11 +56,14 @@ pub struct PolishPlan {
     pub border_points: usize,
     /// Contacts (targets on the rim, without the closing one).
     pub contacts: usize,
-    /// Contacts whose centre is closer to the border polygon than R − δ by more than 1 µm
-    /// (a concave stretch narrower than the tool: it would cut deeper than the offset).
-    pub gouging: usize,
-    /// The deepest such overcut, mm (0 when none).
-    pub worst_overcut_mm: f64,
+    /// Contacts pushed out more than 1 µm to keep R − δ from the whole rim: their border point
+    /// is in a jag or a concave stretch narrower than the tool, which it cannot reach.
+    pub pushed: usize,
+    /// The largest push, mm (0 when none).
+    pub worst_push_mm: f64,
+    /// The largest difference between a centre's distance to the rim polygon and R − δ, mm
+    /// (≈ 1e-10: the tool never cuts deeper than the offset at a target).
+    pub worst_distance_error_mm: f64,
 }
 
 impl PolishPlan {
@@ -75,7 +82,8 @@ pub fn polish_plan(number: usize, rim: &PartRim, options: &PolishOptions) -> Res
     check_options(options, rim)?;
     let d = options.tool_radius_mm - options.contact_offset_mm;
     let border = clean_border(&rim.border)?;
-    let list = contacts(&border, d, options.max_turn_rad)?;
+    let rule = ContactRule { distance_mm: d, window_mm: options.normal_window_mm, chord_tolerance_mm: options.chord_tolerance_mm };
+    let list = contacts(&border, &rule)?;
     let h = rim.border_height_mm;
     let target = |c: [f64; 2], speed: f64, role: Role, point: Option<usize>| PathTarget {
         target: Target::new(&tool_pose(c, h), 0, Some(speed), Some(options.tool.clone())),
@@ -97,7 +105,8 @@ pub fn polish_plan(number: usize, rim: &PartRim, options: &PolishOptions) -> Res
     if options.approach_mm > 0.0 {
         targets.push(target(outward(&list[0]), fast, Role::Retreat, None));
     }
-    let overcuts: Vec<f64> = list.iter().map(|c| d - distance_to_border(c.centre, &border)).filter(|o| *o > 1e-6).collect();
+    let pushes: Vec<f64> = list.iter().map(|c| c.pushed_mm).filter(|p| *p > 1e-3).collect();
+    let error = list.iter().map(|c| (distance_to_border(c.centre, &border) - d).abs()).fold(0.0, f64::max);
     Ok(PolishPlan {
         targets,
         part: number,
@@ -105,8 +114,9 @@ pub fn polish_plan(number: usize, rim: &PartRim, options: &PolishOptions) -> Res
         rim_height_mm: h,
         border_points: border.len(),
         contacts: list.len(),
-        gouging: overcuts.len(),
-        worst_overcut_mm: overcuts.iter().copied().fold(0.0, f64::max),
+        pushed: pushes.len(),
+        worst_push_mm: pushes.iter().copied().fold(0.0, f64::max),
+        worst_distance_error_mm: error,
     })
 }
 
@@ -125,8 +135,11 @@ fn check_options(o: &PolishOptions, rim: &PartRim) -> Result<()> {
     if !(o.contact_offset_mm.is_finite() && o.contact_offset_mm >= 0.0 && o.contact_offset_mm < o.tool_radius_mm) {
         return bad("contact offset", format!("{} mm must be ≥ 0 and < the tool radius {} mm", o.contact_offset_mm, o.tool_radius_mm));
     }
-    if !(o.max_turn_rad.is_finite() && o.max_turn_rad > 0.0) {
-        return bad("max turn", format!("{}° must be finite and > 0", o.max_turn_rad.to_degrees()));
+    if !(o.normal_window_mm.is_finite() && o.normal_window_mm >= 0.0) {
+        return bad("normal window", format!("{} mm must be finite and ≥ 0", o.normal_window_mm));
+    }
+    if !(o.chord_tolerance_mm.is_finite() && o.chord_tolerance_mm > 0.0) {
+        return bad("chord tolerance", format!("{} mm must be finite and > 0", o.chord_tolerance_mm));
     }
     if !(o.approach_mm.is_finite() && o.approach_mm >= 0.0) {
         return bad("approach", format!("{} mm must be finite and ≥ 0", o.approach_mm));
