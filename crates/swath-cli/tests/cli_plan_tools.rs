@@ -1,0 +1,152 @@
+//! `swath plan weld` and `swath plan polish` end to end: a seams file built from a known square
+//! corner, a synthetic belt measured by `swath measure part` and polished, both exported as robot
+//! programs, and bad input refused by name.
+
+mod common;
+
+use std::path::Path;
+
+use common::{failure, json, run_json, s, swath};
+
+/// The seams file of a straight fillet along x at y = 0, z = 0: flange normal +z, wall +y;
+/// 11 points 2 mm apart, the last two extrapolated.
+fn write_seams(path: &Path) {
+    let n = 11;
+    let points: Vec<[f64; 3]> = (0..n).map(|k| [2.0 * f64::from(k), 0.0, 0.0]).collect();
+    let value = serde_json::json!({
+        "seams": [{
+            "kind": "concave", "points": points, "length_mm": 20.0, "closed": false,
+            "tangents": vec![[1.0, 0.0, 0.0]; 11],
+            "normals": vec![[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]; 11],
+            "extrapolated": (0..n).map(|k| k >= 9).collect::<Vec<_>>(),
+        }],
+        "stats": {}
+    });
+    std::fs::write(path, value.to_string()).expect("write seams");
+}
+
+/// A belt z = 0 sampled every 0.25 mm with a disc r = 30 mm, 20 mm high at (0, 0) and a
+/// 20 × 40 mm block 12 mm high centred at (80, 0) (cli_measure's belt, without NaNs).
+fn write_belt(path: &Path) {
+    let mut text = String::new();
+    for i in 0..600 {
+        for j in 0..320 {
+            let (x, y) = (-40.0 + 0.125 + 0.25 * f64::from(i), -40.0 + 0.125 + 0.25 * f64::from(j));
+            let z = if x.hypot(y) < 30.0 {
+                20.0
+            } else if (x - 80.0).abs() < 10.0 && y.abs() < 20.0 {
+                12.0
+            } else {
+                0.0
+            };
+            text += &format!("{x} {y} {z}\n");
+        }
+    }
+    std::fs::write(path, text).expect("write the cloud");
+}
+
+fn xyz(t: &serde_json::Value) -> [f64; 3] {
+    let row = |r: usize| t["pose"][r][3].as_f64().expect("translation");
+    [row(0), row(1), row(2)]
+}
+
+#[test]
+fn weld_plan_of_a_square_corner_and_its_program() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let seams = dir.path().join("seams.json");
+    write_seams(&seams);
+    let plan = run_json(&["plan", "weld", s(&seams), "--work-angle", "10", "--travel-angle", "-5", "--approach", "30", "--speed", "6"]);
+    let targets = plan["targets"].as_array().expect("targets");
+    assert_eq!(targets.len(), 13, "approach, 11 points, retreat");
+    assert_eq!(targets[0]["role"], "approach");
+    assert_eq!(targets[12]["role"], "retreat");
+    assert_eq!(targets[10]["extrapolated"], true);
+    assert_eq!(targets[3]["extrapolated"], false);
+    assert_eq!(targets[3]["speed_mm_s"], 6.0);
+    // Torch axis (third column): drag 5° along −x; across the seam 55° from the flange.
+    let z: Vec<f64> = (0..3).map(|r| targets[3]["pose"][r][2].as_f64().expect("z")).collect();
+    assert!((z[0] - (-5f64).to_radians().sin()).abs() < 1e-12, "{z:?}");
+    assert!((z[2].abs() / z[1].hypot(z[2]) - 55f64.to_radians().sin()).abs() < 1e-12, "55° to the flange across the seam");
+    let a = xyz(&targets[0]);
+    let p = xyz(&targets[1]);
+    let back: Vec<f64> = (0..3).map(|k| a[k] - p[k]).collect();
+    let z1: Vec<f64> = (0..3).map(|r| targets[1]["pose"][r][2].as_f64().expect("z")).collect();
+    assert!((0..3).all(|k| (back[k] + 30.0 * z1[k]).abs() < 1e-9), "approach 30 mm back on the torch axis");
+    let out = dir.path().join("ur");
+    let plan_file = dir.path().join("plan.json");
+    std::fs::write(&plan_file, plan.to_string()).expect("write plan");
+    let (ok, _, stderr) = swath(&["plan", "export", s(&plan_file), "--to", "urscript", "--out", s(&out)]);
+    assert!(ok, "{stderr}");
+    let script = std::fs::read_to_string(out.join("swath_plan.script")).expect("script");
+    assert_eq!(script.matches("movel(").count(), 13);
+    let one = run_json(&["plan", "weld", s(&seams), "--seam", "1", "--approach", "0"]);
+    assert_eq!(one["targets"].as_array().expect("targets").len(), 11, "no approach, no retreat");
+    let (ok, table, _) = swath(&["plan", "weld", s(&seams)]);
+    assert!(ok && table.starts_with("seam"), "{table}");
+}
+
+#[test]
+fn polish_plan_from_a_measured_belt() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let cloud = dir.path().join("belt.xyz");
+    write_belt(&cloud);
+    let (ok, measured, stderr) = swath(&["measure", "part", s(&cloud), "--threshold", "9", "--all", "--json"]);
+    assert!(ok, "{stderr}");
+    let measurement = dir.path().join("m.json");
+    std::fs::write(&measurement, &measured).expect("write measurement");
+    let d = 30.0 - 0.5;
+    for (part, rim, height) in [("1", 0, 20.0), ("2", 1, 12.0)] {
+        let plan = run_json(&["plan", "polish", s(&measurement), "--tool-radius", "30", "--contact-offset", "0.5", "--part", part]);
+        let contacts: Vec<[f64; 3]> = plan["targets"].as_array().expect("targets").iter().filter(|t| t["role"] == "polish").map(xyz).collect();
+        let true_rim = |p: [f64; 3]| {
+            if rim == 0 {
+                p[0].hypot(p[1]) - 30.0
+            } else {
+                ((p[0] - 80.0).abs() - 10.0).max(0.0).hypot((p[1].abs() - 20.0).max(0.0))
+            }
+        };
+        // The measured rim is the 0.25 mm grid's row crossings: within half a cell of the truth.
+        let worst = contacts.iter().map(|p| (true_rim(*p) - d).abs()).fold(0.0, f64::max);
+        assert!(worst < 0.15, "part {part}: centre distance error {worst} mm (measured 0.125)");
+        assert!(contacts.iter().all(|p| (p[2] - height).abs() < 1e-3), "at the rim height");
+        let centre = if rim == 0 { [0.0, 0.0] } else { [80.0, 0.0] };
+        let turn: f64 = contacts
+            .windows(2)
+            .map(|w| {
+                let a = |p: [f64; 3]| (p[1] - centre[1]).atan2(p[0] - centre[0]);
+                (a(w[1]) - a(w[0]) + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+            })
+            .sum();
+        assert!((turn + std::f64::consts::TAU).abs() < 1e-9, "once round clockwise: {turn}");
+    }
+    let plan = dir.path().join("plan.json");
+    let (ok, text, stderr) = swath(&["plan", "polish", s(&measurement), "--tool-radius", "30", "--tool-mass", "1.5", "--json"]);
+    assert!(ok, "{stderr}");
+    std::fs::write(&plan, &text).expect("write plan");
+    let out = dir.path().join("krl");
+    let (ok, _, stderr) = swath(&["plan", "export", s(&plan), "--to", "rapid", "--out", s(&out)]);
+    assert!(ok, "{stderr}");
+    let n = json(&text)["targets"].as_array().expect("targets").len();
+    let program = std::fs::read_to_string(out.join("swath_plan.mod")).expect("mod");
+    assert_eq!(program.matches("MoveL ").count(), n);
+}
+
+#[test]
+fn bad_inputs_are_refused_by_name() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let seams = dir.path().join("seams.json");
+    write_seams(&seams);
+    assert!(failure(&["plan", "weld", s(&seams), "--seam", "2"]).contains("--seam 2: ") );
+    assert!(failure(&["plan", "weld", s(&seams), "--travel-angle", "90"]).contains("travel angle"));
+    assert!(failure(&["plan", "weld", "/nonexistent/seams.json"]).contains("cannot read /nonexistent/seams.json"));
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, r#"{"seams": [{"points": [[0,0,0]], "tangents": [[1,0,0]], "normals": [[[0,0,1],[0,0,-1]]], "extrapolated": [false]}]}"#).expect("write");
+    let e = failure(&["plan", "weld", s(&bad)]);
+    assert!(e.contains("seams[0].normals[0]") && e.contains("opposite"), "{e}");
+    let m = dir.path().join("m.json");
+    std::fs::write(&m, r#"{"center": [0.5, 0.5], "border": [[0,0],[1,0],[1,1],[0,1]], "border_height_mm": 3}"#).expect("write");
+    assert!(failure(&["plan", "polish", s(&m), "--tool-radius", "10"]).contains("border: is not clockwise"));
+    assert!(failure(&["plan", "polish", s(&m), "--tool-radius", "10", "--contact-offset", "10"]).contains("contact offset"));
+    assert!(failure(&["plan", "polish", s(&m), "--tool-radius", "10", "--part", "2"]).contains("part 2 asked"));
+    assert!(failure(&["plan", "polish", s(&m), "--tool-radius", "10", "--tool-frame", "1,2,3"]).contains("--tool-frame"));
+}
