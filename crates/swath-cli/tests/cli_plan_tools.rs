@@ -97,7 +97,8 @@ fn polish_plan_from_a_measured_belt() {
     let d = 30.0 - 0.5;
     for (part, rim, height) in [("1", 0, 20.0), ("2", 1, 12.0)] {
         let plan = run_json(&["plan", "polish", s(&measurement), "--tool-radius", "30", "--contact-offset", "0.5", "--part", part]);
-        let contacts: Vec<[f64; 3]> = plan["targets"].as_array().expect("targets").iter().filter(|t| t["role"] == "polish").map(xyz).collect();
+        let contacts: Vec<[f64; 3]> =
+            plan["targets"].as_array().expect("targets").iter().filter(|t| t["role"] == "polish").map(xyz).collect();
         let true_rim = |p: [f64; 3]| {
             if rim == 0 {
                 p[0].hypot(p[1]) - 30.0
@@ -136,11 +137,15 @@ fn bad_inputs_are_refused_by_name() {
     let dir = tempfile::tempdir().expect("tempdir");
     let seams = dir.path().join("seams.json");
     write_seams(&seams);
-    assert!(failure(&["plan", "weld", s(&seams), "--seam", "2"]).contains("--seam 2: ") );
+    assert!(failure(&["plan", "weld", s(&seams), "--seam", "2"]).contains("--seam 2: "));
     assert!(failure(&["plan", "weld", s(&seams), "--travel-angle", "90"]).contains("travel angle"));
     assert!(failure(&["plan", "weld", "/nonexistent/seams.json"]).contains("cannot read /nonexistent/seams.json"));
     let bad = dir.path().join("bad.json");
-    std::fs::write(&bad, r#"{"seams": [{"points": [[0,0,0]], "tangents": [[1,0,0]], "normals": [[[0,0,1],[0,0,-1]]], "extrapolated": [false]}]}"#).expect("write");
+    std::fs::write(
+        &bad,
+        r#"{"seams": [{"points": [[0,0,0]], "tangents": [[1,0,0]], "normals": [[[0,0,1],[0,0,-1]]], "extrapolated": [false]}]}"#,
+    )
+    .expect("write");
     let e = failure(&["plan", "weld", s(&bad)]);
     assert!(e.contains("seams[0].normals[0]") && e.contains("opposite"), "{e}");
     let m = dir.path().join("m.json");

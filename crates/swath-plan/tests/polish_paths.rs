@@ -46,7 +46,8 @@ fn total_turn(points: &[[f64; 3]], o: [f64; 2]) -> (f64, bool) {
 fn disc_every_centre_r_minus_offset_from_the_circle_clockwise_at_rim_height() {
     let (o, r, h) = ([412.0, -37.5], 100.0, 14.25);
     // Clockwise from above: angles decreasing, every 2°.
-    let border: Vec<[f64; 2]> = (0..180).map(|k| (-2.0 * f64::from(k)).to_radians()).map(|a| [o[0] + r * a.cos(), o[1] + r * a.sin()]).collect();
+    let border: Vec<[f64; 2]> =
+        (0..180).map(|k| (-2.0 * f64::from(k)).to_radians()).map(|a| [o[0] + r * a.cos(), o[1] + r * a.sin()]).collect();
     let rim = PartRim { center: o, border, border_height_mm: h };
     let plan = polish_plan(1, &rim, &options()).expect("plan");
     let contacts = polish_targets(&plan.targets);
@@ -130,14 +131,26 @@ fn concave_notch_narrower_than_the_tool_is_bridged_and_reported() {
     assert!(plan.pushed >= 4 && plan.worst_push_mm > 19.0, "{} {}", plan.pushed, plan.worst_push_mm);
     // Never deeper than the offset: every centre d from the whole rim (the true square with its
     // notch, the distance by brute force over its edges).
-    let edges = [[0.0, 0.0, 0.0, 100.0], [0.0, 100.0, 45.0, 100.0], [45.0, 100.0, 45.0, 80.0], [45.0, 80.0, 55.0, 80.0], [55.0, 80.0, 55.0, 100.0], [55.0, 100.0, 100.0, 100.0], [100.0, 100.0, 100.0, 0.0], [100.0, 0.0, 0.0, 0.0]];
+    let edges = [
+        [0.0, 0.0, 0.0, 100.0],
+        [0.0, 100.0, 45.0, 100.0],
+        [45.0, 100.0, 45.0, 80.0],
+        [45.0, 80.0, 55.0, 80.0],
+        [55.0, 80.0, 55.0, 100.0],
+        [55.0, 100.0, 100.0, 100.0],
+        [100.0, 100.0, 100.0, 0.0],
+        [100.0, 0.0, 0.0, 0.0],
+    ];
     for t in polish_targets(&plan.targets) {
         let c = xyz(t);
-        let d = edges.iter().map(|e: &[f64; 4]| {
-            let (ex, ey) = (e[2] - e[0], e[3] - e[1]);
-            let s = (((c[0] - e[0]) * ex + (c[1] - e[1]) * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
-            (c[0] - e[0] - s * ex).hypot(c[1] - e[1] - s * ey)
-        }).fold(f64::INFINITY, f64::min);
+        let d = edges
+            .iter()
+            .map(|e: &[f64; 4]| {
+                let (ex, ey) = (e[2] - e[0], e[3] - e[1]);
+                let s = (((c[0] - e[0]) * ex + (c[1] - e[1]) * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
+                (c[0] - e[0] - s * ex).hypot(c[1] - e[1] - s * ey)
+            })
+            .fold(f64::INFINITY, f64::min);
         assert!((d - D).abs() < 1e-9, "centre {c:?} at {d} mm");
     }
 }
@@ -150,7 +163,8 @@ fn bad_measurements_and_options_are_refused_naming_the_field() {
     assert!(err(one, Some(2)).contains("part 2 asked, the file holds one part"));
     assert!(err(r#"{"center": [0, 0], "border": [[0,0],[0,1]], "border_height_mm": 1}"#, None).contains("border: 2 point(s)"));
     assert!(err(r#"{"center": [0, 0], "border": [[0,0],[0,1],[1,1]]}"#, None).contains("border_height_mm"));
-    let parts = format!(r#"{{"parts": [{{"role": "board", "center": [9, 9], "border": [[0,0],[0,9],[9,9]], "border_height_mm": 1}}, {one}]}}"#);
+    let parts =
+        format!(r#"{{"parts": [{{"role": "board", "center": [9, 9], "border": [[0,0],[0,9],[9,9]], "border_height_mm": 1}}, {one}]}}"#);
     assert_eq!(read_part(&parts, None).expect("skips the board").0, 2);
     assert!(err(&parts, Some(3)).contains("part 3 asked, the file holds 2"));
     let ccw = PartRim { center: [0.5, 0.5], border: vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], border_height_mm: 1.0 };

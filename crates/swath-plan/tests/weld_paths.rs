@@ -173,7 +173,9 @@ fn bad_seams_are_refused_naming_the_field() {
     assert!(err(short).contains("seams[0].tangents: 1 entries for 2 points"), "{}", err(short));
     let zero = r#"{"seams": [{"points": [[0,0,0]], "tangents": [[1,0,0]], "normals": [[[0,0,0],[0,1,0]]], "extrapolated": [false]}]}"#;
     assert!(err(zero).contains("seams[0].normals[0][0]"), "{}", err(zero));
-    let seam = read_seams(r#"{"seams": [{"points": [[0,0,0]], "tangents": [[1,0,0]], "normals": [[[0,0,1],[0,1,0]]], "extrapolated": [false]}]}"#).expect("one point");
+    let seam =
+        read_seams(r#"{"seams": [{"points": [[0,0,0]], "tangents": [[1,0,0]], "normals": [[[0,0,1],[0,1,0]]], "extrapolated": [false]}]}"#)
+            .expect("one point");
     let bad = weld_plan(&[(1, seam[0].clone())], &options(95.0, 0.0)).expect_err("work angle").to_string();
     assert!(bad.contains("work angle") && bad.contains("±89°"), "{bad}");
     let mut o = options(0.0, 0.0);

@@ -66,7 +66,8 @@ pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
         print_json(&serde_json::to_value(&plan)?);
         return Ok(());
     }
-    let mut t = Table::new(&["part", "border points", "contacts", "centre distance mm", "rim height mm", "targets", "pushed out", "worst push mm"]);
+    let mut t =
+        Table::new(&["part", "border points", "contacts", "centre distance mm", "rim height mm", "targets", "pushed out", "worst push mm"]);
     t.row(&[
         plan.part.to_string(),
         plan.border_points.to_string(),

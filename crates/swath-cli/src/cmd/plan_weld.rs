@@ -78,7 +78,9 @@ pub fn weld(args: &WeldArgs, json: bool) -> Result<()> {
     let text = std::fs::read_to_string(&args.seams).with_context(|| format!("cannot read {}", args.seams.display()))?;
     let seams = read_seams(&text).with_context(|| args.seams.display().to_string())?;
     let chosen: Vec<_> = match args.seam {
-        Some(n) if n == 0 || n > seams.len() => anyhow::bail!("--seam {n}: {} holds {} seam(s), numbered from 1", args.seams.display(), seams.len()),
+        Some(n) if n == 0 || n > seams.len() => {
+            anyhow::bail!("--seam {n}: {} holds {} seam(s), numbered from 1", args.seams.display(), seams.len())
+        }
         Some(n) => vec![(n, seams[n - 1].clone())],
         None => seams.into_iter().enumerate().map(|(i, s)| (i + 1, s)).collect(),
     };
@@ -98,7 +100,14 @@ pub fn weld(args: &WeldArgs, json: bool) -> Result<()> {
     let mut t = Table::new(&["seam", "points", "extrapolated", "length mm", "closed", "targets"]);
     for s in &plan.seams {
         let targets = plan.targets.iter().filter(|p| p.source == s.seam).count();
-        t.row(&[s.seam.to_string(), s.points.to_string(), s.extrapolated.to_string(), format!("{:.1}", s.length_mm), s.closed.to_string(), targets.to_string()]);
+        t.row(&[
+            s.seam.to_string(),
+            s.points.to_string(),
+            s.extrapolated.to_string(),
+            format!("{:.1}", s.length_mm),
+            s.closed.to_string(),
+            targets.to_string(),
+        ]);
     }
     t.print();
     Ok(())

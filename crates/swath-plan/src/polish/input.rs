@@ -45,7 +45,8 @@ pub fn read_part(text: &str, part: Option<usize>) -> Result<(usize, PartRim)> {
             (&list[index], index + 1, format!("parts[{index}]"))
         }
     };
-    let rim: PartRim = serde_json::from_value(value.clone()).map_err(|e| bad(if path.is_empty() { "(part)" } else { &path }, &e.to_string()))?;
+    let rim: PartRim =
+        serde_json::from_value(value.clone()).map_err(|e| bad(if path.is_empty() { "(part)" } else { &path }, &e.to_string()))?;
     if rim.border.len() < 3 {
         return Err(bad(&format!("{path}.border"), &format!("{} point(s); a rim needs at least 3", rim.border.len())));
     }

@@ -76,7 +76,7 @@ pub fn contacts(border: &[(usize, [f64; 2])], rule: &ContactRule) -> Result<Vec<
         let (a, b) = window_ends(border, k, rule.window_mm);
         let t = [b[0] - a[0], b[1] - a[1]];
         let len = t[0].hypot(t[1]);
-        if !(len > 1e-12) {
+        if len.is_nan() || len <= 1e-12 {
             return Err(bad(&format!("border[{index}]"), "the rim turns back on itself here (no tangent)"));
         }
         let n = [-t[1] / len, t[0] / len];
@@ -143,10 +143,12 @@ fn refine(a: Contact, b: Contact, border: &[(usize, [f64; 2])], rule: &ContactRu
 
 fn signed_area(points: &[(usize, [f64; 2])]) -> f64 {
     let n = points.len();
-    0.5 * (0..n).map(|k| {
-        let (a, b) = (points[k].1, points[(k + 1) % n].1);
-        a[0] * b[1] - b[0] * a[1]
-    }).sum::<f64>()
+    0.5 * (0..n)
+        .map(|k| {
+            let (a, b) = (points[k].1, points[(k + 1) % n].1);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum::<f64>()
 }
 
 /// Shortest distance from `c` to the closed polygon through `border`, mm.
@@ -157,7 +159,9 @@ pub fn distance_to_border(c: [f64; 2], border: &[(usize, [f64; 2])]) -> f64 {
 /// The distance from `c` to the closed polygon through `border` (mm) and its nearest point.
 fn nearest_on_border(c: [f64; 2], border: &[(usize, [f64; 2])]) -> (f64, [f64; 2]) {
     let n = border.len();
-    (0..n).map(|k| segment_nearest(c, border[k].1, border[(k + 1) % n].1)).fold((f64::INFINITY, c), |best, x| if x.0 < best.0 { x } else { best })
+    (0..n)
+        .map(|k| segment_nearest(c, border[k].1, border[(k + 1) % n].1))
+        .fold((f64::INFINITY, c), |best, x| if x.0 < best.0 { x } else { best })
 }
 
 fn segment_nearest(c: [f64; 2], a: [f64; 2], b: [f64; 2]) -> (f64, [f64; 2]) {

@@ -6,8 +6,8 @@
 pub mod input;
 pub mod torch;
 
-use serde::Serialize;
 use nalgebra::Translation3;
+use serde::Serialize;
 use swath_geom::{Iso3, Vector3};
 
 use crate::error::{Error, Result};
@@ -80,8 +80,11 @@ pub fn weld_plan(seams: &[(usize, WeldSeam)], options: &WeldOptions) -> Result<W
 fn seam_targets(number: usize, seam: &WeldSeam, options: &WeldOptions, plan: &mut WeldPlan) -> Result<()> {
     let mut poses = Vec::with_capacity(seam.points.len());
     for (j, p) in seam.points.iter().enumerate() {
-        let rotation = torch_rotation(p, options.angles)
-            .map_err(|m| Error::Input { input: "seams.json", field: format!("seams[{}].normals[{j}]", number - 1), message: m })?;
+        let rotation = torch_rotation(p, options.angles).map_err(|m| Error::Input {
+            input: "seams.json",
+            field: format!("seams[{}].normals[{j}]", number - 1),
+            message: m,
+        })?;
         poses.push(Iso3::from_parts(Translation3::from(p.position), rotation));
     }
     let target = |pose: &Iso3, speed: f64, role: Role, point: Option<usize>| PathTarget {
