@@ -155,3 +155,55 @@ fn bad_inputs_are_refused_by_name() {
     assert!(failure(&["plan", "polish", s(&m), "--tool-radius", "10", "--part", "2"]).contains("part 2 asked"));
     assert!(failure(&["plan", "polish", s(&m), "--tool-radius", "10", "--tool-frame", "1,2,3"]).contains("--tool-frame"));
 }
+
+/// On the twin: the seams `swath demo` detects on the steel node (a coarse run: 0.5 mm profile
+/// spacing, 1600 samples) welded with a 10° work angle. The truth is the RO foot from the
+/// twin's constants — the ellipse where the tube leaning 45° meets the flange, the wall's normal
+/// (p − c) minus its part along the axis — so each target's torch, across the seam, should be
+/// opening/2 + 10° from the flange and opening/2 − 10° from the wall; the detected normals set
+/// how close (measured: median 2.1°, worst 3.1°; the seam points 0.11 mm median from the foot).
+#[test]
+fn weld_the_seams_the_demo_finds_on_the_twin() {
+    use swath_twin::scenes::steel_node::{HEA200_MM, RO_FOOT_XY, RO_LEAN_RAD, RO_MM};
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("demo");
+    let (ok, _, stderr) = swath(&["demo", "--out", s(&out), "--spacing-mm", "0.5", "--samples", "1600", "--json"]);
+    assert!(ok, "{stderr}");
+    let plan = run_json(&["plan", "weld", s(&out.join("seams.json")), "--work-angle", "10"]);
+    let (r, lean) = (0.5 * RO_MM[0], RO_LEAN_RAD);
+    let b = r / lean.cos();
+    let axis = [0.0, lean.sin(), lean.cos()];
+    let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let unit = |u: [f64; 3]| {
+        let n = dot(u, u).sqrt();
+        [u[0] / n, u[1] / n, u[2] / n]
+    };
+    let (mut errors, mut offsets) = (Vec::new(), Vec::new());
+    for t in plan["targets"].as_array().expect("targets").iter().filter(|t| t["role"] == "weld") {
+        let p = xyz(t);
+        let z: [f64; 3] = std::array::from_fn(|k| t["pose"][k][2].as_f64().expect("z"));
+        let (dx, dy) = (p[0] - RO_FOOT_XY[0], p[1] - RO_FOOT_XY[1]);
+        let (offset, a) = (0..7200)
+            .map(|k| f64::from(k).to_radians() / 20.0)
+            .map(|a| ((dx - r * a.cos()).hypot(dy - b * a.sin()), a))
+            .fold((f64::INFINITY, 0.0), |best, x| if x.0 < best.0 { x } else { best });
+        offsets.push(offset.hypot(p[2] - HEA200_MM[0]));
+        let radial = [r * a.cos(), b * a.sin(), 0.0];
+        let along = dot(radial, axis);
+        let wall = unit([radial[0] - along * axis[0], radial[1] - along * axis[1], radial[2] - along * axis[2]]);
+        let tangent = unit([-r * a.sin(), b * a.cos(), 0.0]);
+        let opening = 180.0 - wall[2].acos().to_degrees();
+        let zt = dot(z, tangent);
+        let across = unit([z[0] - zt * tangent[0], z[1] - zt * tangent[1], z[2] - zt * tangent[2]]);
+        errors.push((across[2].abs().asin().to_degrees() - (0.5 * opening + 10.0)).abs());
+        errors.push((dot(across, wall).abs().asin().to_degrees() - (0.5 * opening - 10.0)).abs());
+    }
+    assert!(errors.len() > 200, "{} weld targets", errors.len() / 2);
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let worst = errors.iter().copied().fold(0.0, f64::max);
+    assert!(median(&mut errors) < 2.5 && worst < 4.0, "torch angle errors: median {}°, worst {worst}°", median(&mut errors));
+    assert!(median(&mut offsets) < 0.2, "seam points {} mm (median) from the true foot", median(&mut offsets));
+}
