@@ -9,6 +9,8 @@
 //!   (swath-geom's parsing). Errors name the line and the column.
 //! * [`Plan`] is PLAN.json: targets `base_from_tcp` (4×4 rows, base frame, mm), the profiles
 //!   taken on the move into each, the speed (mm/s) and the tool (`flange_from_tcp`, mm).
+//! * [`weld`] turns detected seams into torch paths, [`polish`] a part's measured rim into a
+//!   polishing path (both PLAN.json, with a role per target).
 //! * [`export`] writes a plan as KUKA KRL, ABB RAPID, URScript, FANUC TP or CSV.
 //! * [`raster`] lays a grid over a plane, a cylinder or a mesh, projects it by ray casting and
 //!   gives every point a tool frame (z into the surface, serpentine order, misses reported).
@@ -32,11 +34,14 @@ pub mod error;
 pub mod expand;
 pub mod export;
 pub mod families;
+pub mod path_target;
 pub mod plan;
+pub mod polish;
 pub mod preview;
 pub mod raster;
 pub mod robot;
 pub mod script;
+pub mod weld;
 
 pub use error::{Error, Result};
 pub use expand::plan_from_script;

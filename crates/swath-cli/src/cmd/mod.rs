@@ -22,6 +22,8 @@ pub mod obstacles;
 pub mod plan;
 pub mod plan_raster;
 pub mod plan_check;
+pub mod plan_polish;
+pub mod plan_weld;
 pub mod pose;
 pub mod register;
 pub mod register_cad;

@@ -30,6 +30,12 @@ pub enum PlanCommand {
     /// Check that the robot reaches every target (inverse kinematics, joint limits, wrist
     /// singularity, continuity): unreachable targets listed with the reason; exit 3 if any.
     Check(super::plan_check::CheckArgs),
+    /// A torch path per seam of `swath seams --json`: approach, the torch at every seam point
+    /// (frame from the two surface normals, work and travel angles), retreat (docs/trajectory.md).
+    Weld(crate::cmd::plan_weld::WeldArgs),
+    /// A polishing path round a measured rim (`swath measure part --json`): the tool's centre
+    /// radius − offset outward, at the rim height, clockwise (docs/trajectory.md).
+    Polish(crate::cmd::plan_polish::PolishArgs),
 }
 
 /// Arguments of `swath plan script`.
@@ -87,6 +93,8 @@ pub fn run(command: &PlanCommand, json: bool) -> Result<()> {
         PlanCommand::Export(args) => export_plan(args, json),
         PlanCommand::Raster(args) => crate::cmd::plan_raster::run(args, json),
         PlanCommand::Check(args) => super::plan_check::run(args, json),
+        PlanCommand::Weld(args) => crate::cmd::plan_weld::weld(args, json),
+        PlanCommand::Polish(args) => crate::cmd::plan_polish::polish(args, json),
     }
 }
 
