@@ -163,33 +163,8 @@ fn check_calibration(summary: &serde_json::Value) {
 #[test]
 fn demo_on_a_user_mesh_about_a_given_centre() {
     let dir = tempfile::tempdir().expect("tempdir");
-    // A 100 mm cube, top face at z = 50, written by hand as ASCII STL (12 triangles).
-    let (lo, hi) = (-50.0f32, 50.0f32);
-    let v = |i: u32| [if i & 1 == 0 { lo } else { hi } + 800.0, if i & 2 == 0 { lo } else { hi }, if i & 4 == 0 { lo } else { hi }];
-    let faces = [
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    let mut stl = String::from("solid cube\n");
-    for f in faces {
-        stl.push_str("facet normal 0 0 0\nouter loop\n");
-        for i in f {
-            let p = v(i);
-            stl.push_str(&format!("vertex {} {} {}\n", p[0], p[1], p[2]));
-        }
-        stl.push_str("endloop\nendfacet\n");
-    }
-    stl.push_str("endsolid cube\n");
+    // A 100 mm cube at x = 800, top face at z = 50, as ASCII STL (12 triangles).
+    let stl = common::box_stl([750.0, -50.0, -50.0], [850.0, 50.0, 50.0]);
     let part = dir.path().join("cube.stl");
     std::fs::write(&part, stl).expect("write stl");
     let out = dir.path().join("out");

@@ -3,42 +3,14 @@
 
 mod common;
 
-use std::path::Path;
 
-use common::{failure, run_json, s};
-
-/// A belt z = 0 over x ∈ [−40, 110], y ∈ [−40, 40] sampled every 0.25 mm (samples at odd
-/// multiples of 0.125 so no sample sits on an edge), a disc r = 30 mm, 20 mm high at (0, 0)
-/// and a 20 × 40 mm block 12 mm high centred at (80, 0). Every 50th point is NaN.
-fn write_belt(path: &Path) {
-    let mut text = String::new();
-    let mut k = 0;
-    for i in 0..600 {
-        for j in 0..320 {
-            let (x, y) = (-40.0 + 0.125 + 0.25 * f64::from(i), -40.0 + 0.125 + 0.25 * f64::from(j));
-            let z = if x.hypot(y) < 30.0 {
-                20.0
-            } else if (x - 80.0).abs() < 10.0 && y.abs() < 20.0 {
-                12.0
-            } else {
-                0.0
-            };
-            k += 1;
-            if k % 50 == 0 {
-                text += "nan nan nan\n";
-            } else {
-                text += &format!("{x} {y} {z}\n");
-            }
-        }
-    }
-    std::fs::write(path, text).expect("write the cloud");
-}
+use common::{failure, run_json, s, write_belt};
 
 #[test]
 fn the_largest_part_and_all_parts_are_reported() {
     let dir = tempfile::tempdir().expect("a temp dir");
     let cloud = dir.path().join("belt.xyz");
-    write_belt(&cloud);
+    write_belt(&cloud, Some(50));
     let one = run_json(&["measure", "part", s(&cloud), "--threshold", "9"]);
     let c = one["center"].as_array().expect("a centre");
     let (x, y) = (c[0].as_f64().expect("x"), c[1].as_f64().expect("y"));

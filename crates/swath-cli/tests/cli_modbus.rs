@@ -15,7 +15,7 @@ use serde_json::{json, Value};
 use swath_testdata::background::Background;
 use swath_testdata::pymodbus;
 
-use common::s;
+use common::{s, write_belt};
 
 /// One rounding step of the map's micrometre counts, plus float slack.
 const HALF_COUNT_MM: f64 = 0.0005 + 1e-9;
@@ -320,26 +320,6 @@ fn a_malformed_measurement_is_a_clear_error_and_exit_1() {
     assert!(log.contains("\"kind\":\"failure\""), "{log}");
 }
 
-/// A belt z = 0 sampled every 0.25 mm (as cli_measure.rs): a disc r = 30 mm, 20 mm high at
-/// (0, 0) and a 20 × 40 mm block 12 mm high centred at (80, 0).
-fn write_belt(path: &Path) {
-    let mut text = String::new();
-    for i in 0..600 {
-        for j in 0..320 {
-            let (x, y) = (-40.0 + 0.125 + 0.25 * f64::from(i), -40.0 + 0.125 + 0.25 * f64::from(j));
-            let z = if x.hypot(y) < 30.0 {
-                20.0
-            } else if (x - 80.0).abs() < 10.0 && y.abs() < 20.0 {
-                12.0
-            } else {
-                0.0
-            };
-            text += &format!("{x} {y} {z}\n");
-        }
-    }
-    std::fs::write(path, text).unwrap();
-}
-
 /// Twice the signed area of a polygon (negative: clockwise with x right, y up).
 fn twice_signed_area(rim: &[Value]) -> f64 {
     (0..rim.len())
@@ -354,7 +334,7 @@ fn twice_signed_area(rim: &[Value]) -> f64 {
 fn swath_measure_parts_output_reaches_the_robot_against_the_true_shapes() {
     let dir = tempfile::tempdir().unwrap();
     let (cloud, file) = (dir.path().join("belt.xyz"), dir.path().join("parts.json"));
-    write_belt(&cloud);
+    write_belt(&cloud, None);
     let (ok, stdout, stderr) = common::swath(&["measure", "part", s(&cloud), "--threshold", "9", "--all", "--json"]);
     assert!(ok, "{stderr}");
     std::fs::write(&file, &stdout).unwrap();

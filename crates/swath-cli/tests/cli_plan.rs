@@ -4,39 +4,9 @@
 
 mod common;
 
-use common::{decode_png, failure, json, run_json, s, swath, swath_code};
+use common::{box_stl, decode_png, failure, json, run_json, s, swath, swath_code};
 
 const EXAMPLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/examples/steel-node.traj");
-
-/// A 200 × 200 × 100 mm box at the steel node's scan centre, as ASCII STL (12 facets).
-fn box_stl() -> String {
-    let (x0, x1, y0, y1, z0, z1) = (700.0, 900.0, -100.0, 100.0, 90.0, 190.0);
-    let v = |i: usize| [if i & 1 == 0 { x0 } else { x1 }, if i & 2 == 0 { y0 } else { y1 }, if i & 4 == 0 { z0 } else { z1 }];
-    let faces = [
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    let mut out = String::from("solid box\n");
-    for f in faces {
-        out.push_str(" facet normal 0 0 0\n  outer loop\n");
-        for k in f {
-            let p = v(k);
-            out.push_str(&format!("   vertex {} {} {}\n", p[0], p[1], p[2]));
-        }
-        out.push_str("  endloop\n endfacet\n");
-    }
-    out + "endsolid box\n"
-}
 
 #[test]
 fn the_example_script_prints_its_plan_and_a_table() {
@@ -58,7 +28,7 @@ fn the_example_script_prints_its_plan_and_a_table() {
 fn the_preview_shows_dots_arrows_and_the_part() {
     let dir = tempfile::tempdir().expect("tempdir");
     let stl = dir.path().join("part.stl");
-    std::fs::write(&stl, box_stl()).expect("stl");
+    std::fs::write(&stl, box_stl([700.0, -100.0, 90.0], [900.0, 100.0, 190.0])).expect("stl");
     let png = dir.path().join("plan.png");
     let (ok, _, stderr) = swath(&["plan", "script", EXAMPLE, "--png", s(&png), "--mesh", s(&stl)]);
     assert!(ok, "{stderr}");

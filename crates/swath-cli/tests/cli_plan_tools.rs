@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{failure, json, run_json, s, swath};
+use common::{failure, json, run_json, s, swath, write_belt};
 
 /// The seams file of a straight fillet along x at y = 0, z = 0: flange normal +z, wall +y;
 /// 11 points 2 mm apart, the last two extrapolated.
@@ -23,26 +23,6 @@ fn write_seams(path: &Path) {
         "stats": {}
     });
     std::fs::write(path, value.to_string()).expect("write seams");
-}
-
-/// A belt z = 0 sampled every 0.25 mm with a disc r = 30 mm, 20 mm high at (0, 0) and a
-/// 20 × 40 mm block 12 mm high centred at (80, 0) (cli_measure's belt, without NaNs).
-fn write_belt(path: &Path) {
-    let mut text = String::new();
-    for i in 0..600 {
-        for j in 0..320 {
-            let (x, y) = (-40.0 + 0.125 + 0.25 * f64::from(i), -40.0 + 0.125 + 0.25 * f64::from(j));
-            let z = if x.hypot(y) < 30.0 {
-                20.0
-            } else if (x - 80.0).abs() < 10.0 && y.abs() < 20.0 {
-                12.0
-            } else {
-                0.0
-            };
-            text += &format!("{x} {y} {z}\n");
-        }
-    }
-    std::fs::write(path, text).expect("write the cloud");
 }
 
 fn xyz(t: &serde_json::Value) -> [f64; 3] {
@@ -89,7 +69,7 @@ fn weld_plan_of_a_square_corner_and_its_program() {
 fn polish_plan_from_a_measured_belt() {
     let dir = tempfile::tempdir().expect("tempdir");
     let cloud = dir.path().join("belt.xyz");
-    write_belt(&cloud);
+    write_belt(&cloud, None);
     let (ok, measured, stderr) = swath(&["measure", "part", s(&cloud), "--threshold", "9", "--all", "--json"]);
     assert!(ok, "{stderr}");
     let measurement = dir.path().join("m.json");
