@@ -3,7 +3,6 @@
 
 mod common;
 
-
 use common::{failure, run_json, s, write_belt};
 
 #[test]
