@@ -86,7 +86,6 @@ impl BrokerAuth {
 
 /// Runs `swath serve` until the process is stopped.
 pub fn run(args: &Args, json: bool) -> Result<()> {
-    bound_malloc_arenas();
     let broker = match &args.broker {
         Some(url) => BrokerChoice::External { url: url.clone() },
         None => BrokerChoice::Embedded { listen: args.listen },
@@ -129,26 +128,4 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
 pub fn announce(line: &swath_serve::process::Announcement, json: bool) {
     let text = if json { format!("{}\n", line.json()) } else { format!("{}\n", line.human()) };
     crate::output::emit(&text);
-}
-
-/// glibc's malloc arenas a long-running device may use, unless `MALLOC_ARENA_MAX` says
-/// otherwise. With glibc's default (8 per core), `swath serve`'s RSS crept by ~1 MB a minute
-/// over the 10-minute soak — each thread's arena keeping freed capture buffers in its own
-/// fragments; with 2 it is flat after the first 4 minutes (44.2 → 45.7 MB over the last 6,
-/// the broker's topic logs still filling), at the same throughput (BENCHMARKS.md, the soak).
-const SERVE_MALLOC_ARENAS: i32 = 2;
-
-/// Limits glibc's malloc arenas to [`SERVE_MALLOC_ARENAS`] before any thread starts (a no-op
-/// off glibc, or when the environment sets `MALLOC_ARENA_MAX` itself). The workspace denies
-/// unsafe code; this one FFI call to the C allocator is the exception.
-#[allow(unsafe_code)]
-fn bound_malloc_arenas() {
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    if std::env::var_os("MALLOC_ARENA_MAX").is_none() {
-        // SAFETY: mallopt only sets an allocator parameter; it is called before this process
-        // starts its own threads.
-        unsafe {
-            libc::mallopt(libc::M_ARENA_MAX, SERVE_MALLOC_ARENAS);
-        }
-    }
 }
