@@ -30,6 +30,12 @@ pub struct CellConfig {
     pub world_from_base: Iso3,
     /// Active tool: the TCP in the flange frame. Default identity: the TCP is the flange.
     pub flange_from_tcp: Iso3,
+    /// Where the arm's kinematic root (the frame its inverse kinematics and joint angles refer
+    /// to: KUKA's `$ROBROOT`, the foot of the arm) stands in the base frame — the frame the robot
+    /// reports `base_from_tcp` in (a KUKA `$BASE`), mm. Reachability checks and robot programs use
+    /// it; the pose stream does not. Default: the root 700 mm behind the base origin (−x), where a
+    /// KUKA KR 30-3 reaches the twin's parts around x = 800 mm in its front configuration.
+    pub base_from_robot: Iso3,
     /// Sensor mount: the sensor frame in the flange frame. Default 100 mm out along flange Z,
     /// sensor axes parallel to the flange axes (looking along flange +Z).
     pub flange_from_sensor: Iso3,
@@ -50,12 +56,16 @@ pub struct CellConfig {
     pub sensor_model: String,
 }
 
+/// The default arm root's x in the base frame, mm ([`CellConfig::base_from_robot`]).
+pub const DEFAULT_ROBOT_X_MM: f64 = -700.0;
+
 impl Default for CellConfig {
     /// The built-in simulated cell (the digital twin's defaults).
     fn default() -> Self {
         Self {
             name: "simulated cell".to_string(),
             world_from_base: Iso3::identity(),
+            base_from_robot: Iso3::translation(DEFAULT_ROBOT_X_MM, 0.0, 0.0),
             flange_from_tcp: Iso3::identity(),
             flange_from_sensor: Iso3::translation(0.0, 0.0, 100.0),
             sensor_from_beam: None,
@@ -96,6 +106,8 @@ struct CellToml {
     time_offset_ms: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     world_from_base: Option<TransformToml>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    base_from_robot: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
     flange_from_tcp: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -140,6 +152,7 @@ impl CellConfig {
         let config = Self {
             name: raw.name.unwrap_or(d.name),
             world_from_base: transform_or(raw.world_from_base.as_ref(), "world_from_base", d.world_from_base)?,
+            base_from_robot: transform_or(raw.base_from_robot.as_ref(), "base_from_robot", d.base_from_robot)?,
             flange_from_tcp: transform_or(raw.flange_from_tcp.as_ref(), "flange_from_tcp", d.flange_from_tcp)?,
             flange_from_sensor: transform_or(raw.flange_from_sensor.as_ref(), "flange_from_sensor", d.flange_from_sensor)?,
             sensor_from_beam: raw.sensor_from_beam.as_ref().map(|t| t.to_iso("sensor_from_beam")).transpose()?,
@@ -174,6 +187,7 @@ impl CellConfig {
             pose_rate_hz: Some(self.pose_rate_hz),
             time_offset_ms: Some(self.time_offset_ms),
             world_from_base: Some(TransformToml::from_iso(&self.world_from_base)),
+            base_from_robot: Some(TransformToml::from_iso(&self.base_from_robot)),
             flange_from_tcp: Some(TransformToml::from_iso(&self.flange_from_tcp)),
             flange_from_sensor: Some(TransformToml::from_iso(&self.flange_from_sensor)),
             sensor_from_beam: self.sensor_from_beam.as_ref().map(TransformToml::from_iso),

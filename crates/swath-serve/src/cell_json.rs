@@ -16,6 +16,7 @@ fn frame(iso: &Iso3) -> Value {
 pub fn cell_json(cell: &CellConfig) -> Value {
     let mut frames = Map::new();
     frames.insert("world_from_base".into(), frame(&cell.world_from_base));
+    frames.insert("base_from_robot".into(), frame(&cell.base_from_robot));
     frames.insert("flange_from_tcp".into(), frame(&cell.flange_from_tcp));
     frames.insert("flange_from_sensor".into(), frame(&cell.flange_from_sensor));
     frames.insert("home_base_from_tcp".into(), frame(&cell.home_base_from_tcp));

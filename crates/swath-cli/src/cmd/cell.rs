@@ -45,6 +45,7 @@ pub fn run(command: &CellCommand, json: bool) -> Result<()> {
 fn frames(cell: &CellConfig) -> Vec<(String, Iso3)> {
     let mut out = vec![
         ("world_from_base".to_string(), cell.world_from_base),
+        ("base_from_robot".to_string(), cell.base_from_robot),
         ("flange_from_tcp".to_string(), cell.flange_from_tcp),
         ("flange_from_sensor".to_string(), cell.flange_from_sensor),
         ("home_base_from_tcp".to_string(), cell.home_base_from_tcp),

@@ -11,11 +11,18 @@ use swath_geom::Iso3;
 use super::{Moves, ProgramFile, PROGRAM_NAME};
 use crate::error::Result;
 
-/// The `.src` and `.dat` files of the plan's moves.
+/// The `.src` and `.dat` files of the plan's moves, the plan's frame being the robot's root.
 pub fn krl(moves: &Moves) -> Result<Vec<ProgramFile>> {
+    krl_in_base(moves, &Iso3::identity())
+}
+
+/// The `.src` and `.dat` files of the plan's moves with `BASE_PLAN` = `robot_from_base`: the
+/// plan's base frame in the robot's root frame (`$WORLD` = `$ROBROOT`, mm), so the targets stay
+/// in the plan's frame.
+pub fn krl_in_base(moves: &Moves, robot_from_base: &Iso3) -> Result<Vec<ProgramFile>> {
     Ok(vec![
         ProgramFile { name: format!("{PROGRAM_NAME}.src"), text: src(moves) },
-        ProgramFile { name: format!("{PROGRAM_NAME}.dat"), text: dat(moves) },
+        ProgramFile { name: format!("{PROGRAM_NAME}.dat"), text: dat(moves, robot_from_base) },
     ])
 }
 
@@ -41,10 +48,10 @@ fn src(moves: &Moves) -> String {
     s
 }
 
-fn dat(moves: &Moves) -> String {
+fn dat(moves: &Moves, robot_from_base: &Iso3) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "&ACCESS RVP\nDEFDAT {PROGRAM_NAME} PUBLIC");
-    let _ = writeln!(s, "  DECL FRAME BASE_PLAN={}", frame(&Iso3::identity()));
+    let _ = writeln!(s, "  DECL FRAME BASE_PLAN={}", frame(robot_from_base));
     for (k, tool) in moves.tools.iter().enumerate() {
         let _ = writeln!(s, "  DECL FRAME TOOL_{}={} ; {}", k + 1, frame(&tool.flange_from_tcp), tool.name);
     }

@@ -79,6 +79,16 @@ pub fn export(plan: &Plan, robot: Robot) -> Result<Vec<ProgramFile>> {
     }
 }
 
+/// KUKA KRL for `plan` whose base frame stands at `robot_from_base` in the robot's root frame
+/// (mm): `BASE_PLAN` is that frame, the targets stay in the plan's frame ([`krl::krl_in_base`]).
+///
+/// # Errors
+/// As [`export`].
+pub fn export_krl_in_base(plan: &Plan, robot_from_base: &swath_geom::Iso3) -> Result<Vec<ProgramFile>> {
+    let targets = plan.resolve()?;
+    krl::krl_in_base(&moves(&targets, Robot::Krl)?, robot_from_base)
+}
+
 /// A target with everything a robot move needs.
 #[derive(Debug, Clone, Copy)]
 pub struct Move<'a> {
