@@ -51,6 +51,86 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     // bridged between nodes 3 mm apart (flagged); measured recall 20.0 % of 177 mm seen, 0 mm
     // false. Far below the issue's ≥ 90 % (the full-size demo reaches it): pinned as a regression.
     check_seams(&out, &summary, &[("ro outer", 150.0, 0.15)], 5.0);
+    check_weld_program(&out, &summary);
+}
+
+/// The demo's weld program: `weld/swath_plan.src` + `.dat` read by the test's own KRL reader
+/// (not the writer's code) hold every target of `weld/weld_plan.json`, in order, to 0.01 mm and
+/// 0.001°; the summary's reachability figures on the KR 30-3.
+fn check_weld_program(out: &Path, summary: &serde_json::Value) {
+    let section = &summary["weld_program"];
+    let plan: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("weld/weld_plan.json")).expect("weld_plan.json")).expect("JSON");
+    let targets = plan["targets"].as_array().expect("targets");
+    let src = std::fs::read_to_string(out.join("weld/swath_plan.src")).expect("swath_plan.src");
+    let dat = std::fs::read_to_string(out.join("weld/swath_plan.dat")).expect("swath_plan.dat");
+    let lins: Vec<String> =
+        src.lines().filter_map(|l| l.trim().strip_prefix("LIN ")).map(|l| l.split(';').next().unwrap_or("").trim().to_string()).collect();
+    assert_eq!(lins.len(), targets.len(), "{src}");
+    let frames = krl_frames(&dat);
+    let (mut worst_mm, mut worst_deg): (f64, f64) = (0.0, 0.0);
+    for (i, (name, target)) in lins.iter().zip(targets).enumerate() {
+        assert_eq!(name, &format!("XP{}", i + 1));
+        let (position, rotation) = frames.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("no {name} in the .dat")).1;
+        let rows: Vec<Vec<f64>> = serde_json::from_value(target["pose"].clone()).expect("pose rows");
+        let dp = (0..3).map(|r| (position[r] - rows[r][3]).powi(2)).sum::<f64>().sqrt();
+        let dr = (0..3).flat_map(|r| (0..3).map(move |c| (r, c))).map(|(r, c)| (rotation[r][c] - rows[r][c]).powi(2)).sum::<f64>().sqrt();
+        worst_mm = worst_mm.max(dp);
+        worst_deg = worst_deg.max((dr / std::f64::consts::SQRT_2).to_degrees());
+        // ‖R₁ − R₂‖_F ≈ √2 θ
+    }
+    assert!(worst_mm <= 0.01 && worst_deg <= 0.001, "KRL vs plan: {worst_mm} mm, {worst_deg}°");
+    let torch = frames.iter().find(|(n, _)| n == "TOOL_1").expect("TOOL_1").1;
+    assert!((torch.0[2] - 400.0).abs() < 1e-3 && torch.0[0].abs() < 1e-3 && torch.0[1].abs() < 1e-3, "{torch:?}");
+    // $BASE: the cell's base in the robot's root frame, the inverse of base_from_robot (a pure
+    // translation in the default cell: −700 mm in x).
+    let base = frames.iter().find(|(n, _)| n == "BASE_PLAN").expect("BASE_PLAN").1;
+    let robot: Vec<f64> = serde_json::from_value(section["base_from_robot_kuka"].clone()).expect("base_from_robot_kuka");
+    assert_eq!(robot, [-700.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert!((0..3).all(|k| (base.0[k] + robot[k]).abs() < 1e-3), "{base:?}");
+    assert_eq!(section["targets"].as_u64(), Some(targets.len() as u64), "{section}");
+    assert_eq!(section["robot"], "kr30-3");
+    let unreachable = section["unreachable"].as_array().expect("unreachable");
+    assert_eq!(section["reachable"].as_u64(), Some((targets.len() - unreachable.len()) as u64));
+    assert_eq!((targets.len(), unreachable.len(), section["flips"].as_array().expect("flips").len()), WELD_FIGURES, "{section}");
+}
+
+/// Targets, unreachable targets and flips of the small demo's weld program on the KR 30-3 at
+/// the default cell's `base_from_robot` (measured, seed 1: one seam, 36 points + approach and
+/// retreat; at the base origin 11 of the 38 were past j2 / j3 limits, docs/cell.md).
+const WELD_FIGURES: (usize, usize, usize) = (38, 0, 0);
+
+/// Every `DECL FRAME NAME={X …,Y …,Z …,A …,B …,C …}` of a KRL .dat: the name, the position (mm)
+/// and the rotation Rz(A)·Ry(B)·Rx(C) (degrees in the file), computed here.
+fn krl_frames(dat: &str) -> Vec<(String, ([f64; 3], [[f64; 3]; 3]))> {
+    let mut out = Vec::new();
+    for line in dat.lines() {
+        let Some(rest) = line.trim().strip_prefix("DECL FRAME ") else { continue };
+        let (name, body) = rest.split_once('=').expect("NAME={…}");
+        let inner = body.trim().trim_start_matches('{').split('}').next().expect("{…}");
+        let mut v = std::collections::HashMap::new();
+        for item in inner.split(',') {
+            let (key, value) = item.trim().split_once(' ').expect("KEY VALUE");
+            v.insert(key.to_string(), value.trim().parse::<f64>().expect("a number"));
+        }
+        let g = |k: &str| *v.get(k).unwrap_or_else(|| panic!("{name}: no {k}"));
+        let (a, b, c) = (g("A").to_radians(), g("B").to_radians(), g("C").to_radians());
+        let rz = [[a.cos(), -a.sin(), 0.0], [a.sin(), a.cos(), 0.0], [0.0, 0.0, 1.0]];
+        let ry = [[b.cos(), 0.0, b.sin()], [0.0, 1.0, 0.0], [-b.sin(), 0.0, b.cos()]];
+        let rx = [[1.0, 0.0, 0.0], [0.0, c.cos(), -c.sin()], [0.0, c.sin(), c.cos()]];
+        out.push((name.trim().to_string(), ([g("X"), g("Y"), g("Z")], mul(&mul(&rz, &ry), &rx))));
+    }
+    out
+}
+
+fn mul(p: &[[f64; 3]; 3], q: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r[i][j] = (0..3).map(|k| p[i][k] * q[k][j]).sum();
+        }
+    }
+    r
 }
 
 /// The demo's weld seams: `seams.json` (as `swath seams --json`) and `seams.ply` hold the

@@ -2,7 +2,8 @@
 //! end to end — calibrate the twin's cell (its true mount and latency stay inside the twin),
 //! scan the part with the calibrated cell streaming each sweep to disk, and report the
 //! calibration's error and the cloud's accuracy against the twin's truth (and the accuracy the
-//! nominal cell would have given).
+//! nominal cell would have given), then find the weld seams and turn them into a
+//! reachability-checked KUKA KRL program (demo_weld.rs).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -22,6 +23,7 @@ use swath_io::WriteOptions;
 use swath_twin::distance::DistanceStats;
 
 use crate::cmd::demo_seams::{print_seams, seams_summary, write_seams};
+use crate::cmd::demo_weld::{print_weld, weld_program, weld_summary};
 use crate::cmd::inputs::{load_scene, parse_xyz};
 use crate::output::{count_bar, print_json, Table};
 
@@ -72,6 +74,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     };
     let scene = load_scene(&args.scene)?;
     let center = args.center.as_deref().map(|c| parse_xyz(c, "--center")).transpose()?;
+    let base_from_robot = nominal.base_from_robot;
     let twin = TwinCell::demo(nominal);
 
     let capture = CalibrationCapture { seed: args.seed, ..CalibrationCapture::default() };
@@ -101,12 +104,19 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
     write_reconstruction(&reconstruction, &args.out)?;
     let seams = seams_with_progress(&voxelled, &job.scene, json)?;
     write_seams(&seams, &args.out)?;
+    let seams_text = std::fs::read_to_string(args.out.join("seams.json")).context("reading back seams.json")?;
+    let welds = weld_program(&seams_text, &base_from_robot, &args.out)?;
 
     let seconds = Seconds { scene: scene_seconds, merge: merge_seconds, total: started.elapsed().as_secs_f64() };
     let mut summary = summarise(args, &job, &calibration, &error, &scan, &seconds);
     add_reconstruction(&mut summary, &reconstruction, &voxelled);
     summary["seams"] = seams_summary(&seams);
     summary["seconds"]["seams"] = (seams.seconds.0 + seams.seconds.1).into();
+    summary["weld_program"] = weld_summary(&welds);
+    if let (Some(files), Some(weld)) = (summary["files"].as_array().cloned(), summary["weld_program"]["files"].as_array()) {
+        summary["files"] = [files, weld.clone()].concat().into();
+    }
+    summary["seconds"]["weld_program"] = welds.seconds.into();
     std::fs::write(args.out.join("summary.json"), serde_json::to_string_pretty(&summary)?).context("writing summary.json")?;
     if json {
         print_json(&summary);
@@ -114,6 +124,7 @@ pub fn run(args: &Args, json: bool) -> Result<()> {
         print_summary(&scan, &summary);
         print_reconstruction(&summary);
         print_seams(&summary["seams"]);
+        print_weld(&summary["weld_program"]);
     }
     Ok(())
 }

@@ -7,6 +7,7 @@ pub mod cell;
 pub mod convert;
 pub mod demo;
 pub mod demo_seams;
+pub mod demo_weld;
 pub mod deviation;
 pub mod filter;
 pub mod info;
