@@ -38,3 +38,5 @@ pub mod simulate;
 pub mod smooth;
 pub mod thickness;
 pub mod thickness_map;
+pub mod thickness_probe;
+pub mod thickness_robot;

@@ -5,16 +5,21 @@
 //! per-vertex colours (blue at the nominal thickness → red at `--tolerance` or more off it;
 //! PLY `red green blue`), `--picture` draws the map from above with its colour bar (|deviation|
 //! from the nominal, 0 … tolerance, on the same ramp), and the table / JSON give the figures.
+//! With `--plan RASTER.json` the readings are taken at the plan's targets; adding `--broker URL
+//! --robot-id R` runs the plan on the networked cell's robot and takes them where the robot
+//! reports the probe (thickness_robot.rs).
 
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use swath::render::{render_mesh_coloured, Colouring, Ramp, View};
 use swath_io::WriteOptions;
-use swath_thickness::{fuse, map_colours, map_stats, serpentine, simulate_ascan, thickness_mm, AScanSim, Gauge, Nominal, Record};
+use swath_thickness::{fuse, map_colours, map_stats, serpentine, Nominal};
 
 use crate::cmd::inputs::load_scene;
 use crate::cmd::mesh::write_mesh;
+use crate::cmd::thickness_probe::read_at;
+use crate::cmd::thickness_robot::{run_on_robot, RobotArgs};
 use crate::output::{count_bar, print_json, Table};
 use crate::picture::{picture_format, write_picture};
 
@@ -56,15 +61,21 @@ pub struct MapArgs {
     /// A picture of the map seen from above with its colour bar (.png, .jpg).
     #[arg(long)]
     pub picture: Option<PathBuf>,
+    /// The networked cell: run --plan on the robot and read where it reports the probe.
+    #[command(flatten)]
+    pub robot: RobotArgs,
 }
 
-/// The probe poses: the targets of --plan, or the serpentine over --x, --y.
-fn probe_poses(args: &MapArgs) -> Result<Vec<swath_geom::Iso3>> {
-    if let Some(path) = &args.plan {
-        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-        let plan = swath::plan::Plan::from_json(&text).with_context(|| format!("--plan {}", path.display()))?;
-        return Ok(plan.resolve()?.into_iter().map(|t| t.base_from_tcp).collect());
-    }
+/// The targets of --plan (the probe's `base_from_tcp`), if given.
+fn plan_targets(args: &MapArgs) -> Result<Option<Vec<swath::plan::ResolvedTarget>>> {
+    let Some(path) = &args.plan else { return Ok(None) };
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let plan = swath::plan::Plan::from_json(&text).with_context(|| format!("--plan {}", path.display()))?;
+    Ok(Some(plan.resolve()?))
+}
+
+/// The serpentine over --x, --y.
+fn serpentine_poses(args: &MapArgs) -> Result<Vec<swath_geom::Iso3>> {
     let (x, y) = match (args.x.as_slice(), args.y.as_slice()) {
         ([a, b], [c, d]) => ([*a, *b], [*c, *d]),
         _ => bail!("--x X0,X1 and --y Y0,Y1 (or --plan PLAN.json) are needed"),
@@ -79,32 +90,32 @@ pub fn run(args: &MapArgs, json: bool) -> Result<()> {
     if let Some(picture) = &args.picture {
         picture_format(picture)?;
     }
-    let poses = probe_poses(args)?;
+    let targets = plan_targets(args)?;
+    let poses = match &targets {
+        Some(t) => t.iter().map(|t| t.base_from_tcp).collect(),
+        None => serpentine_poses(args)?,
+    };
+    let run = match (&args.robot.broker, &targets) {
+        (Some(url), Some(targets)) => Some(run_on_robot(url, &args.robot, targets)?),
+        _ => None,
+    };
     let scene = load_scene(&args.scene)?;
     let raycaster = scene.raycaster()?;
-    let gauge = Gauge::default();
     let bar = count_bar(poses.len() as u64, "readings", json);
     let (mut placed, mut readings) = (Vec::with_capacity(poses.len()), Vec::with_capacity(poses.len()));
     for (k, pose) in poses.iter().enumerate() {
         bar.inc(1);
-        let p = pose.translation.vector;
-        let from = [p.x, p.y, 1e4];
-        let Some(top) = raycaster.cast(from, [0.0, 0.0, -1.0], 2e4) else { continue };
-        let z_top = from[2] - top.distance_mm;
-        let Some(back) = raycaster.cast([p.x, p.y, z_top - 1e-3], [0.0, 0.0, -1.0], 2e4) else { continue };
-        let sim = AScanSim {
-            thickness_mm: back.distance_mm + 1e-3,
-            velocity_m_s: args.velocity,
-            shots: 4,
-            seed: k as u64,
-            ..AScanSim::default()
+        let at = match &run {
+            Some(run) => match &run.fired[k] {
+                Some(reported) => reported,
+                None => continue, // the robot never reported the probe there: no reading
+            },
+            None => pose,
         };
-        let sim = AScanSim { duration_us: (3.5 * sim.round_trip_us() + 3.0).max(10.0), ..sim };
-        let (t, trace) = simulate_ascan(&sim)?;
-        let record = Record::new(&t, vec![format!("reading {}", k + 1)], vec![trace])?;
-        let reading = gauge.read(&record, 0)?;
-        placed.push(swath_geom::Iso3::translation(p.x, p.y, z_top) * pose.rotation);
-        readings.push(thickness_mm(reading.delay_us, args.velocity));
+        if let Some(r) = read_at(&raycaster, at, k, args.velocity)? {
+            placed.push(r.placed);
+            readings.push(r.thickness_mm);
+        }
     }
     bar.finish_and_clear();
     let map = fuse(&placed, &readings).context("the raster hits the scene in fewer than 3 places")?;
@@ -151,6 +162,7 @@ pub fn run(args: &MapArgs, json: bool) -> Result<()> {
             "out": args.out.as_ref().map(|p| p.display().to_string()),
             "coloured": coloured_out,
             "picture": args.picture.as_ref().map(|p| p.display().to_string()),
+            "robot": run.as_ref().map(|r| r.json(&args.robot.robot_id)),
         }));
         return Ok(());
     }
@@ -161,6 +173,14 @@ pub fn run(args: &MapArgs, json: bool) -> Result<()> {
     t.row(&["mean ± std (mm)".to_string(), format!("{:.3} ± {:.3}", stats.mean_mm, stats.std_mm)]);
     t.row(&["nominal ± tolerance (mm)".to_string(), format!("{:.3} ± {:.3}", nominal.thickness_mm, nominal.tolerance_mm)]);
     t.row(&["abnormal readings (red)".to_string(), stats.abnormal.to_string()]);
+    if let Some(r) = &run {
+        let missed = r.fired.iter().filter(|f| f.is_none()).count();
+        t.row(&[
+            format!("robot {} (RunPath)", args.robot.robot_id),
+            format!("{} of {} targets fired, {missed} missed, {} states", r.fired.len() - missed, r.fired.len(), r.states),
+        ]);
+        t.row(&["fired off target (max)".to_string(), format!("{:.4} mm, {:.4}°", r.max_offset_mm, r.max_angle_deg)]);
+    }
     if let Some(out) = &args.out {
         let what = if coloured_out { "coloured" } else { "no colours in this format" };
         t.row(&["written".to_string(), format!("{} ({what})", out.display())]);
