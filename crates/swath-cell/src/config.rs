@@ -33,7 +33,7 @@ pub struct CellConfig {
     /// Where the arm's kinematic root (the frame its inverse kinematics and joint angles refer
     /// to: KUKA's `$ROBROOT`, the foot of the arm) stands in the base frame — the frame the robot
     /// reports `base_from_tcp` in (a KUKA `$BASE`), mm. Reachability checks and robot programs use
-    /// it; the pose stream does not. Default: the root 700 mm behind the base origin (−x), where a
+    /// it; the pose stream does not. Default: the root 600 mm behind the base origin (−x), where a
     /// KUKA KR 30-3 reaches the twin's parts around x = 800 mm in its front configuration.
     pub base_from_robot: Iso3,
     /// Sensor mount: the sensor frame in the flange frame. Default 100 mm out along flange Z,
@@ -57,7 +57,7 @@ pub struct CellConfig {
 }
 
 /// The default arm root's x in the base frame, mm ([`CellConfig::base_from_robot`]).
-pub const DEFAULT_ROBOT_X_MM: f64 = -700.0;
+pub const DEFAULT_ROBOT_X_MM: f64 = -600.0;
 
 impl Default for CellConfig {
     /// The built-in simulated cell (the digital twin's defaults).

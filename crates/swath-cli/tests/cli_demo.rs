@@ -83,10 +83,10 @@ fn check_weld_program(out: &Path, summary: &serde_json::Value) {
     let torch = frames.iter().find(|(n, _)| n == "TOOL_1").expect("TOOL_1").1;
     assert!((torch.0[2] - 400.0).abs() < 1e-3 && torch.0[0].abs() < 1e-3 && torch.0[1].abs() < 1e-3, "{torch:?}");
     // $BASE: the cell's base in the robot's root frame, the inverse of base_from_robot (a pure
-    // translation in the default cell: −700 mm in x).
+    // translation in the default cell: −600 mm in x).
     let base = frames.iter().find(|(n, _)| n == "BASE_PLAN").expect("BASE_PLAN").1;
     let robot: Vec<f64> = serde_json::from_value(section["base_from_robot_kuka"].clone()).expect("base_from_robot_kuka");
-    assert_eq!(robot, [-700.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(robot, [-600.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
     assert!((0..3).all(|k| (base.0[k] + robot[k]).abs() < 1e-3), "{base:?}");
     assert_eq!(section["targets"].as_u64(), Some(targets.len() as u64), "{section}");
     assert_eq!(section["robot"], "kr30-3");
@@ -100,9 +100,12 @@ fn check_weld_program(out: &Path, summary: &serde_json::Value) {
 /// retreat; at the base origin 11 of the 38 were past j2 / j3 limits, docs/cell.md).
 const WELD_FIGURES: (usize, usize, usize) = (38, 0, 0);
 
+/// A KRL frame as the test reads it: position (mm) and rotation matrix.
+type Frame = ([f64; 3], [[f64; 3]; 3]);
+
 /// Every `DECL FRAME NAME={X …,Y …,Z …,A …,B …,C …}` of a KRL .dat: the name, the position (mm)
 /// and the rotation Rz(A)·Ry(B)·Rx(C) (degrees in the file), computed here.
-fn krl_frames(dat: &str) -> Vec<(String, ([f64; 3], [[f64; 3]; 3]))> {
+fn krl_frames(dat: &str) -> Vec<(String, Frame)> {
     let mut out = Vec::new();
     for line in dat.lines() {
         let Some(rest) = line.trim().strip_prefix("DECL FRAME ") else { continue };

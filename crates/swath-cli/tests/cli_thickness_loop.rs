@@ -73,7 +73,8 @@ fn start(robot: &str) -> (Cell, String) {
 
 fn points(map: &Value) -> Vec<(f64, f64, f64)> {
     let p = map["points"].as_array().expect("points");
-    p.iter().map(|p| (p["surface"][0].as_f64().unwrap(), p["surface"][1].as_f64().unwrap(), p["thickness_mm"].as_f64().unwrap())).collect()
+    let n = |v: &Value| v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"));
+    p.iter().map(|p| (n(&p["surface"][0]), n(&p["surface"][1]), n(&p["thickness_mm"]))).collect()
 }
 
 #[test]

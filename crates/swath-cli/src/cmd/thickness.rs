@@ -15,7 +15,7 @@ pub enum ThicknessCommand {
     /// Thickness per trace of a pulse-echo A-scan CSV (`t_us`, then one column per trace).
     Ascan(AscanArgs),
     /// A simulated raster over a twin scene: readings fused with poses, Delaunay-meshed.
-    Map(crate::cmd::thickness_map::MapArgs),
+    Map(Box<crate::cmd::thickness_map::MapArgs>),
 }
 
 /// Arguments of `swath thickness ascan`.
