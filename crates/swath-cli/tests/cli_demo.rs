@@ -51,13 +51,13 @@ fn demo_writes_scene_sweeps_cloud_and_an_accurate_summary() {
     // bridged between nodes 3 mm apart (flagged); measured recall 20.0 % of 177 mm seen, 0 mm
     // false. Far below the issue's ≥ 90 % (the full-size demo reaches it): pinned as a regression.
     check_seams(&out, &summary, &[("ro outer", 150.0, 0.15)], 5.0);
-    check_weld_program(&out, &summary);
+    check_weld_program(&out, &summary, SMALL_WELD_FIGURES);
 }
 
 /// The demo's weld program: `weld/swath_plan.src` + `.dat` read by the test's own KRL reader
 /// (not the writer's code) hold every target of `weld/weld_plan.json`, in order, to 0.01 mm and
 /// 0.001°; the summary's reachability figures on the KR 30-3.
-fn check_weld_program(out: &Path, summary: &serde_json::Value) {
+fn check_weld_program(out: &Path, summary: &serde_json::Value, figures: (usize, usize, usize)) {
     let section = &summary["weld_program"];
     let plan: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("weld/weld_plan.json")).expect("weld_plan.json")).expect("JSON");
@@ -92,13 +92,13 @@ fn check_weld_program(out: &Path, summary: &serde_json::Value) {
     assert_eq!(section["robot"], "kr30-3");
     let unreachable = section["unreachable"].as_array().expect("unreachable");
     assert_eq!(section["reachable"].as_u64(), Some((targets.len() - unreachable.len()) as u64));
-    assert_eq!((targets.len(), unreachable.len(), section["flips"].as_array().expect("flips").len()), WELD_FIGURES, "{section}");
+    assert_eq!((targets.len(), unreachable.len(), section["flips"].as_array().expect("flips").len()), figures, "{section}");
 }
 
 /// Targets, unreachable targets and flips of the small demo's weld program on the KR 30-3 at
 /// the default cell's `base_from_robot` (measured, seed 1: one seam, 36 points + approach and
 /// retreat; at the base origin 11 of the 38 were past j2 / j3 limits, docs/cell.md).
-const WELD_FIGURES: (usize, usize, usize) = (38, 0, 0);
+const SMALL_WELD_FIGURES: (usize, usize, usize) = (38, 0, 0);
 
 /// A KRL frame as the test reads it: position (mm) and rotation matrix.
 type Frame = ([f64; 3], [[f64; 3]; 3]);
@@ -333,4 +333,7 @@ fn full_size_demo_streams_within_the_memory_budget_and_keeps_its_figures() {
     // is undefined, not scored.
     check_seams(&out, &summary, &[("ro outer", 180.0, 0.95)], 5.0);
     assert_eq!(summary["seams"]["score"]["recall"][0]["seen_mm"].as_f64(), Some(0.0), "{}", summary["seams"]);
+    // Its weld program (measured): 137 seam points + approach and retreat, every one reachable on
+    // the KR 30-3 at the cell's base_from_robot, no flips.
+    check_weld_program(&out, &summary, (139, 0, 0));
 }
