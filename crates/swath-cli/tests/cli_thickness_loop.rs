@@ -157,3 +157,28 @@ fn a_robot_that_stops_streaming_mid_path_ends_the_map_with_a_clear_error() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(waited < Duration::from_secs(10), "took {waited:?} to give up");
 }
+
+#[test]
+fn bad_robot_arguments_are_refused_clearly() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let plan = raster(dir.path());
+    let port = free_port().unwrap_or_else(|e| panic!("{e}"));
+    let nobody = format!("mqtt://127.0.0.1:{port}");
+    let map = ["thickness", "map", "--scene", "nde-plate"];
+    let with = |extra: &[&str]| common::failure(&[&map[..], extra].concat());
+    let no_plan = with(&["--x", "700,720", "--y", "0,10", "--broker", &nobody]);
+    assert!(no_plan.contains("--plan"), "{no_plan}");
+    let wide = with(&["--plan", s(&plan), "--broker", &nobody, "--at-target-mm", "5"]);
+    assert!(wide.contains("only 8.000 mm apart"), "{wide}");
+    let slow = with(&["--plan", s(&plan), "--broker", &nobody, "--robot-speed", "0"]);
+    assert!(slow.contains("--robot-speed 0"), "{slow}");
+    let unplanned = run_json(&["plan", "raster", "--mesh", "nde-plate", "--center", "902,0,10", "--size", "80,32", "--spacing", "8"]);
+    let unplanned_path = dir.path().join("no-speed.json");
+    std::fs::write(&unplanned_path, unplanned.to_string()).expect("write");
+    let speedless = with(&["--plan", s(&unplanned_path), "--broker", &nobody]);
+    assert!(speedless.contains("gives no speed"), "{speedless}");
+    let started = Instant::now();
+    let absent = with(&["--plan", s(&plan), "--broker", &nobody]);
+    assert!(absent.contains(&format!("--broker {nobody}")) && absent.contains("not connected"), "{absent}");
+    assert!(started.elapsed() < Duration::from_secs(15), "{:?}", started.elapsed());
+}

@@ -95,12 +95,13 @@ pub fn run(args: &MapArgs, json: bool) -> Result<()> {
         Some(t) => t.iter().map(|t| t.base_from_tcp).collect(),
         None => serpentine_poses(args)?,
     };
-    let run = match (&args.robot.broker, &targets) {
-        (Some(url), Some(targets)) => Some(run_on_robot(url, &args.robot, targets)?),
-        _ => None,
-    };
     let scene = load_scene(&args.scene)?;
     let raycaster = scene.raycaster()?;
+    let run = match (&args.robot.broker, &targets) {
+        (Some(url), Some(targets)) => Some(run_on_robot(url, &args.robot, targets)?),
+        (Some(_), None) => bail!("--broker runs a plan on the robot: give it with --plan RASTER.json"),
+        (None, _) => None,
+    };
     let bar = count_bar(poses.len() as u64, "readings", json);
     let (mut placed, mut readings) = (Vec::with_capacity(poses.len()), Vec::with_capacity(poses.len()));
     for (k, pose) in poses.iter().enumerate() {

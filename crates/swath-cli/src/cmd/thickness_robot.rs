@@ -28,7 +28,7 @@ use crate::cmd::serve::BrokerAuth;
 pub struct RobotArgs {
     /// Run the plan on the robot on this broker (mqtt://[user:pass@]HOST:PORT or mqtts://…)
     /// and read where it reports the probe, instead of at the plan's targets.
-    #[arg(long, requires = "plan")]
+    #[arg(long)]
     pub broker: Option<String>,
     /// The robot's id on the broker (`<RID>/cmd`, `<RID>/state`).
     #[arg(long, default_value = "robot1")]
