@@ -256,3 +256,23 @@ fn a_plan_without_speed_tool_or_mass_is_refused_for_robots() {
     let err = export(&plan, Robot::Fanuc).expect_err("not rigid");
     assert!(err.to_string().starts_with("PLAN.json: targets[4].pose: "), "{err}");
 }
+
+#[test]
+fn krl_in_a_base_declares_it_and_keeps_the_plans_frames() {
+    let plan = plan();
+    let robot_from_base = Iso3::from_parts(Translation3::new(600.0, -25.0, 100.0), UnitQuat::from_euler_angles(0.0, 0.0, 0.5));
+    let files = swath_plan::export::export_krl_in_base(&plan, &robot_from_base).expect("krl");
+    let plain = export(&plan, Robot::Krl).expect("krl");
+    let frame_re = Regex::new(&format!(r"DECL FRAME BASE_PLAN=\{{X {NUM},Y {NUM},Z {NUM},A {NUM},B {NUM},C {NUM}\}}")).expect("re");
+    let dat = file(&files, "swath_plan.dat");
+    let c = frame_re.captures(dat).expect("BASE_PLAN");
+    let v = nums(&c, 1, 6);
+    let want = robot_from_base.to_homogeneous();
+    assert!((Vector3::new(v[0], v[1], v[2]) - Vector3::new(600.0, -25.0, 100.0)).norm() < MM, "{v:?}");
+    let r: Matrix3<f64> = want.fixed_view::<3, 3>(0, 0).into();
+    assert!(angle_between_deg(&zyx_deg(v[3], v[4], v[5]), &r) < DEG, "{v:?}");
+    // Everything but BASE_PLAN is as without a base: the targets stay in the plan's frame.
+    let strip = |text: &str| text.lines().filter(|l| !l.contains("BASE_PLAN=")).collect::<Vec<_>>().join("\n");
+    assert_eq!(strip(dat), strip(file(&plain, "swath_plan.dat")));
+    assert_eq!(file(&files, "swath_plan.src"), file(&plain, "swath_plan.src"));
+}
