@@ -16,6 +16,7 @@ fn assert_cells_close(a: &CellConfig, b: &CellConfig) {
     assert_eq!(a.pose_rate_hz, b.pose_rate_hz);
     assert_eq!(a.time_offset_ms, b.time_offset_ms);
     assert_iso_close(&a.world_from_base, &b.world_from_base, "world_from_base");
+    assert_iso_close(&a.base_from_robot, &b.base_from_robot, "base_from_robot");
     assert_iso_close(&a.flange_from_tcp, &b.flange_from_tcp, "flange_from_tcp");
     assert_iso_close(&a.flange_from_sensor, &b.flange_from_sensor, "flange_from_sensor");
     assert_iso_close(&a.home_base_from_tcp, &b.home_base_from_tcp, "home");
@@ -176,4 +177,14 @@ fn examples_in_docs_parse() {
     assert_cells_close(&documented_default, &CellConfig::default());
     let cal = Calibration::from_toml_str(&blocks[2], "docs calibration").unwrap();
     assert_eq!(cal.residuals.count, 12000);
+}
+
+#[test]
+fn the_arm_root_is_600_mm_behind_the_base_by_default_and_may_be_given() {
+    assert_iso_close(&CellConfig::default().base_from_robot, &Iso3::translation(-600.0, 0.0, 0.0), "default");
+    let c = CellConfig::from_toml_str("base_from_robot = { kuka = [-900, 250, 0, 90, 0, 0] }", "robot.toml").unwrap();
+    let p = c.base_from_robot.translation.vector;
+    assert!((p.x + 900.0).abs() < 1e-9 && (p.y - 250.0).abs() < 1e-9 && p.z.abs() < 1e-9, "{p}");
+    let err = CellConfig::from_toml_str("base_from_robot = { xyz = [0, 0, 0] }", "typo.toml").unwrap_err().to_string();
+    assert!(err.contains("base_from_robot"), "{err}");
 }
