@@ -98,7 +98,9 @@ fn a_slow_sink_gets_counted_drops_not_a_stall() {
     assert!(t.elapsed() < Duration::from_millis(500), "stopping took {:?}", t.elapsed());
     let exposures = (delivered + full + late) as f64;
     assert!((exposures / elapsed - 200.0).abs() < 40.0, "the schedule stalled: {exposures} exposures in {elapsed:.2} s");
-    assert!(full as f64 > 0.5 * exposures, "{full} of {exposures} dropped on a full sink");
+    // On a quiet machine nearly all are dropped on the full sink; on a loaded one some are dropped
+    // late instead (not computed in time) — both are counted drops, not a stall.
+    assert!((full + late) as f64 > 0.5 * exposures && full > 0, "{full} dropped on a full sink and {late} late of {exposures}");
     assert!(profiles.len() < 40, "{} profiles taken", profiles.len());
     // The drops show as seq gaps too.
     let gaps: u64 = profiles.windows(2).map(|w| w[1].seq - w[0].seq - 1).sum();
