@@ -10,6 +10,7 @@ use swath_geom::Iso3;
 use crate::calibration::Calibration;
 use crate::error::{Error, Result};
 use crate::kind::{parse_error, FileKind};
+use crate::sensor_model::{SensorModel, SensorToml};
 use crate::transform::TransformToml;
 
 /// A part (workpiece) placed in the cell.
@@ -48,6 +49,8 @@ pub struct CellConfig {
     pub pose_rate_hz: f64,
     /// Name of the sensor model (e.g. the twin's `twin-profiler`).
     pub sensor_model: String,
+    /// The profiler's geometry for scan coverage (`[sensor]`; default the twin's profiler).
+    pub sensor: SensorModel,
 }
 
 impl Default for CellConfig {
@@ -68,6 +71,7 @@ impl Default for CellConfig {
             robot_convention: Convention::Kuka,
             pose_rate_hz: 50.0,
             sensor_model: "twin-profiler".to_string(),
+            sensor: SensorModel::default(),
         }
     }
 }
@@ -106,6 +110,8 @@ struct CellToml {
     home_base_from_tcp: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
     parts: Option<Vec<PartToml>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sensor: Option<SensorToml>,
 }
 
 fn parse_convention(name: Option<&str>, default: Convention) -> Result<Convention> {
@@ -149,6 +155,7 @@ impl CellConfig {
             robot_convention: parse_convention(raw.robot_convention.as_deref(), d.robot_convention)?,
             pose_rate_hz: raw.pose_rate_hz.unwrap_or(d.pose_rate_hz),
             sensor_model: raw.sensor_model.unwrap_or(d.sensor_model),
+            sensor: raw.sensor.as_ref().map_or(Ok(d.sensor), SensorToml::to_model)?,
         };
         config.validate()?;
         Ok(config)
@@ -162,7 +169,7 @@ impl CellConfig {
         if !self.time_offset_ms.is_finite() {
             return Err(Error::bad_value("time_offset_ms", self.time_offset_ms, "must be a finite number of ms"));
         }
-        Ok(())
+        self.sensor.validate()
     }
 
     /// The configuration as TOML text (every key written, transforms as `xyz_mm` + `rpy_deg`).
@@ -184,6 +191,7 @@ impl CellConfig {
                     .map(|p| PartToml { name: p.name.clone(), base_from_part: TransformToml::from_iso(&p.base_from_part) })
                     .collect(),
             ),
+            sensor: Some(SensorToml::from_model(&self.sensor)),
         };
         toml::to_string(&raw).map_err(|e| Error::Serialize(e.to_string()))
     }

@@ -36,6 +36,7 @@ pub mod error;
 mod file;
 mod frames;
 pub mod kind;
+pub mod sensor_model;
 pub mod transform;
 
 pub use calibration::{Calibration, CalibrationSigma, ResidualStats};
@@ -43,4 +44,5 @@ pub use config::{CellConfig, Part};
 pub use error::{Error, Result};
 pub use frames::base_from_flange;
 pub use kind::FileKind;
+pub use sensor_model::SensorModel;
 pub use transform::TransformToml;

@@ -14,6 +14,8 @@
 //! * [`export`] writes a plan as KUKA KRL, ABB RAPID, URScript, FANUC TP or CSV.
 //! * [`raster`] lays a grid over a plane, a cylinder or a mesh, projects it by ray casting and
 //!   gives every point a tool frame (z into the surface, serpentine order, misses reported).
+//! * [`coverage`] judges which of a part's surface a plan measures (stand-off window, fan,
+//!   incidence, camera, occlusion, point density) and [`coverage::auto`] picks sweeps to cover it.
 //! * [`preview`] builds a picture's geometry: a dot at every scanner position, an arrow where it
 //!   looks.
 //!
@@ -30,6 +32,7 @@
 //! assert_eq!(plan.targets.len(), 12); // 6 sweeps, a start and an end each
 //! ```
 
+pub mod coverage;
 pub mod error;
 pub mod expand;
 pub mod export;

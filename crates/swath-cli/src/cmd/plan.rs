@@ -36,6 +36,12 @@ pub enum PlanCommand {
     /// A polishing path round a measured rim (`swath measure part --json`): the tool's centre
     /// radius − offset outward, at the rim height, clockwise (docs/trajectory.md).
     Polish(crate::cmd::plan_polish::PolishArgs),
+    /// The coverage a plan gives a part: share of the area seen within the sensor's limits at
+    /// the density, the shortfall, the largest gaps, `--out` a PLY coloured by coverage.
+    Cover(Box<crate::cmd::plan_cover::CoverArgs>),
+    /// Sweeps chosen greedily from the spherical family until a covered share is reached (or
+    /// why not: exit 3); `--json` prints PLAN.json.
+    Auto(Box<crate::cmd::plan_cover::AutoArgs>),
 }
 
 /// Arguments of `swath plan script`.
@@ -95,6 +101,8 @@ pub fn run(command: &PlanCommand, json: bool) -> Result<()> {
         PlanCommand::Check(args) => super::plan_check::run(args, json),
         PlanCommand::Weld(args) => crate::cmd::plan_weld::weld(args, json),
         PlanCommand::Polish(args) => crate::cmd::plan_polish::polish(args, json),
+        PlanCommand::Cover(args) => crate::cmd::plan_cover::run_cover(args, json),
+        PlanCommand::Auto(args) => crate::cmd::plan_cover::run_auto(args, json),
     }
 }
 
