@@ -83,9 +83,11 @@ impl SensorModel {
         if self.samples < 2 {
             return Err(Error::bad_value("sensor.samples", self.samples, "must be ≥ 2"));
         }
-        for (key, v) in
-            [("sensor.line_width_mm", self.line_width_mm), ("sensor.reference_mm", self.reference_mm), ("sensor.range_half_mm", self.range_half_mm)]
-        {
+        for (key, v) in [
+            ("sensor.line_width_mm", self.line_width_mm),
+            ("sensor.reference_mm", self.reference_mm),
+            ("sensor.range_half_mm", self.range_half_mm),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::bad_value(key, v, "must be finite and > 0 mm"));
             }
@@ -136,7 +138,11 @@ impl SensorToml {
         let reference_mm = self.reference_mm.unwrap_or(d.reference_mm);
         let line_width_mm = match (self.line_width_mm, self.fan_angle_deg) {
             (Some(_), Some(_)) => {
-                return Err(Error::bad_value("sensor.fan_angle_deg", "given", "give sensor.line_width_mm or sensor.fan_angle_deg, not both"))
+                return Err(Error::bad_value(
+                    "sensor.fan_angle_deg",
+                    "given",
+                    "give sensor.line_width_mm or sensor.fan_angle_deg, not both",
+                ))
             }
             (Some(w), None) => w,
             (None, Some(a)) => {

@@ -167,7 +167,7 @@ fn doc_toml_blocks() -> Vec<String> {
 
 #[test]
 fn examples_in_docs_parse() {
-    let blocks = doc_toml_blocks();
+    let blocks: Vec<String> = doc_toml_blocks().into_iter().filter(|b| !b.starts_with("[sensor]")).collect();
     assert_eq!(blocks.len(), 3, "example cell, default cell, calibration");
     let example = CellConfig::from_toml_str(&blocks[0], "docs example").unwrap();
     assert_eq!(example.parts.len(), 2);
@@ -176,4 +176,22 @@ fn examples_in_docs_parse() {
     assert_cells_close(&documented_default, &CellConfig::default());
     let cal = Calibration::from_toml_str(&blocks[2], "docs calibration").unwrap();
     assert_eq!(cal.residuals.count, 12000);
+}
+
+#[test]
+fn the_sensor_example_in_docs_parses_its_fan_angle_into_a_line() {
+    let block = doc_toml_blocks().into_iter().find(|b| b.starts_with("[sensor]")).expect("docs/cell.md has a [sensor] example");
+    let cell = CellConfig::from_toml_str(&block, "docs sensor").unwrap();
+    // 30.9° at 380 mm: 2 · 380 · tan 15.45° = 210.0 mm.
+    assert!((cell.sensor.line_width_mm - 2.0 * 380.0 * 15.45f64.to_radians().tan()).abs() < 1e-9);
+    assert!((cell.sensor.line_width_mm - 210.0).abs() < 0.1, "{}", cell.sensor.line_width_mm);
+    assert_eq!(cell.sensor.min_density_per_mm2, 4.0);
+    let both = "[sensor]\nline_width_mm = 210\nfan_angle_deg = 30\n";
+    assert!(CellConfig::from_toml_str(both, "both").unwrap_err().to_string().contains("not both"));
+    let steep = "[sensor]\nmax_incidence_deg = 95\n";
+    assert!(CellConfig::from_toml_str(steep, "steep").unwrap_err().to_string().contains("sensor.max_incidence_deg"));
+    let typo = "[sensor]\nrefrence_mm = 380\n";
+    assert!(CellConfig::from_toml_str(typo, "typo").is_err());
+    let round = CellConfig::from_toml_str(&cell.to_toml_string().unwrap(), "round trip").unwrap();
+    assert_eq!(round.sensor, cell.sensor);
 }

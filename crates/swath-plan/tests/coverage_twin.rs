@@ -12,14 +12,16 @@
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use swath_cell::{CellConfig, SensorModel};
-use swath_geom::{Iso3, Point3};
+use swath_geom::Point3;
 use swath_plan::coverage::{cover, CoverageOptions, SurfaceSamples};
 use swath_plan::{plan_from_script, Plan};
 use swath_twin::{builtin_scene, simulate_sweep, LinearPath, ProfilerModel, Raycaster, Scene, SweepConfig};
 
-/// The steel-node family of docs/examples/steel-node.traj, one profile every 0.5 mm.
+/// The steel-node family of docs/examples/steel-node.traj (φ ∈ {−40°, 0°, 40°} × θ ∈ {−20°,
+/// 20°} at 380 mm), its sweeps 450 mm long so the whole 400 mm beam passes under the line, one
+/// profile every 0.5 mm.
 const STEEL_NODE_PLAN: &str = "convention kuka\nspeed 100\ntool profiler 0,0,100,0,0,0 mass 1.2\n\
-    spherical 800,0,190 radius 380 phi -40..40 count 3 theta -20..20 step 40 sweep 150 profiles 301\n";
+    spherical 800,0,190 radius 380 phi -40..40 count 3 theta -20..20 step 40 sweep 450 profiles 901\n";
 
 /// Points per profile of the tests' profiler (the LJ-X8400's 3200 would take 4× as long).
 const SAMPLES: usize = 800;
@@ -120,7 +122,7 @@ fn steel_node_prediction_agrees_with_the_twin_within_two_percent_of_area() {
     let disagree = (0..areas.len()).filter(|&i| captured[i] != predicted.covered[i]).map(|i| areas[i]).sum::<f64>() / area;
     let r = &predicted.report;
     println!(
-        "steel node, 6 sweeps × 301 profiles × {SAMPLES} points, D = {MIN_DENSITY}/mm²: area {:.0} mm², {} samples; \
+        "steel node, 6 sweeps × 901 profiles × {SAMPLES} points, D = {MIN_DENSITY}/mm²: area {:.0} mm², {} samples; \
          predicted {:.4}, captured {:.4} (difference {:+.4}); samples judged differently: {:.4} of the area; \
          {} captured points",
         r.area_mm2,
@@ -133,8 +135,8 @@ fn steel_node_prediction_agrees_with_the_twin_within_two_percent_of_area() {
     );
     println!("uncovered: {:?}", r.uncovered);
     assert!((r.covered_area_share - captured_share).abs() <= 0.02, "predicted {} vs captured {captured_share}", r.covered_area_share);
-    assert!(disagree <= 0.03, "{disagree} of the area judged differently");
-    // Pinned near the measured figures.
-    assert!((r.covered_area_share - 0.0).abs() < 1.0, "share {}", r.covered_area_share);
-    let _ = Iso3::identity();
+    // Pinned near the measured figures (predicted 0.2282, captured 0.2288, 0.0026 of the area
+    // judged differently).
+    assert!((r.covered_area_share - 0.2282).abs() < 0.003, "share {}", r.covered_area_share);
+    assert!(disagree <= 0.005, "{disagree} of the area judged differently");
 }

@@ -261,7 +261,13 @@ fn print_report(r: &CoverageReport) {
     t.print();
     let mut t = Table::new(&["move into target", "profiles", "length mm", "seen mm²", "only this mm²"]);
     for m in &r.moves {
-        t.row(&[m.target.to_string(), m.profiles.to_string(), format!("{:.1}", m.length_mm), format!("{:.1}", m.seen_area_mm2), format!("{:.1}", m.sole_area_mm2)]);
+        t.row(&[
+            m.target.to_string(),
+            m.profiles.to_string(),
+            format!("{:.1}", m.length_mm),
+            format!("{:.1}", m.seen_area_mm2),
+            format!("{:.1}", m.sole_area_mm2),
+        ]);
     }
     t.print();
     let mut t = Table::new(&["gap", "area mm²", "centre x", "y", "z", "normal x", "y", "z"]);
@@ -278,7 +284,13 @@ fn print_report(r: &CoverageReport) {
 fn print_auto(result: &AutoResult) {
     let mut t = Table::new(&["sweep", "φ°", "θ°", "added mm²", "share after"]);
     for (i, c) in result.chosen.iter().enumerate() {
-        t.row(&[(i + 1).to_string(), format!("{}", c.phi_deg), format!("{}", c.theta_deg), format!("{:.1}", c.added_area_mm2), format!("{:.4}", c.share_after)]);
+        t.row(&[
+            (i + 1).to_string(),
+            format!("{}", c.phi_deg),
+            format!("{}", c.theta_deg),
+            format!("{:.1}", c.added_area_mm2),
+            format!("{:.4}", c.share_after),
+        ]);
     }
     t.print();
     println!(

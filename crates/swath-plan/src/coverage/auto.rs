@@ -103,7 +103,11 @@ pub fn auto_plan(mesh: &TriMesh, cell: &CellConfig, cover_options: &CoverageOpti
     let (mut taken, mut chosen, mut covered_area) = (Vec::new(), Vec::new(), 0.0);
     while covered_area / area < options.target_share && taken.len() < options.max_sweeps {
         let gain = |v: &MoveView| -> f64 {
-            v.seen.iter().filter(|&&(i, rho)| !covered[i as usize] && map.density[i as usize] + rho >= d).map(|&(i, _)| samples.areas[i as usize]).sum()
+            v.seen
+                .iter()
+                .filter(|&&(i, rho)| !covered[i as usize] && map.density[i as usize] + rho >= d)
+                .map(|&(i, _)| samples.areas[i as usize])
+                .sum()
         };
         let best = (0..candidates.len()).filter(|c| !taken.contains(c)).map(|c| (c, gain(&views[c]))).max_by(|a, b| a.1.total_cmp(&b.1));
         let Some((c, added)) = best.filter(|(_, g)| *g > 0.0) else { break };
@@ -111,14 +115,26 @@ pub fn auto_plan(mesh: &TriMesh, cell: &CellConfig, cover_options: &CoverageOpti
         covered = map.covered(d);
         covered_area += added;
         taken.push(c);
-        chosen.push(Choice { phi_deg: candidates[c].phi_deg, theta_deg: candidates[c].theta_deg, added_area_mm2: added, share_after: covered_area / area });
+        chosen.push(Choice {
+            phi_deg: candidates[c].phi_deg,
+            theta_deg: candidates[c].theta_deg,
+            added_area_mm2: added,
+            share_after: covered_area / area,
+        });
     }
     let targets: Vec<Target> = taken.iter().flat_map(|&c| candidates[c].targets.clone()).collect();
     let scans: Vec<ScanMove> = taken.iter().map(|&c| candidates[c].scan.clone()).collect();
     let taken_views: Vec<MoveView> = taken.iter().map(|&c| views[c].clone()).collect();
     let coverage = assess(samples, &scans, &taken_views, cover_options);
     let reached = coverage.report.covered_area_share >= options.target_share;
-    Ok(AutoResult { plan: Plan { targets }, chosen, reached, all_candidates_share: all_covered / area, candidates: candidates.len(), coverage })
+    Ok(AutoResult {
+        plan: Plan { targets },
+        chosen,
+        reached,
+        all_candidates_share: all_covered / area,
+        candidates: candidates.len(),
+        coverage,
+    })
 }
 
 fn candidates(cell: &CellConfig, o: &AutoOptions) -> Result<Vec<Candidate>> {
@@ -140,8 +156,15 @@ fn candidates(cell: &CellConfig, o: &AutoOptions) -> Result<Vec<Candidate>> {
             };
             let [start, end] = <[_; 2]>::try_from(spherical_waypoints(&family, ProfileCount::Step(o.profile_step_mm)))
                 .map_err(|_| option_error("phi", "a sweep did not expand to two targets"))?;
-            let target = |w: &crate::families::Waypoint| Target::new(&w.base_from_tcp, w.profiles, Some(o.speed_mm_s), Some(o.tool.clone()));
-            let scan = ScanMove { target: 0, from_tcp: start.base_from_tcp, to_tcp: end.base_from_tcp, tcp_from_sensor, profiles: end.profiles.max(2) };
+            let target =
+                |w: &crate::families::Waypoint| Target::new(&w.base_from_tcp, w.profiles, Some(o.speed_mm_s), Some(o.tool.clone()));
+            let scan = ScanMove {
+                target: 0,
+                from_tcp: start.base_from_tcp,
+                to_tcp: end.base_from_tcp,
+                tcp_from_sensor,
+                profiles: end.profiles.max(2),
+            };
             out.push(Candidate { phi_deg: phi, theta_deg: theta, targets: [target(&start), target(&end)], scan });
         }
     }

@@ -41,9 +41,9 @@ pub fn gaps(samples: &SurfaceSamples, covered: &[bool], limit: usize) -> (Vec<Ga
         tree.query(p).within::<SquaredEuclidean<f32>>(r * r).unsorted().visit(|h| union(&mut parent, a, h.item as usize));
     }
     let mut regions: std::collections::HashMap<usize, Vec<usize>> = std::collections::HashMap::new();
-    for a in 0..open.len() {
+    for (a, &sample) in open.iter().enumerate() {
         let root = find(&mut parent, a);
-        regions.entry(root).or_default().push(open[a]);
+        regions.entry(root).or_default().push(sample);
     }
     let total = regions.len();
     let mut out: Vec<Gap> = regions.into_values().map(|members| gap(samples, &members)).collect();

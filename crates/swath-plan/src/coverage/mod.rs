@@ -89,8 +89,7 @@ pub struct MoveView {
 
 /// Judges every sample against move `m` (in parallel over samples).
 pub fn view_move(viewer: &Viewer<'_>, samples: &SurfaceSamples, m: &ScanMove) -> MoveView {
-    let verdicts: Vec<Verdict> =
-        samples.points.par_iter().zip(samples.normals.par_iter()).map(|(p, n)| viewer.judge(m, p, n)).collect();
+    let verdicts: Vec<Verdict> = samples.points.par_iter().zip(samples.normals.par_iter()).map(|(p, n)| viewer.judge(m, p, n)).collect();
     let seen = verdicts.iter().enumerate().filter(|(_, v)| v.stage == Stage::Seen).map(|(i, v)| (i as u32, v.density)).collect();
     MoveView { stages: verdicts.iter().map(|v| v.stage).collect(), seen }
 }

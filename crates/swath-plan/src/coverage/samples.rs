@@ -54,7 +54,10 @@ pub fn surface_samples(mesh: &TriMesh, spacing_mm: f64) -> Result<SurfaceSamples
     check_mesh(mesh, spacing_mm)?;
     let estimate = estimated_pieces(mesh, spacing_mm);
     if estimate > MAX_SAMPLES as f64 {
-        return Err(input("spacing", format!("{spacing_mm} mm gives about {estimate:.0} samples (at most {MAX_SAMPLES}): use a coarser spacing")));
+        return Err(input(
+            "spacing",
+            format!("{spacing_mm} mm gives about {estimate:.0} samples (at most {MAX_SAMPLES}): use a coarser spacing"),
+        ));
     }
     let mut s = SurfaceSamples { points: Vec::new(), normals: Vec::new(), areas: Vec::new(), triangles: Vec::new(), spacing_mm };
     for_each_piece(mesh, spacing_mm, |t, [a, b, c]| {
@@ -179,7 +182,11 @@ mod tests {
 
     #[test]
     fn a_sliver_is_split_too() {
-        let sliver = TriMesh { vertices: vec![[0.0, 0.0, 0.0], [200.0, 0.0, 0.0], [0.0, 5.0, 0.0]], triangles: vec![[0, 1, 2]], vertex_normals: None };
+        let sliver = TriMesh {
+            vertices: vec![[0.0, 0.0, 0.0], [200.0, 0.0, 0.0], [0.0, 5.0, 0.0]],
+            triangles: vec![[0, 1, 2]],
+            vertex_normals: None,
+        };
         let s = surface_samples(&sliver, 1.0).expect("a sliver samples");
         assert!((s.area_mm2() - 500.0).abs() < 1e-9);
         assert!(s.len() >= 250 && s.len() <= 2000, "{} samples", s.len());

@@ -118,7 +118,8 @@ fn crossing(m: &ScanMove, p: &Point3) -> Option<(f64, f64)> {
     let y = |k: u64| m.sensor_at_profile(k as f64).inverse_transform_point(p).y;
     let (mut lo, mut hi) = (0u64, m.profiles - 1);
     let (mut y_lo, mut y_hi) = (y(lo), y(hi));
-    if !(y_lo * y_hi <= 0.0) {
+    let product = y_lo * y_hi;
+    if product > 0.0 || product.is_nan() {
         return None;
     }
     while hi - lo > 1 {
@@ -131,7 +132,7 @@ fn crossing(m: &ScanMove, p: &Point3) -> Option<(f64, f64)> {
         }
     }
     let delta_y = (y_hi - y_lo).abs();
-    if !(delta_y > 0.0) {
+    if delta_y.is_nan() || delta_y <= 0.0 {
         return None;
     }
     Some((lo as f64 + y_lo / (y_lo - y_hi), delta_y))
