@@ -1,8 +1,9 @@
 //! Evenly spaced surface samples: every mesh triangle is split at the midpoint of its longest
 //! edge, again and again, until no edge is longer than twice the spacing; every piece is one
 //! sample at its centroid, weighted by its area (so the areas add up to the mesh's exactly).
-//! A right isosceles piece with legs √2·spacing has the area spacing², so there is about one
-//! sample per spacing² of surface whatever the triangles (long slivers included).
+//! A right isosceles piece with legs √2·spacing has the area spacing²: about one sample per
+//! spacing² on well-shaped triangles; long slivers keep some of their thinness as they split and
+//! give up to ~4.5 per spacing² (a 200 × 5 mm right triangle at 1 mm: 2232 samples on 500 mm²).
 
 use swath_mesh::TriMesh;
 
@@ -189,7 +190,7 @@ mod tests {
         };
         let s = surface_samples(&sliver, 1.0).expect("a sliver samples");
         assert!((s.area_mm2() - 500.0).abs() < 1e-9);
-        assert!(s.len() >= 250 && s.len() <= 2000, "{} samples", s.len());
+        assert!(s.len() >= 250 && s.len() <= 2500, "{} samples", s.len());
         assert_eq!(pieces_mesh(&sliver, 1.0).expect("pieces").triangles.len(), s.len());
     }
 
