@@ -156,16 +156,10 @@ fn candidates(cell: &CellConfig, o: &AutoOptions) -> Result<Vec<Candidate>> {
             };
             let [start, end] = <[_; 2]>::try_from(spherical_waypoints(&family, ProfileCount::Step(o.profile_step_mm)))
                 .map_err(|_| option_error("phi", "a sweep did not expand to two targets"))?;
-            let target =
-                |w: &crate::families::Waypoint| Target::new(&w.base_from_tcp, w.profiles, Some(o.speed_mm_s), Some(o.tool.clone()));
-            let scan = ScanMove {
-                target: 0,
-                from_tcp: start.base_from_tcp,
-                to_tcp: end.base_from_tcp,
-                tcp_from_sensor,
-                profiles: end.profiles.max(2),
-            };
-            out.push(Candidate { phi_deg: phi, theta_deg: theta, targets: [target(&start), target(&end)], scan });
+            let profiles = end.profiles.max(2);
+            let target = |w: &crate::families::Waypoint, n: u64| Target::new(&w.base_from_tcp, n, Some(o.speed_mm_s), Some(o.tool.clone()));
+            let scan = ScanMove { target: 0, from_tcp: start.base_from_tcp, to_tcp: end.base_from_tcp, tcp_from_sensor, profiles };
+            out.push(Candidate { phi_deg: phi, theta_deg: theta, targets: [target(&start, 0), target(&end, profiles)], scan });
         }
     }
     Ok(out)
