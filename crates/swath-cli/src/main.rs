@@ -91,6 +91,8 @@ enum Command {
     /// Modbus TCP for the ceramic cell: `serve` the latest part measurement to the robot.
     #[command(subcommand)]
     Modbus(cmd::modbus::ModbusCommand),
+    /// Look at clouds, meshes, seams, boxes and plans in the browser (a local page).
+    View(cmd::view::Args),
 }
 
 fn main() -> ExitCode {
@@ -142,6 +144,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Serve(args) => cmd::serve::run(&args, json),
         Command::RobotSim(args) => cmd::robot_sim::run(&args, json),
         Command::Modbus(command) => cmd::modbus::run(&command, json),
+        Command::View(args) => cmd::view::run(&args, json),
     }
 }
 

@@ -37,3 +37,4 @@ pub mod simulate;
 pub mod smooth;
 pub mod thickness;
 pub mod thickness_map;
+pub mod view;
