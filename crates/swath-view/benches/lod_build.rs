@@ -51,7 +51,7 @@ fn main() {
     let bench_dir = std::env::temp_dir().join(format!("swath-lod-bench-{}", std::process::id()));
     let target = if std::env::var_os("SWATH_BENCH_CLOUD").is_some() { source.clone() } else { bench_dir.clone() };
     let t = Instant::now();
-    let saved = cache::save(&target, built).map_err(|(_, e)| e).expect("cache written");
+    let saved = cache::save(&target, built).map_err(|failed| failed.1).expect("cache written");
     let write_s = t.elapsed().as_secs_f64();
     println!(
         "lod build: {} points, {nodes} nodes, depth {depth}, root {} points: build {build_s:.2} s, cache write {write_s:.2} s ({} threads)",

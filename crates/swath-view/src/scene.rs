@@ -42,9 +42,9 @@ impl Bounds {
         let mut any = false;
         for p in points.into_iter().filter(|p| p.iter().all(|v| v.is_finite())) {
             any = true;
-            for k in 0..3 {
-                b.min[k] = b.min[k].min(p[k]);
-                b.max[k] = b.max[k].max(p[k]);
+            for (k, v) in p.into_iter().enumerate() {
+                b.min[k] = b.min[k].min(v);
+                b.max[k] = b.max[k].max(v);
             }
         }
         any.then_some(b)
@@ -149,7 +149,8 @@ pub fn load_item(path: &Path, options: LoadOptions, note: &mut dyn FnMut(&str)) 
                 note(&format!("{name}: level of detail built in {seconds:.2} s, cached in {}", lod::cache::dir_of(path).display()));
                 lod
             }
-            Err((built, e)) => {
+            Err(failed) => {
+                let (built, e) = *failed;
                 note(&format!("{name}: level of detail built in {seconds:.2} s, kept in memory ({e})"));
                 built.into_memory()
             }

@@ -44,11 +44,11 @@ pub fn load(path: &Path) -> Result<Option<Lod>> {
 
 /// Writes `built` as the cache of `path` and returns it served from there; on failure, the
 /// octree back with the reason (so the caller can serve it from memory).
-pub fn save(path: &Path, built: Built) -> std::result::Result<Lod, (Built, Error)> {
+pub fn save(path: &Path, built: Built) -> std::result::Result<Lod, Box<(Built, Error)>> {
     let dir = dir_of(path);
     match write(&dir, &built) {
         Ok(()) => Ok(Lod { meta: built.meta, store: Store::File(dir.join("chunks.bin")) }),
-        Err(e) => Err((built, e)),
+        Err(e) => Err(Box::new((built, e))),
     }
 }
 
