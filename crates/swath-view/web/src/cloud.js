@@ -5,8 +5,8 @@ import * as THREE from 'three';
 import { RAMP_GLSL } from './palette.js';
 
 export const MODES = { height: 0, intensity: 1, width: 2, scan_id: 3, rgb: 4 };
-const MIN_NODE_PIXELS = 100; // a node smaller than this on screen is not refined
-const MAX_REQUESTS = 4;
+const MIN_NODE_PIXELS = 60; // a node smaller than this on screen is not refined
+const MAX_REQUESTS = 6;
 
 const VERTEX = /* glsl */ `
 uniform float pointSize;

@@ -21,6 +21,7 @@ const meshes = [];
 const objects = [];
 const picks = [];
 let scene = null;
+let itemsLoading = 0;
 let bounds = new THREE.Box3();
 let readyAt = null;
 let firstPointsAt = null;
@@ -83,16 +84,22 @@ function restyle() {
 }
 
 // Before each frame: the clouds choose their nodes; after it, waiting scripts hear when all is loaded.
-viewer.beforeRender.push(() => {
+/** Lets every cloud choose its nodes for the current camera (and start their loads). */
+function refine() {
   const { height } = viewer.size();
+  viewer.camera.updateMatrixWorld();
   for (const c of clouds) c.update(viewer.camera, height, style.budget / Math.max(clouds.length, 1));
+}
+
+viewer.beforeRender.push(() => {
+  refine();
   const shown = clouds.reduce((s, c) => s + (c.shown ?? 0), 0);
   if (shown > 0 && firstPointsAt === null) firstPointsAt = performance.now() - started;
-  const settled = scene !== null && clouds.every((c) => c.settled());
+  const settled = scene !== null && itemsLoading === 0 && clouds.every((c) => c.settled());
   panel.status(api.stats(), clouds);
   if (settled) {
     requestAnimationFrame(() => {
-      if (!clouds.every((c) => c.settled())) return;
+      if (itemsLoading > 0 || !clouds.every((c) => c.settled())) return;
       if (readyAt === null) readyAt = performance.now() - started;
       api.ready = true;
       while (waiters.length) waiters.shift()();
@@ -122,34 +129,39 @@ function pick(x, y) {
   return best;
 }
 
+/** Builds item `i` once its data has come; the camera is already placed from /api/scene's bounds. */
+async function loadItem(s, i, scale) {
+  let object;
+  if (s.kind === 'cloud') {
+    const meta = await (await fetch(`/api/items/${i}/lod`)).json();
+    const cloud = new LodCloud(i, s, meta, () => { refine(); viewer.request(); });
+    clouds.push(cloud);
+    object = cloud.group;
+  } else if (s.kind === 'mesh') {
+    object = meshFromBlob(await (await fetch(`/api/items/${i}/mesh`)).arrayBuffer(), s.name);
+    meshes.push(object);
+  } else {
+    object = overlayObject(await (await fetch(`/api/items/${i}/overlay`)).json(), s.name, scale, viewer.lineMaterials);
+    viewer.resize();
+  }
+  objects[i].add(object);
+  panel.modes(['height', ...new Set(clouds.flatMap((c) => c.meta.attributes.map((a) => a.name)))]);
+  restyle();
+}
+
 async function load() {
   const res = await fetch('/api/scene');
   if (!res.ok) throw new Error(`/api/scene: HTTP ${res.status}`);
-  scene = await res.json();
-  scene.items.forEach((s) => bounds.union(new THREE.Box3(new THREE.Vector3(...s.bounds.min), new THREE.Vector3(...s.bounds.max))));
+  const listed = await res.json();
+  listed.items.forEach((s) => bounds.union(new THREE.Box3(new THREE.Vector3(...s.bounds.min), new THREE.Vector3(...s.bounds.max))));
   const scale = bounds.getSize(new THREE.Vector3()).length();
-  const jobs = scene.items.map(async (s, i) => {
-    let object;
-    if (s.kind === 'cloud') {
-      const meta = await (await fetch(`/api/items/${i}/lod`)).json();
-      const cloud = new LodCloud(i, s, meta, () => viewer.request());
-      clouds.push(cloud);
-      object = cloud.group;
-    } else if (s.kind === 'mesh') {
-      object = meshFromBlob(await (await fetch(`/api/items/${i}/mesh`)).arrayBuffer(), s.name);
-      meshes.push(object);
-    } else {
-      object = overlayObject(await (await fetch(`/api/items/${i}/overlay`)).json(), s.name, scale, viewer.lineMaterials);
-    }
-    objects[i] = object;
-    viewer.scene.add(object);
-  });
-  await Promise.all(jobs);
-  panel.items(scene.items, objects, () => viewer.request());
-  panel.modes(['height', ...new Set(clouds.flatMap((c) => c.meta.attributes.map((a) => a.name)))]);
-  viewer.resize();
+  listed.items.forEach((s, i) => { objects[i] = new THREE.Group(); objects[i].name = s.name; viewer.scene.add(objects[i]); });
+  panel.items(listed.items, objects, () => viewer.request());
   viewer.fit(bounds);
-  restyle();
+  itemsLoading = listed.items.length;
+  scene = listed;
+  // Each item is drawn as soon as it has come (a cloud's first nodes need not wait for a large mesh).
+  await Promise.all(listed.items.map((s, i) => loadItem(s, i, scale).finally(() => { itemsLoading -= 1; viewer.request(); })));
 }
 
 load().catch((e) => { error = String(e); panel.error(error); });
