@@ -7,6 +7,7 @@ PLAN.json: {"url", "screenshots": DIR, "viewport": [w, h], "steps": [...]}, step
   {"do": "wait"}                                   until every wanted node is loaded and drawn
   {"do": "mode", "mode": M, "palette": P}          colour mode (height, intensity, width, scan_id, rgb)
   {"do": "size", "px": N}                          point size
+  {"do": "budget", "points": N}                    point budget; the page's stats once ready
   {"do": "view", "eye": [x,y,z], "target": [x,y,z]}
   {"do": "shot", "name": N, "probes": [[x,y,z],…]} screenshot DIR/N.png; per probe its pixel
                                                    (projected with the page's matrices) and the
@@ -108,6 +109,9 @@ def run(plan):
             elif kind == "size":
                 page.evaluate("(px) => swath.setPointSize(px)", step["px"])
                 result = {}
+            elif kind == "budget":
+                page.evaluate("(n) => swath.setBudget(n)", step["points"])
+                result = {"stats": page.evaluate("swath.stats()")}
             elif kind == "view":
                 page.evaluate("([e, t]) => swath.setView(e, t)", [step["eye"], step["target"]])
                 result = {}

@@ -216,6 +216,8 @@ fn the_page_draws_each_item_where_its_file_says() {
         {"do": "shot", "name": "intensity", "probes": probes},
         {"do": "mode", "mode": "height", "palette": "grey"},
         {"do": "shot", "name": "height-grey", "probes": probes},
+        {"do": "budget", "points": 20_000},
+        {"do": "budget", "points": 2_000_000},
     ]);
     let results = browse(&viewer.url, "scene", steps);
     let height = &results[4];
@@ -238,6 +240,13 @@ fn the_page_draws_each_item_where_its_file_says() {
     let q = &results[6]["probes"];
     let ([r0, _, b0], [r1, _, b1]) = (rgb(&q[0]["centre"]), rgb(&q[1]["centre"]));
     assert!(r0 > 200 && b0 < 40 && b1 > 200 && r1 < 40, "intensity: low {:?}, high {:?}", q[0]["centre"], q[1]["centre"]);
+    // The point budget bounds what is loaded; the whole plane once it allows (40 000 points).
+    let lod: Value = serde_json::from_str(&get(&viewer.url, "/api/items/0/lod")).expect("JSON");
+    let root = lod["nodes"][0]["count"].as_u64().expect("root count");
+    let (small, large) = (&results[9]["stats"]["points_shown"], &results[10]["stats"]["points_shown"]);
+    println!("points shown: {small} with a 20 000 budget (root {root}), {large} with 2 M");
+    assert!(small.as_u64().expect("count") <= 20_000 && small.as_u64() >= Some(root), "{small}");
+    assert_eq!(large.as_u64(), Some(40_000));
     // Grey: equal channels, darker low than high.
     let g = &results[8]["probes"];
     let (lo, hi) = (rgb(&g[0]["centre"]), rgb(&g[1]["centre"]));

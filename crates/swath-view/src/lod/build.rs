@@ -213,11 +213,12 @@ mod tests {
 
     #[test]
     fn the_root_is_a_grid_subsample() {
-        // Root cube side ≈ 399 mm over 128 cells ≈ 3.1 mm: the 1 mm plane keeps about one
-        // point per 3.1 × 3.1 mm column it crosses (the slope adds few): 128² ≈ 16 400.
+        // Root cube side 399 mm (+1e-6) over 128 cells ≈ 3.117 mm: the 1 mm plane keeps one point
+        // per x–y column of cells, 128² of them; z = 0.1 x crosses a z cell boundary exactly where
+        // an x cell boundary lies (every 10 x cells), so no column holds two.
         let lod = build(&plane(), Stamp { size: 0, mtime_ns: 0 }).expect("points");
         let root = &lod.meta.nodes[0];
-        assert!((16_000..=17_500).contains(&root.count), "root holds {}", root.count);
+        assert_eq!(root.count, 128 * 128);
         assert!(root.children.iter().all(|&c| lod.meta.nodes[c as usize].level == 1));
     }
 
