@@ -288,3 +288,29 @@ fn picking_two_points_gives_their_coordinates_and_distance() {
     let text = results[4]["text"].as_str().expect("pick text");
     assert!(text.contains(&format!("{distance:.3} mm")), "the panel says {text:?}, the distance is {distance:.3} mm");
 }
+
+#[test]
+fn a_cloud_s_own_colours_are_shown_as_they_are() {
+    // A 100 × 100 mm sheet at z = 0, 1 mm apart: orange-red (230, 80, 20) for x < 50, teal
+    // (20, 160, 150) beyond, as a deviation-coloured PLY carries them.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let positions: Vec<[f32; 3]> = (0..10_000).map(|i| [(i % 100) as f32, (i / 100) as f32, 0.0]).collect();
+    let colours: Vec<[u8; 3]> = positions.iter().map(|p| if p[0] < 50.0 { [230, 80, 20] } else { [20, 160, 150] }).collect();
+    let mut cloud = PointCloud::from_positions(positions);
+    swath_io::set_vertex_colours(&mut cloud, &colours).expect("one colour per point");
+    let path = dir.path().join("coloured.ply");
+    swath_io::write_cloud_file(&path, &cloud, &WriteOptions::default()).expect("cloud");
+    let viewer = start(&[path]);
+    let scene: Value = serde_json::from_str(&get(&viewer.url, "/api/scene")).expect("JSON");
+    assert_eq!(item(&scene, "coloured.ply")["attributes"], json!(["rgb"]));
+    let steps = json!([
+        {"do": "wait"},
+        {"do": "size", "px": 5},
+        {"do": "view", "eye": [50, -60, 150], "target": [50, 50, 0]},
+        {"do": "mode", "mode": "rgb"},
+        {"do": "shot", "name": "rgb", "probes": [[25, 50, 0], [75, 50, 0]]},
+    ]);
+    let results = browse(&viewer.url, "rgb", steps);
+    let p = &results[4]["probes"];
+    assert_eq!((rgb(&p[0]["centre"]), rgb(&p[1]["centre"])), ([230, 80, 20], [20, 160, 150]), "{}", results[4]);
+}

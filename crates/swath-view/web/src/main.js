@@ -126,7 +126,24 @@ function pick(x, y) {
     if (picks.length > 2) picks.shift();
   }
   panel.picked(picks, best);
+  markPicks();
   return best;
+}
+
+// The picks on screen: white dots, and the line between two.
+const pickMarks = new THREE.Points(new THREE.BufferGeometry(),
+  new THREE.PointsMaterial({ color: 0xffffff, size: 9, sizeAttenuation: false, depthTest: false, transparent: true }));
+const pickLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xffffff, depthTest: false, transparent: true }));
+for (const o of [pickMarks, pickLine]) { o.renderOrder = 20; o.frustumCulled = false; viewer.scene.add(o); }
+
+function markPicks() {
+  const flat = picks.flatMap((p) => p.position);
+  for (const o of [pickMarks, pickLine]) {
+    o.geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
+    o.geometry.computeBoundingSphere();
+  }
+  pickLine.visible = picks.length === 2;
+  viewer.request();
 }
 
 /** Builds item `i` once its data has come; the camera is already placed from /api/scene's bounds. */
