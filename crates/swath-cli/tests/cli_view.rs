@@ -314,3 +314,38 @@ fn a_cloud_s_own_colours_are_shown_as_they_are() {
     let p = &results[4]["probes"];
     assert_eq!((rgb(&p[0]["centre"]), rgb(&p[1]["centre"])), ([230, 80, 20], [20, 160, 150]), "{}", results[4]);
 }
+
+#[test]
+fn a_mesh_is_shaded_by_its_faces_directions() {
+    // Two 100 × 100 mm quads without colours: one facing the camera (−y), one turned 70° away
+    // about z; lit alike, their greys must differ.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (c, s) = (70f32.to_radians().cos(), 70f32.to_radians().sin());
+    let vertices = vec![
+        [0.0, 0.0, 0.0],
+        [100.0, 0.0, 0.0],
+        [100.0, 0.0, 100.0],
+        [0.0, 0.0, 100.0],
+        [150.0, 0.0, 0.0],
+        [150.0 + 100.0 * c, 100.0 * s, 0.0],
+        [150.0 + 100.0 * c, 100.0 * s, 100.0],
+        [150.0, 0.0, 100.0],
+    ];
+    let mesh = TriMesh { vertices, triangles: vec![[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]], vertex_normals: None };
+    let path = dir.path().join("quads.stl");
+    swath_io::write_mesh_file(&path, &mesh, &WriteOptions::default()).expect("mesh");
+    let viewer = start(&[path]);
+    let steps = json!([
+        {"do": "wait"},
+        {"do": "view", "eye": [100, -400, 50], "target": [100, 0, 50]},
+        {"do": "shot", "name": "shaded", "probes": [[50, 0, 50], [150.0 + 50.0 * c as f64, 50.0 * s as f64, 50]]},
+    ]);
+    let results = browse(&viewer.url, "mesh", steps);
+    let p = &results[2]["probes"];
+    let (front, turned) = (rgb(&p[0]["centre"]), rgb(&p[1]["centre"]));
+    println!("shaded mesh: facing {front:?}, turned 70° {turned:?}");
+    let grey = |c: [i64; 3]| (c[0] - c[2]).abs() < 40 && c[0] > 60;
+    assert!(grey(front) && grey(turned), "{front:?} {turned:?}");
+    // Measured: facing (168, 172, 178), turned (128, 130, 136).
+    assert!(front[1] - turned[1] > 25, "the face turned 70° away is not darker: {front:?} {turned:?}");
+}

@@ -13,10 +13,14 @@ export class Viewer {
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(45, 1, 1, 1e6);
     this.camera.up.set(0, 0, 1);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404040, 1.6));
-    this.light = new THREE.DirectionalLight(0xffffff, 1.4);
+    // A soft fill from above and a head light from just over the camera's shoulder, pointing
+    // where the camera looks (its target rides with the camera), so faces shade by direction.
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404040, 0.8));
+    this.light = new THREE.DirectionalLight(0xffffff, 2.6);
     this.camera.add(this.light);
+    this.camera.add(this.light.target);
     this.light.position.set(0.3, 0.6, 1);
+    this.light.target.position.set(0, 0, -1);
     this.scene.add(this.camera);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.screenSpacePanning = true;
