@@ -43,6 +43,16 @@ def read_png(path):
     return np.asarray(o3d.io.read_image(path))[:, :, :3].astype(int)
 
 
+READY_S = 60
+
+
+def settle(page, expression, arg=None):
+    """Evaluates `expression` (a function of `arg` returning a promise for ready), failing after READY_S."""
+    race = f"""(arg) => Promise.race([({expression})(arg),
+        new Promise((_, no) => setTimeout(() => no(new Error('the page was not ready after {READY_S} s')), {READY_S * 1000}))])"""
+    page.evaluate(race, arg)
+
+
 def camera(page):
     return page.evaluate("({view: swath.viewMatrix, proj: swath.projectionMatrix, size: swath.viewport})")
 
@@ -97,30 +107,30 @@ def run(plan):
         page.on("pageerror", lambda e: errors.append(str(e)))
         started = time.monotonic()
         page.goto(plan["url"])
-        page.wait_for_function("window.swath !== undefined")
+        page.wait_for_function("window.swath !== undefined", timeout=READY_S * 1000)
         for step in plan["steps"]:
             kind = step["do"]
             if kind == "wait":
-                page.evaluate("swath.whenReady()")
+                settle(page, "() => swath.whenReady()")
                 result = {}
             elif kind == "mode":
-                page.evaluate("([m, p]) => swath.setColourMode(m, p)", [step["mode"], step.get("palette", "rainbow")])
+                settle(page, "([m, p]) => swath.setColourMode(m, p)", [step["mode"], step.get("palette", "rainbow")])
                 result = {}
             elif kind == "size":
-                page.evaluate("(px) => swath.setPointSize(px)", step["px"])
+                settle(page, "(px) => swath.setPointSize(px)", step["px"])
                 result = {}
             elif kind == "budget":
-                page.evaluate("(n) => swath.setBudget(n)", step["points"])
+                settle(page, "(n) => swath.setBudget(n)", step["points"])
                 result = {"stats": page.evaluate("swath.stats()")}
             elif kind == "view":
-                page.evaluate("([e, t]) => swath.setView(e, t)", [step["eye"], step["target"]])
+                settle(page, "([e, t]) => swath.setView(e, t)", [step["eye"], step["target"]])
                 result = {}
             elif kind == "shot":
                 result = shot(page, step, out_dir)
             elif kind == "click":
                 result = click(page, step)
             elif kind == "timing":
-                page.evaluate("swath.whenReady()")
+                settle(page, "() => swath.whenReady()")
                 result = timing(page, started)
             else:
                 raise ValueError(f"unknown step {kind}")
