@@ -38,3 +38,4 @@ pub mod simulate;
 pub mod smooth;
 pub mod thickness;
 pub mod thickness_map;
+pub mod view;
