@@ -10,6 +10,7 @@ use swath_geom::Iso3;
 use crate::calibration::Calibration;
 use crate::error::{Error, Result};
 use crate::kind::{parse_error, FileKind};
+use crate::sensor_model::{SensorModel, SensorToml};
 use crate::transform::TransformToml;
 
 /// A part (workpiece) placed in the cell.
@@ -54,6 +55,8 @@ pub struct CellConfig {
     pub pose_rate_hz: f64,
     /// Name of the sensor model (e.g. the twin's `twin-profiler`).
     pub sensor_model: String,
+    /// The profiler's geometry for scan coverage (`[sensor]`; default the twin's profiler).
+    pub sensor: SensorModel,
 }
 
 /// The default arm root's x in the base frame, mm ([`CellConfig::base_from_robot`]).
@@ -78,6 +81,7 @@ impl Default for CellConfig {
             robot_convention: Convention::Kuka,
             pose_rate_hz: 50.0,
             sensor_model: "twin-profiler".to_string(),
+            sensor: SensorModel::default(),
         }
     }
 }
@@ -118,6 +122,8 @@ struct CellToml {
     home_base_from_tcp: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
     parts: Option<Vec<PartToml>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sensor: Option<SensorToml>,
 }
 
 fn parse_convention(name: Option<&str>, default: Convention) -> Result<Convention> {
@@ -162,6 +168,7 @@ impl CellConfig {
             robot_convention: parse_convention(raw.robot_convention.as_deref(), d.robot_convention)?,
             pose_rate_hz: raw.pose_rate_hz.unwrap_or(d.pose_rate_hz),
             sensor_model: raw.sensor_model.unwrap_or(d.sensor_model),
+            sensor: raw.sensor.as_ref().map_or(Ok(d.sensor), SensorToml::to_model)?,
         };
         config.validate()?;
         Ok(config)
@@ -175,7 +182,7 @@ impl CellConfig {
         if !self.time_offset_ms.is_finite() {
             return Err(Error::bad_value("time_offset_ms", self.time_offset_ms, "must be a finite number of ms"));
         }
-        Ok(())
+        self.sensor.validate()
     }
 
     /// The configuration as TOML text (every key written, transforms as `xyz_mm` + `rpy_deg`).
@@ -198,6 +205,7 @@ impl CellConfig {
                     .map(|p| PartToml { name: p.name.clone(), base_from_part: TransformToml::from_iso(&p.base_from_part) })
                     .collect(),
             ),
+            sensor: Some(SensorToml::from_model(&self.sensor)),
         };
         toml::to_string(&raw).map_err(|e| Error::Serialize(e.to_string()))
     }
