@@ -48,6 +48,8 @@ pub struct CellConfig {
     pub pose_rate_hz: f64,
     /// Name of the sensor model (e.g. the twin's `twin-profiler`).
     pub sensor_model: String,
+    /// Collision bodies: what the robot carries and the static obstacles (`[collision]`).
+    pub collision: crate::collision_bodies::CollisionBodies,
 }
 
 impl Default for CellConfig {
@@ -68,6 +70,7 @@ impl Default for CellConfig {
             robot_convention: Convention::Kuka,
             pose_rate_hz: 50.0,
             sensor_model: "twin-profiler".to_string(),
+            collision: crate::collision_bodies::CollisionBodies::twin_default(),
         }
     }
 }
@@ -106,6 +109,8 @@ struct CellToml {
     home_base_from_tcp: Option<TransformToml>,
     #[serde(skip_serializing_if = "Option::is_none")]
     parts: Option<Vec<PartToml>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    collision: Option<crate::collision_bodies::CollisionToml>,
 }
 
 fn parse_convention(name: Option<&str>, default: Convention) -> Result<Convention> {
@@ -149,6 +154,7 @@ impl CellConfig {
             robot_convention: parse_convention(raw.robot_convention.as_deref(), d.robot_convention)?,
             pose_rate_hz: raw.pose_rate_hz.unwrap_or(d.pose_rate_hz),
             sensor_model: raw.sensor_model.unwrap_or(d.sensor_model),
+            collision: raw.collision.as_ref().map_or(Ok(d.collision), |c| c.to_bodies())?,
         };
         config.validate()?;
         Ok(config)
@@ -184,6 +190,7 @@ impl CellConfig {
                     .map(|p| PartToml { name: p.name.clone(), base_from_part: TransformToml::from_iso(&p.base_from_part) })
                     .collect(),
             ),
+            collision: Some(crate::collision_bodies::CollisionToml::from_bodies(&self.collision)),
         };
         toml::to_string(&raw).map_err(|e| Error::Serialize(e.to_string()))
     }

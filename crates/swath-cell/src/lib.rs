@@ -31,6 +31,7 @@
 //! offset in ms (`time_offset_ms`), stamps elsewhere in ns. See `docs/cell.md`.
 
 pub mod calibration;
+pub mod collision_bodies;
 pub mod config;
 pub mod error;
 mod file;
@@ -39,6 +40,7 @@ pub mod kind;
 pub mod transform;
 
 pub use calibration::{Calibration, CalibrationSigma, ResidualStats};
+pub use collision_bodies::{BodyFrame, CarriedBody, CollisionBodies, ObstacleShape, StaticObstacle};
 pub use config::{CellConfig, Part};
 pub use error::{Error, Result};
 pub use frames::base_from_flange;

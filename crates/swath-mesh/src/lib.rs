@@ -17,6 +17,7 @@ pub mod closest;
 pub mod creases;
 pub mod distance;
 pub mod error;
+pub mod overlap;
 mod primitives;
 pub mod raycast;
 pub mod signed;

@@ -14,6 +14,8 @@
 //! * [`export`] writes a plan as KUKA KRL, ABB RAPID, URScript, FANUC TP or CSV.
 //! * [`raster`] lays a grid over a plane, a cylinder or a mesh, projects it by ray casting and
 //!   gives every point a tool frame (z into the surface, serpentine order, misses reported).
+//! * [`collision`] checks the carried tool and sensor boxes against the part mesh and the cell's
+//!   obstacles at every target and along every move (reported like unreachable targets).
 //! * [`preview`] builds a picture's geometry: a dot at every scanner position, an arrow where it
 //!   looks.
 //!
@@ -30,6 +32,7 @@
 //! assert_eq!(plan.targets.len(), 12); // 6 sweeps, a start and an end each
 //! ```
 
+pub mod collision;
 pub mod error;
 pub mod expand;
 pub mod export;

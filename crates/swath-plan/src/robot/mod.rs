@@ -1,7 +1,7 @@
 //! Robot arms: forward and inverse kinematics of the robots in [`table`] (OPW arms through
 //! rs-opw-kinematics, the UR5e by its own closed form) and the reachability check of a plan
 //! ([`reach`]). Lengths mm, angles rad; `robot_from_flange` is the flange (ROS-Industrial's
-//! `tool0`: z out of the flange) in the robot's base frame. Collisions are not checked here.
+//! `tool0`: z out of the flange) in the robot's base frame. Collisions: [`crate::collision`].
 
 pub mod opw;
 pub mod reach;

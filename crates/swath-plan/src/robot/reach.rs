@@ -53,11 +53,33 @@ pub enum Unreachable {
         /// The margin, degrees.
         margin_deg: f64,
     },
+    /// A carried body (tool, sensor) meets an obstacle (the part, a fixture) or comes nearer
+    /// than the margin, at the target or on the move into it (crate::collision).
+    Collision {
+        /// The carried body, e.g. `sensor`.
+        body: String,
+        /// The obstacle, e.g. `part`.
+        obstacle: String,
+        /// Where, on the obstacle: its point nearest the body (meeting: nearest the body's
+        /// centre), base frame, mm.
+        point: [f64; 3],
+        /// Signed distance, mm: > 0 a clearance below the margin, ≤ 0 they meet (−depth).
+        distance_mm: f64,
+        /// The margin, mm.
+        margin_mm: f64,
+        /// On a move: the targets it joins; absent at a target.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        between: Option<[usize; 2]>,
+        /// On a move: how far along it (0..1) the worst pose lies.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        fraction: Option<f64>,
+    },
 }
 
 impl Unreachable {
     /// A one-line reason: `out of reach`, `joint limit j3 (170.0° outside -120..158°)`,
-    /// `wrist singularity (j5 2.0°, margin 5°)`.
+    /// `wrist singularity (j5 2.0°, margin 5°)`, `collision: sensor with part at (800.0, 0.0,
+    /// 190.0), 3.00 mm deep` (on a move: `… on the move 3→4 at 50 %, …`).
     pub fn describe(&self) -> String {
         match self {
             Self::OutOfReach => "out of reach".to_string(),
@@ -65,6 +87,19 @@ impl Unreachable {
                 format!("joint limit j{joint} ({angle_deg:.1}° outside {}..{}°)", range_deg[0], range_deg[1])
             }
             Self::WristSingularity { j5_deg, margin_deg } => format!("wrist singularity (j5 {j5_deg:.1}°, margin {margin_deg}°)"),
+            Self::Collision { body, obstacle, point, distance_mm, margin_mm, between, fraction } => {
+                let [x, y, z] = point;
+                let how = if *distance_mm <= 0.0 {
+                    format!("{:.2} mm deep", -distance_mm)
+                } else {
+                    format!("{distance_mm:.2} mm clearance < {margin_mm} mm margin")
+                };
+                let place = match (between, fraction) {
+                    (Some([a, b]), Some(f)) => format!(" on the move {a}→{b} at {:.0} %", f * 100.0),
+                    _ => String::new(),
+                };
+                format!("collision: {body} with {obstacle} at ({x:.1}, {y:.1}, {z:.1}){place}, {how}")
+            }
         }
     }
 }
