@@ -3,9 +3,10 @@
 //! static obstacles of the cell (boxes, or meshes from files) in the robot base frame. Sizes are
 //! full edge lengths in mm; a box's pose places its centre and axes.
 //!
-//! Without a `[collision]` table the cell carries [`CollisionBodies::twin_default`]: a profiler
-//! housing the size of an LJ-X8400 head behind the sensor's window and the last 150 mm of a
-//! torch behind the TCP; no obstacles.
+//! Without a `[collision]` table (or without its `bodies`) the cell carries
+//! [`CollisionBodies::twin_default`]: a profiler housing the size of an LJ-X8400 head behind
+//! the sensor's window and the last 150 mm of a torch behind the TCP; no obstacles unless
+//! listed. `bodies = []` carries nothing.
 
 use std::path::PathBuf;
 
@@ -115,8 +116,8 @@ impl CollisionBodies {
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct CollisionToml {
-    #[serde(default)]
-    bodies: Vec<BodyToml>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    bodies: Option<Vec<BodyToml>>,
     #[serde(default)]
     obstacles: Vec<ObstacleToml>,
 }
@@ -154,8 +155,12 @@ impl CollisionToml {
             }
             Ok(())
         };
+        let Some(bodies) = &self.bodies else {
+            let carried = CollisionBodies::twin_default().carried;
+            return Ok(CollisionBodies { carried, obstacles: self.obstacles_checked(&mut unique)? });
+        };
         let mut carried = Vec::new();
-        for b in &self.bodies {
+        for b in bodies {
             unique("bodies", &b.name)?;
             let key = format!("collision.bodies.{}", b.name);
             carried.push(CarriedBody {
@@ -165,6 +170,11 @@ impl CollisionToml {
                 size_mm: size(&key, b.size_mm)?,
             });
         }
+        Ok(CollisionBodies { carried, obstacles: self.obstacles_checked(&mut unique)? })
+    }
+
+    /// The obstacles, each name checked by `unique`.
+    fn obstacles_checked(&self, unique: &mut impl FnMut(&str, &str) -> Result<()>) -> Result<Vec<StaticObstacle>> {
         let mut obstacles = Vec::new();
         for o in &self.obstacles {
             unique("obstacles", &o.name)?;
@@ -177,7 +187,7 @@ impl CollisionToml {
             };
             obstacles.push(StaticObstacle { name: o.name.clone(), shape });
         }
-        Ok(CollisionBodies { carried, obstacles })
+        Ok(obstacles)
     }
 
     /// The table of `bodies` (poses as `xyz_mm` + `rpy_deg`).
@@ -207,7 +217,7 @@ impl CollisionToml {
                 },
             })
             .collect();
-        Self { bodies: carried, obstacles }
+        Self { bodies: Some(carried), obstacles }
     }
 }
 
@@ -248,9 +258,15 @@ mesh = "fixture.stl"
         let back = CellConfig::from_toml_str(&cell.to_toml_string().expect("writes"), "back.toml").expect("reads back");
         assert_eq!(back.collision.carried, cell.collision.carried);
         assert_eq!(back.collision.obstacles[1], cell.collision.obstacles[1]);
-        // Without a table: the twin's sensor housing and torch.
+        // Without a table, or with obstacles only: the twin's sensor housing and torch.
         let default = CellConfig::from_toml_str("", "empty.toml").expect("reads");
         assert_eq!(default.collision.carried.iter().map(|b| b.name.as_str()).collect::<Vec<_>>(), ["sensor", "torch"]);
+        let obstacles_only =
+            text.split("[[collision.obstacles]]").skip(1).map(|o| format!("[[collision.obstacles]]{o}")).collect::<String>();
+        let cell = CellConfig::from_toml_str(&obstacles_only, "o.toml").expect("reads");
+        assert_eq!((cell.collision.carried.len(), cell.collision.obstacles.len()), (2, 2));
+        let none = CellConfig::from_toml_str("[collision]\nbodies = []\n", "n.toml").expect("reads");
+        assert!(none.collision.carried.is_empty());
     }
 
     #[test]

@@ -68,7 +68,22 @@ fn plane_raster_is_plan_json() {
 
 #[test]
 fn cylinder_raster_counts_and_radius() {
-    let plan = run_json(&["plan", "raster", "--cylinder", "0,0,0,0,0,1,60", "--length", "200", "--spacing", "10", "--standoff", "12"]);
+    // Rastered all round, a cylinder has a far side no single robot place reaches (a 6-axis
+    // arm on one side: 141–185 of the 798 targets fail for the places tried); this test is
+    // about the raster's geometry, so the check is skipped explicitly.
+    let plan = run_json(&[
+        "plan",
+        "raster",
+        "--cylinder",
+        "0,0,0,0,0,1,60",
+        "--length",
+        "200",
+        "--spacing",
+        "10",
+        "--standoff",
+        "12",
+        "--no-check",
+    ]);
     let targets = plan["targets"].as_array().unwrap();
     assert_eq!(targets.len(), 38 * 21); // ceil(2π·60 / 10) lines of 200 / 10 + 1 points
     for t in targets {
@@ -83,7 +98,21 @@ fn mesh_hole_is_skipped_and_reported() {
     let dir = tempfile::tempdir().expect("tempdir");
     let stl = dir.path().join("sheet.stl");
     std::fs::write(&stl, sheet_with_hole_stl()).unwrap();
-    let plan = run_json(&["plan", "raster", "--mesh", s(&stl), "--center", "0,0,0", "--size", "100,100", "--spacing", "5"]);
+    // The sheet lies at the plan's origin: the robot stands 800 mm behind it, 300 mm below.
+    let plan = run_json(&[
+        "plan",
+        "raster",
+        "--mesh",
+        s(&stl),
+        "--center",
+        "0,0,0",
+        "--size",
+        "100,100",
+        "--spacing",
+        "5",
+        "--base-from-robot",
+        "-800,0,-300,0,0,0",
+    ]);
     assert_eq!(plan["targets"].as_array().unwrap().len(), 441 - 25);
     assert_eq!(plan["skipped"].as_u64(), Some(25));
     let segments = plan["skipped_segments"].as_array().unwrap();

@@ -25,6 +25,9 @@ fn write_seams(path: &Path) {
     std::fs::write(path, value.to_string()).expect("write seams");
 }
 
+/// Where the robot stands for the fixtures at the plan's origin: 800 mm behind, 300 mm below.
+const BASE: &str = "-800,0,-300,0,0,0";
+
 fn xyz(t: &serde_json::Value) -> [f64; 3] {
     let row = |r: usize| t["pose"][r][3].as_f64().expect("translation");
     [row(0), row(1), row(2)]
@@ -35,7 +38,24 @@ fn weld_plan_of_a_square_corner_and_its_program() {
     let dir = tempfile::tempdir().expect("tempdir");
     let seams = dir.path().join("seams.json");
     write_seams(&seams);
-    let plan = run_json(&["plan", "weld", s(&seams), "--work-angle", "10", "--travel-angle", "-5", "--approach", "30", "--speed", "6"]);
+    // The seam runs along the plan's x axis from its origin: the robot stands 800 mm behind,
+    // 300 mm below (every target reachable there).
+    let plan = run_json(&[
+        "plan",
+        "weld",
+        s(&seams),
+        "--work-angle",
+        "10",
+        "--travel-angle",
+        "-5",
+        "--approach",
+        "30",
+        "--speed",
+        "6",
+        "--base-from-robot",
+        BASE,
+    ]);
+    assert_eq!(plan["unreachable"], serde_json::json!([]));
     let targets = plan["targets"].as_array().expect("targets");
     assert_eq!(targets.len(), 13, "approach, 11 points, retreat");
     assert_eq!(targets[0]["role"], "approach");
@@ -59,9 +79,9 @@ fn weld_plan_of_a_square_corner_and_its_program() {
     assert!(ok, "{stderr}");
     let script = std::fs::read_to_string(out.join("swath_plan.script")).expect("script");
     assert_eq!(script.matches("movel(").count(), 13);
-    let one = run_json(&["plan", "weld", s(&seams), "--seam", "1", "--approach", "0"]);
+    let one = run_json(&["plan", "weld", s(&seams), "--seam", "1", "--approach", "0", "--base-from-robot", BASE]);
     assert_eq!(one["targets"].as_array().expect("targets").len(), 11, "no approach, no retreat");
-    let (ok, table, _) = swath(&["plan", "weld", s(&seams)]);
+    let (ok, table, _) = swath(&["plan", "weld", s(&seams), "--base-from-robot", BASE]);
     assert!(ok && table.starts_with("seam"), "{table}");
 }
 
@@ -76,7 +96,19 @@ fn polish_plan_from_a_measured_belt() {
     std::fs::write(&measurement, &measured).expect("write measurement");
     let d = 30.0 - 0.5;
     for (part, rim, height) in [("1", 0, 20.0), ("2", 1, 12.0)] {
-        let plan = run_json(&["plan", "polish", s(&measurement), "--tool-radius", "30", "--contact-offset", "0.5", "--part", part]);
+        let plan = run_json(&[
+            "plan",
+            "polish",
+            s(&measurement),
+            "--tool-radius",
+            "30",
+            "--contact-offset",
+            "0.5",
+            "--part",
+            part,
+            "--base-from-robot",
+            BASE,
+        ]);
         let contacts: Vec<[f64; 3]> =
             plan["targets"].as_array().expect("targets").iter().filter(|t| t["role"] == "polish").map(xyz).collect();
         let true_rim = |p: [f64; 3]| {
@@ -101,7 +133,8 @@ fn polish_plan_from_a_measured_belt() {
         assert!((turn + std::f64::consts::TAU).abs() < 1e-9, "once round clockwise: {turn}");
     }
     let plan = dir.path().join("plan.json");
-    let (ok, text, stderr) = swath(&["plan", "polish", s(&measurement), "--tool-radius", "30", "--tool-mass", "1.5", "--json"]);
+    let (ok, text, stderr) =
+        swath(&["plan", "polish", s(&measurement), "--tool-radius", "30", "--tool-mass", "1.5", "--base-from-robot", BASE, "--json"]);
     assert!(ok, "{stderr}");
     std::fs::write(&plan, &text).expect("write plan");
     let out = dir.path().join("krl");

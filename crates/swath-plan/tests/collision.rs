@@ -6,7 +6,7 @@ use nalgebra::{Translation3, UnitQuaternion, Vector3};
 use swath_geom::Iso3;
 use swath_mesh::TriMesh;
 use swath_plan::collision::{check_collisions, Attach, Body, CollisionOptions, Obstacle};
-use swath_plan::robot::reach::Unreachable;
+use swath_plan::robot::reach::{CollisionAt, Unreachable};
 use swath_plan::{ResolvedTarget, ResolvedTool};
 
 /// A 400 × 400 mm square in the plane z = 0 centred at (800, 0): two triangles.
@@ -51,8 +51,9 @@ fn a_sensor_box_dipping_into_the_part_is_reported_with_its_depth_and_one_above_w
     let report = check_collisions(&[sensor()], &[Obstacle::mesh("part", &floor()).expect("part")], &targets, &options);
     let at_1: Vec<_> = report.collisions.iter().filter(|c| c.index == 1).collect();
     assert!(!at_1.is_empty(), "{:?}", report.collisions);
-    let own = at_1.iter().find(|c| matches!(c.detail, Unreachable::Collision { between: None, .. })).expect("the target itself");
-    let Unreachable::Collision { body, obstacle, distance_mm, point, .. } = &own.detail else { unreachable!() };
+    let own = at_1.iter().find(|c| matches!(&c.detail, Unreachable::Collision(at) if at.between.is_none())).expect("the target itself");
+    let Unreachable::Collision(at) = &own.detail else { unreachable!() };
+    let CollisionAt { body, obstacle, distance_mm, point, .. } = at.as_ref();
     println!("{}", own.reason);
     assert_eq!((body.as_str(), obstacle.as_str()), ("sensor", "part"));
     assert!((distance_mm + 1.5).abs() < 1e-9, "1.5 mm deep: {distance_mm}");
@@ -64,8 +65,9 @@ fn a_sensor_box_dipping_into_the_part_is_reported_with_its_depth_and_one_above_w
     );
     // The move 0 → 1 crosses z = 0 at 4/5.5 of the way: reported on the move, the worst pose
     // the last sample before the target (1.5 mm · (1 − 1/11) deep at 0.5 mm steps: 11 steps).
-    let on_move = at_1.iter().find(|c| matches!(c.detail, Unreachable::Collision { between: Some([0, 1]), .. })).expect("the move");
-    let Unreachable::Collision { distance_mm, fraction, .. } = &on_move.detail else { unreachable!() };
+    let on_move = at_1.iter().find(|c| matches!(&c.detail, Unreachable::Collision(at) if at.between == Some([0, 1]))).expect("the move");
+    let Unreachable::Collision(at) = &on_move.detail else { unreachable!() };
+    let CollisionAt { distance_mm, fraction, .. } = at.as_ref();
     assert!((distance_mm + (5.5 * 10.0 / 11.0 - 4.0)).abs() < 1e-9, "{distance_mm}");
     assert!((fraction.expect("fraction") - 10.0 / 11.0).abs() < 1e-12);
 }
@@ -80,7 +82,8 @@ fn a_move_through_a_pillar_is_caught_between_two_clear_targets() {
     assert_eq!(report.collisions.len(), 1, "{:?}", report.collisions);
     let c = &report.collisions[0];
     assert_eq!(c.index, 1);
-    let Unreachable::Collision { between, fraction, distance_mm, obstacle, .. } = &c.detail else { panic!("{c:?}") };
+    let Unreachable::Collision(at) = &c.detail else { panic!("{c:?}") };
+    let CollisionAt { between, fraction, distance_mm, obstacle, .. } = at.as_ref();
     assert_eq!((*between, obstacle.as_str()), (Some([0, 1]), "pillar"));
     // Deepest where the 70 mm housing straddles the 20 mm pillar: the pillar centre under the
     // flange, depth = the smaller push sideways, 35 + 10 = 45 mm (x) vs 75 + 10 (y).
@@ -120,7 +123,7 @@ fn a_body_on_the_tcp_moves_with_the_tool_and_a_box_inside_an_obstacle_collides()
     let nozzle = Body::cuboid("torch", Attach::Tcp, Iso3::translation(0.0, 0.0, -60.0), [20.0, 20.0, 100.0]).expect("nozzle");
     let tool = Some(Iso3::translation(0.0, 0.0, 300.0));
     let report = check_collisions(
-        &[nozzle.clone()],
+        std::slice::from_ref(&nozzle),
         &[Obstacle::mesh("part", &floor()).expect("m")],
         &[target(down_at(800.0, 0.0, 2.0), tool)],
         &CollisionOptions::default(),
@@ -129,7 +132,8 @@ fn a_body_on_the_tcp_moves_with_the_tool_and_a_box_inside_an_obstacle_collides()
     let block = Obstacle::cuboid("block", Iso3::translation(800.0, 0.0, 0.0), [500.0, 500.0, 500.0]).expect("block");
     let report = check_collisions(&[nozzle], &[block], &[target(down_at(800.0, 0.0, 0.0), tool)], &CollisionOptions::default());
     assert_eq!(report.collisions.len(), 1);
-    let Unreachable::Collision { distance_mm, .. } = report.collisions[0].detail else { panic!() };
+    let Unreachable::Collision(at) = &report.collisions[0].detail else { panic!() };
+    let distance_mm = at.distance_mm;
     // Wholly inside (base z 10..110 in a block reaching z = 250): the push that parts them is
     // up through the top, 250 − 10 = 240 mm (sideways it would be 250 + 10).
     assert!((distance_mm + 240.0).abs() < 1e-9, "{distance_mm}");

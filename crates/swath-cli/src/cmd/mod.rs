@@ -21,6 +21,7 @@ pub mod normals;
 pub mod obstacles;
 pub mod plan;
 pub mod plan_check;
+pub mod plan_gate;
 pub mod plan_polish;
 pub mod plan_raster;
 pub mod plan_weld;

@@ -56,6 +56,12 @@ pub struct ScriptArgs {
     /// Preview width including the colour bar, pixels.
     #[arg(long, default_value_t = 1200)]
     width: usize,
+    /// The part mesh (STL, PLY, OBJ; base frame, mm) or a built-in scene, checked for
+    /// collisions with the carried tool and sensor before the plan is written.
+    #[arg(long)]
+    part: Option<String>,
+    #[command(flatten)]
+    gate: super::plan_gate::GateArgs,
 }
 
 /// Robot languages of `swath plan export --to`.
@@ -105,14 +111,19 @@ fn script(args: &ScriptArgs, json: bool) -> Result<()> {
     let text = std::fs::read_to_string(&args.script).with_context(|| format!("cannot read {}", args.script.display()))?;
     let plan = plan_from_script(&text).with_context(|| args.script.display().to_string())?;
     let targets = plan.resolve()?;
+    let verdict = args.gate.check(&targets, args.part.as_deref())?;
     if let Some(png) = &args.png {
         draw_preview(&targets, args, png)?;
     }
     if json {
-        print_json(&serde_json::to_value(&plan)?);
+        let mut value = serde_json::to_value(&plan)?;
+        super::plan_gate::annotate(&mut value, verdict.as_ref())?;
+        print_json(&value);
     } else {
         summary(&targets).print();
+        super::plan_gate::print_failures(verdict.as_ref());
     }
+    super::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
     Ok(())
 }
 

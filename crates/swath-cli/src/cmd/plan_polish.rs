@@ -43,6 +43,13 @@ pub struct PolishArgs {
     chord_tolerance: f64,
     #[command(flatten)]
     tool: ToolArgs,
+    /// The part mesh (STL, PLY, OBJ; base frame, mm) or a built-in scene, checked for
+    /// collisions with the carried tool and sensor before the plan is written (`--part` picks
+    /// the part of the measurement here).
+    #[arg(long)]
+    part_mesh: Option<String>,
+    #[command(flatten)]
+    gate: crate::cmd::plan_gate::GateArgs,
 }
 
 /// Runs `swath plan polish`.
@@ -61,9 +68,13 @@ pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
         tool: args.tool.tool("polisher")?,
     };
     let plan = polish_plan(number, &rim, &options).with_context(|| name.clone())?;
-    plan.plan().resolve()?;
+    let targets = plan.plan().resolve()?;
+    let verdict = args.gate.check(&targets, args.part_mesh.as_deref())?;
     if json {
-        print_json(&serde_json::to_value(&plan)?);
+        let mut value = serde_json::to_value(&plan)?;
+        crate::cmd::plan_gate::annotate(&mut value, verdict.as_ref())?;
+        print_json(&value);
+        crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
         return Ok(());
     }
     let mut t =
@@ -79,5 +90,7 @@ pub fn polish(args: &PolishArgs, json: bool) -> Result<()> {
         format!("{:.3}", plan.worst_push_mm),
     ]);
     t.print();
+    crate::cmd::plan_gate::print_failures(verdict.as_ref());
+    crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
     Ok(())
 }

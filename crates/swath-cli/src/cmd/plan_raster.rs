@@ -69,6 +69,12 @@ pub struct RasterArgs {
     /// The tool's mass, kg (RAPID's tooldata needs it).
     #[arg(long, requires = "tool", allow_hyphen_values = true)]
     tool_mass: Option<f64>,
+    /// The part mesh (STL, PLY, OBJ; base frame, mm) or a built-in scene, checked for
+    /// collisions with the carried tool and sensor before the plan is written.
+    #[arg(long)]
+    part: Option<String>,
+    #[command(flatten)]
+    gate: crate::cmd::plan_gate::GateArgs,
 }
 
 /// Runs `swath plan raster`.
@@ -85,11 +91,17 @@ pub fn run(args: &RasterArgs, json: bool) -> Result<()> {
     };
     let surface = surface(args, &direction)?;
     let r = raster(&surface, &spec)?;
+    let targets = r.plan.resolve()?;
+    let verdict = args.gate.check(&targets, args.part.as_deref())?;
     if json {
-        print_json(&raster_json(&r)?);
+        let mut value = raster_json(&r)?;
+        crate::cmd::plan_gate::annotate(&mut value, verdict.as_ref())?;
+        print_json(&value);
     } else {
         summary(&r).print();
+        crate::cmd::plan_gate::print_failures(verdict.as_ref());
     }
+    crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
     Ok(())
 }
 

@@ -71,6 +71,12 @@ pub struct WeldArgs {
     seam: Option<usize>,
     #[command(flatten)]
     tool: ToolArgs,
+    /// The part mesh (STL, PLY, OBJ; base frame, mm) or a built-in scene, checked for
+    /// collisions with the carried tool and sensor before the plan is written.
+    #[arg(long)]
+    part: Option<String>,
+    #[command(flatten)]
+    gate: crate::cmd::plan_gate::GateArgs,
 }
 
 /// Runs `swath plan weld`.
@@ -92,9 +98,13 @@ pub fn weld(args: &WeldArgs, json: bool) -> Result<()> {
         tool: args.tool.tool("torch")?,
     };
     let plan = weld_plan(&chosen, &options).with_context(|| args.seams.display().to_string())?;
-    plan.plan().resolve()?;
+    let targets = plan.plan().resolve()?;
+    let verdict = args.gate.check(&targets, args.part.as_deref())?;
     if json {
-        print_json(&serde_json::to_value(&plan)?);
+        let mut value = serde_json::to_value(&plan)?;
+        crate::cmd::plan_gate::annotate(&mut value, verdict.as_ref())?;
+        print_json(&value);
+        crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
         return Ok(());
     }
     let mut t = Table::new(&["seam", "points", "extrapolated", "length mm", "closed", "targets"]);
@@ -110,6 +120,8 @@ pub fn weld(args: &WeldArgs, json: bool) -> Result<()> {
         ]);
     }
     t.print();
+    crate::cmd::plan_gate::print_failures(verdict.as_ref());
+    crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
     Ok(())
 }
 

@@ -44,18 +44,18 @@ impl Obb {
 
     /// Whether `point` (parent frame, mm) lies inside the box or on its faces.
     pub fn contains(&self, point: [f64; 3]) -> bool {
-        let p = self.to_local(point);
+        let p = self.local_of(point);
         (0..3).all(|k| p[k].abs() <= self.half_mm[k])
     }
 
     /// The box against triangle `tri` (parent frame, mm): the signed distance and where.
     pub fn contact(&self, tri: &[[f64; 3]; 3]) -> Contact {
-        let local = tri.map(|v| self.to_local(v));
+        let local = tri.map(|v| self.local_of(v));
         let (distance_mm, at) = match penetration(&local, &self.half_mm) {
             Some(depth) => (-depth, closest_on_triangle([0.0; 3], &local)),
             None => separation(&local, &self.half_mm),
         };
-        Contact { distance_mm, point: self.to_parent(at) }
+        Contact { distance_mm, point: self.parent_of(at) }
     }
 
     /// How deep this box and `other` (same parent frame) overlap, mm: the smallest push along
@@ -87,15 +87,15 @@ impl Obb {
 
     /// The point of the box (faces and inside) nearest to `point` (parent frame, mm).
     pub fn nearest_point(&self, point: [f64; 3]) -> [f64; 3] {
-        self.to_parent(clamp(self.to_local(point), &self.half_mm))
+        self.parent_of(clamp(self.local_of(point), &self.half_mm))
     }
 
-    fn to_local(&self, p: [f64; 3]) -> [f64; 3] {
+    fn local_of(&self, p: [f64; 3]) -> [f64; 3] {
         let v = self.frame_from_box.inverse_transform_point(&nalgebra::Point3::from(p));
         [v.x, v.y, v.z]
     }
 
-    fn to_parent(&self, p: [f64; 3]) -> [f64; 3] {
+    fn parent_of(&self, p: [f64; 3]) -> [f64; 3] {
         let v = self.frame_from_box.transform_point(&nalgebra::Point3::from(p));
         [v.x, v.y, v.z]
     }
@@ -133,7 +133,8 @@ fn penetration(t: &[[f64; 3]; 3], h: &[f64; 3]) -> Option<f64> {
 }
 
 /// Distance between a triangle (box frame) and the box `[-h, h]` that it does not meet, and the
-/// triangle's point at that distance.
+/// triangle's point at that distance (of the points at that distance — a face parallel to the
+/// box has many — the one nearest the box centre when that one is among them).
 fn separation(t: &[[f64; 3]; 3], h: &[f64; 3]) -> (f64, [f64; 3]) {
     let mut best = (f64::INFINITY, t[0]);
     let mut keep = |d2: f64, on_triangle: [f64; 3]| {
@@ -154,6 +155,11 @@ fn separation(t: &[[f64; 3]; 3], h: &[f64; 3]) -> (f64, [f64; 3]) {
             let (p, q) = closest_between_segments(a, b, t[k], t[(k + 1) % 3]);
             keep(norm2(sub(p, q)), q);
         }
+    }
+    let foot = closest_on_triangle([0.0; 3], t);
+    let d = norm(sub(foot, clamp(foot, h)));
+    if d <= best.0.sqrt() + 1e-9 * (1.0 + d) {
+        return (d, foot);
     }
     (best.0.sqrt(), best.1)
 }

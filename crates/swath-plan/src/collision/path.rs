@@ -11,7 +11,7 @@ use swath_geom::Iso3;
 use super::obb::{Contact, Obb};
 use super::{Attach, Body, Obstacle, Shape};
 use crate::plan::ResolvedTarget;
-use crate::robot::reach::{Unreachable, UnreachableTarget};
+use crate::robot::reach::{CollisionAt, Unreachable, UnreachableTarget};
 
 /// How the collision check judges.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -158,9 +158,14 @@ fn check_pose(bodies: &[Body], obstacles: &[Obstacle], base_from_tcp: &Iso3, fla
 /// included) and the distance to its 12 triangles when apart.
 fn nearest(obb: &Obb, obstacle: &Obstacle, radius: f64) -> Option<Contact> {
     let mut best: Option<Contact> = None;
+    let from_centre = |c: &Contact| (0..3).map(|k| (c.point[k] - centre(obb)[k]).powi(2)).sum::<f64>();
     let mut keep = |tri: &[[f64; 3]; 3]| {
         let c = obb.contact(tri);
-        if c.distance_mm <= radius && best.is_none_or(|b| c.distance_mm < b.distance_mm) {
+        // The nearer wins; of equals (1e-9 mm), the one whose point is nearer the box centre.
+        let better = |b: &Contact| {
+            c.distance_mm < b.distance_mm - 1e-9 || (c.distance_mm <= b.distance_mm + 1e-9 && from_centre(&c) < from_centre(b))
+        };
+        if c.distance_mm <= radius && best.as_ref().is_none_or(better) {
             best = Some(c);
         }
     };
@@ -197,7 +202,7 @@ fn collision(
     options: &CollisionOptions,
     on_move: Option<([usize; 2], f64)>,
 ) -> UnreachableTarget {
-    let detail = Unreachable::Collision {
+    let detail = Unreachable::Collision(Box::new(CollisionAt {
         body: bodies[b].name.clone(),
         obstacle: obstacles[o].name.clone(),
         point: c.point.map(|v| (v * 1e3).round() / 1e3 + 0.0), // + 0.0: no "-0.0" in reports
@@ -205,6 +210,6 @@ fn collision(
         margin_mm: options.margin_mm,
         between: on_move.map(|(pair, _)| pair),
         fraction: on_move.map(|(_, f)| f),
-    };
+    }));
     UnreachableTarget { index, reason: detail.describe(), detail }
 }

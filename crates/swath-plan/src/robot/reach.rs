@@ -55,25 +55,29 @@ pub enum Unreachable {
     },
     /// A carried body (tool, sensor) meets an obstacle (the part, a fixture) or comes nearer
     /// than the margin, at the target or on the move into it (crate::collision).
-    Collision {
-        /// The carried body, e.g. `sensor`.
-        body: String,
-        /// The obstacle, e.g. `part`.
-        obstacle: String,
-        /// Where, on the obstacle: its point nearest the body (meeting: nearest the body's
-        /// centre), base frame, mm.
-        point: [f64; 3],
-        /// Signed distance, mm: > 0 a clearance below the margin, ≤ 0 they meet (−depth).
-        distance_mm: f64,
-        /// The margin, mm.
-        margin_mm: f64,
-        /// On a move: the targets it joins; absent at a target.
-        #[serde(skip_serializing_if = "Option::is_none")]
-        between: Option<[usize; 2]>,
-        /// On a move: how far along it (0..1) the worst pose lies.
-        #[serde(skip_serializing_if = "Option::is_none")]
-        fraction: Option<f64>,
-    },
+    Collision(Box<CollisionAt>),
+}
+
+/// Where and how a carried body collides (the fields of [`Unreachable::Collision`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CollisionAt {
+    /// The carried body, e.g. `sensor`.
+    pub body: String,
+    /// The obstacle, e.g. `part`.
+    pub obstacle: String,
+    /// Where, on the obstacle: its point nearest the body (meeting: nearest the body's
+    /// centre), base frame, mm.
+    pub point: [f64; 3],
+    /// Signed distance, mm: > 0 a clearance below the margin, ≤ 0 they meet (−depth).
+    pub distance_mm: f64,
+    /// The margin, mm.
+    pub margin_mm: f64,
+    /// On a move: the targets it joins; absent at a target.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub between: Option<[usize; 2]>,
+    /// On a move: how far along it (0..1) the worst pose lies.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
 }
 
 impl Unreachable {
@@ -87,7 +91,8 @@ impl Unreachable {
                 format!("joint limit j{joint} ({angle_deg:.1}° outside {}..{}°)", range_deg[0], range_deg[1])
             }
             Self::WristSingularity { j5_deg, margin_deg } => format!("wrist singularity (j5 {j5_deg:.1}°, margin {margin_deg}°)"),
-            Self::Collision { body, obstacle, point, distance_mm, margin_mm, between, fraction } => {
+            Self::Collision(c) => {
+                let CollisionAt { body, obstacle, point, distance_mm, margin_mm, between, fraction } = c.as_ref();
                 let [x, y, z] = point;
                 let how = if *distance_mm <= 0.0 {
                     format!("{:.2} mm deep", -distance_mm)
