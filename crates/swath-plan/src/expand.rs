@@ -82,7 +82,13 @@ impl State {
                     "arc" => arc(l, args, convention)?,
                     _ => spherical(l, args, convention)?,
                 };
-                let made = waypoints.iter().map(|w| Target::new(&w.base_from_tcp, w.profiles, Some(speed_mm_s), Some(tool.clone())));
+                let made = waypoints.iter().map(|w| {
+                    let target = Target::new(&w.base_from_tcp, w.profiles, Some(speed_mm_s), Some(tool.clone()));
+                    match w.aux_mm {
+                        Some(aux) => target.circ(aux),
+                        None => target,
+                    }
+                });
                 self.targets.extend(made);
                 Ok(())
             }

@@ -48,4 +48,4 @@ pub mod weld;
 
 pub use error::{Error, Result};
 pub use expand::plan_from_script;
-pub use plan::{Plan, ResolvedTarget, ResolvedTool, Target, Tool};
+pub use plan::{Motion, Plan, ResolvedTarget, ResolvedTool, Target, Tool};

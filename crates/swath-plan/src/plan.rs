@@ -36,6 +36,24 @@ pub struct Target {
     /// The tool whose TCP the pose places; absent when the plan does not say.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tool: Option<Tool>,
+    /// How the robot moves into this target: `lin` (straight, the default when absent) or
+    /// `circ` (a circular arc through `aux_mm`, which KRL writes as CIRC).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<Motion>,
+    /// A `circ` move's auxiliary point: a point of the arc between the previous target and this
+    /// one, base frame, mm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aux_mm: Option<[f64; 3]>,
+}
+
+/// The move into a target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Motion {
+    /// A straight move of the TCP.
+    Lin,
+    /// A circular move through the target's auxiliary point.
+    Circ,
 }
 
 /// A tool as PLAN.json writes it.
@@ -61,6 +79,9 @@ pub struct ResolvedTarget {
     pub speed_mm_s: Option<f64>,
     /// The tool.
     pub tool: Option<ResolvedTool>,
+    /// The auxiliary point (base frame, mm) when the move into this target is a circular arc
+    /// through it; `None` for a straight move.
+    pub circ_aux_mm: Option<[f64; 3]>,
 }
 
 /// A tool with its frame checked and converted.
@@ -109,7 +130,12 @@ impl Target {
     /// A target from `base_from_tcp` (mm), the profiles taken on the move into it, its speed
     /// (mm/s) and tool.
     pub fn new(base_from_tcp: &Iso3, profiles: u64, speed_mm_s: Option<f64>, tool: Option<Tool>) -> Self {
-        Self { pose: matrix_rows(base_from_tcp), profiles, speed_mm_s, tool }
+        Self { pose: matrix_rows(base_from_tcp), profiles, speed_mm_s, tool, motion: None, aux_mm: None }
+    }
+
+    /// This target reached by a circular move through `aux_mm` (base frame, mm).
+    pub fn circ(self, aux_mm: [f64; 3]) -> Self {
+        Self { motion: Some(Motion::Circ), aux_mm: Some(aux_mm), ..self }
     }
 
     fn resolve(&self, index: usize) -> Result<ResolvedTarget> {
@@ -119,7 +145,14 @@ impl Target {
             positive(v).map_err(|m| field_error(&at("speed_mm_s"), &m))?;
         }
         let tool = self.tool.as_ref().map(|t| t.resolve(&at("tool"))).transpose()?;
-        Ok(ResolvedTarget { base_from_tcp, profiles: self.profiles, speed_mm_s: self.speed_mm_s, tool })
+        let circ_aux_mm = match (self.motion, self.aux_mm) {
+            (Some(Motion::Circ), Some(aux)) if aux.iter().all(|v| v.is_finite()) => Some(aux),
+            (Some(Motion::Circ), Some(aux)) => return Err(field_error(&at("aux_mm"), &format!("{aux:?} is not finite"))),
+            (Some(Motion::Circ), None) => return Err(field_error(&at("aux_mm"), "a circ move needs its auxiliary point")),
+            (_, Some(_)) => return Err(field_error(&at("aux_mm"), "only a \"circ\" move has an auxiliary point")),
+            (_, None) => None,
+        };
+        Ok(ResolvedTarget { base_from_tcp, profiles: self.profiles, speed_mm_s: self.speed_mm_s, tool, circ_aux_mm })
     }
 }
 

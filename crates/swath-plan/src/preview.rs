@@ -105,6 +105,7 @@ mod tests {
         let targets: Vec<ResolvedTarget> = [0.0, 100.0]
             .iter()
             .map(|&x| ResolvedTarget {
+                circ_aux_mm: None,
                 base_from_tcp: Iso3::from_parts(swath_geom::Vector3::new(x, 0.0, 400.0).into(), looking_down),
                 profiles: 0,
                 speed_mm_s: None,

@@ -29,6 +29,7 @@ fn target(pose: Iso3, tool: Option<Iso3>) -> ResolvedTarget {
         profiles: 0,
         speed_mm_s: None,
         tool: tool.map(|t| ResolvedTool { name: "t".into(), flange_from_tcp: t, mass_kg: None }),
+        circ_aux_mm: None,
     }
 }
 
@@ -148,4 +149,21 @@ fn bad_bodies_are_refused_with_their_name() {
     let bad_pose = Iso3::translation(f64::NAN, 0.0, 0.0);
     assert!(Body::cuboid("s", Attach::Tcp, bad_pose, [1.0; 3]).expect_err("pose").to_string().contains("s.frame"));
     assert!(Obstacle::mesh("part", &TriMesh::default()).expect_err("empty").to_string().contains("part.mesh"));
+}
+
+#[test]
+fn a_circ_move_is_sampled_on_its_circle_and_clears_a_post_its_chord_would_hit() {
+    // From (700, 0) over (800, 100) to (900, 0): the chord runs through a 10 × 10 mm post at
+    // (800, 0); on the circle (r 100) the housing (±35 in x, ±75 in y) is over the post's x
+    // only where |100 cos φ| < 40, i.e. where its centre is ≥ 91.6 mm out in y: clear of the
+    // post (it needs < 80).
+    let post = || Obstacle::cuboid("post", Iso3::translation(800.0, 0.0, 150.0), [10.0, 10.0, 300.0]).expect("post");
+    let (a, mut b) = (target(down_at(700.0, 0.0, 150.0), None), target(down_at(900.0, 0.0, 150.0), None));
+    let straight = check_collisions(&[sensor()], &[post()], &[a.clone(), b.clone()], &CollisionOptions::default());
+    assert_eq!(straight.collisions.len(), 1, "the chord hits the post");
+    b.circ_aux_mm = Some([800.0, 100.0, 150.0]);
+    let arc = check_collisions(&[sensor()], &[post()], &[a, b], &CollisionOptions::default());
+    assert!(arc.collisions.is_empty(), "{:?}", arc.collisions);
+    // π · 100 = 314.2 mm of arc at 2 mm steps: 158 steps, 157 samples between the targets.
+    assert_eq!(arc.poses_checked, 2 + 157);
 }

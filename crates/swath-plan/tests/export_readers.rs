@@ -256,3 +256,53 @@ fn a_plan_without_speed_tool_or_mass_is_refused_for_robots() {
     let err = export(&plan, Robot::Fanuc).expect_err("not rigid");
     assert!(err.to_string().starts_with("PLAN.json: targets[4].pose: "), "{err}");
 }
+
+/// An arc scripted through three points becomes CIRC moves in KRL: read back here, every end
+/// frame is the plan's target (0.01 mm, 0.001°), every auxiliary point the plan's, on the circle
+/// through the three scripted points (its centre and radius computed here) and equally far from
+/// the move's two ends; the line before it stays LIN.
+#[test]
+fn krl_writes_an_arc_as_circ_moves_through_points_on_the_circle() {
+    let script = "convention kuka\nspeed 50\ntool scanner 0,0,100,0,0,0\n\
+                  line 700,-100,300,0,0,180 800,-100,300 profiles 10\n\
+                  arc 800,-100,300,0,0,180 900,0,300 800,100,300 profiles 40 segments 4\n";
+    let plan = swath_plan::plan_from_script(script).expect("plan");
+    let files = export(&plan, Robot::Krl).expect("krl");
+    let (src, dat) = (file(&files, "swath_plan.src"), file(&files, "swath_plan.dat"));
+    let frame_re = Regex::new(&format!(r"DECL FRAME (\w+)=\{{X {NUM},Y {NUM},Z {NUM},A {NUM},B {NUM},C {NUM}\}}")).expect("re");
+    let frames: std::collections::HashMap<String, (Matrix3<f64>, Vector3<f64>)> = frame_re
+        .captures_iter(dat)
+        .map(|c| {
+            let v = nums(&c, 2, 6);
+            (c[1].to_string(), (zyx_deg(v[3], v[4], v[5]), Vector3::new(v[0], v[1], v[2])))
+        })
+        .collect();
+    // The circle through (800, −100), (900, 0), (800, 100) at z = 300: centre (800, 0), r 100.
+    let (centre, radius) = (Vector3::new(800.0, 0.0, 300.0), 100.0);
+    let (mut lins, mut circs) = (0, 0);
+    let moves: Vec<&str> = src.lines().map(str::trim).filter(|l| l.starts_with("LIN ") || l.starts_with("CIRC ")).collect();
+    assert_eq!(moves.len(), plan.targets.len());
+    for (k, line) in moves.iter().enumerate() {
+        let target = &plan.targets[k];
+        let words: Vec<&str> = line.split([' ', ',']).filter(|w| !w.is_empty()).collect();
+        if words[0] == "LIN" {
+            lins += 1;
+            let (r, p) = &frames[words[1]];
+            check_pose(&format!("KRL {}", words[1]), r, p, &target.pose);
+            assert!(target.aux_mm.is_none());
+            continue;
+        }
+        circs += 1;
+        let (aux, end) = (words[1], words[2]);
+        let (r, p) = &frames[end];
+        check_pose(&format!("KRL {end}"), r, p, &target.pose);
+        let a = frames[aux].1;
+        let want = target.aux_mm.expect("aux");
+        assert!((0..3).all(|i| (a[i] - want[i]).abs() < MM), "{aux}: {a:?} vs {want:?}");
+        assert!(((a - centre).norm() - radius).abs() < MM, "{aux} on the circle: {}", (a - centre).norm());
+        let previous = &plan.targets[k - 1].pose;
+        let start = Vector3::new(previous[0][3], previous[1][3], previous[2][3]);
+        assert!(((a - start).norm() - (a - p).norm()).abs() < MM, "{aux} halfway along the move");
+    }
+    assert_eq!((lins, circs), (3, 4), "the line's two targets and the arc's P1 (where the line ends) LIN, its four chords CIRC");
+}

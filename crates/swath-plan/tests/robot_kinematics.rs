@@ -123,7 +123,7 @@ fn inverse_kinematics_round_trips_over_random_reachable_poses() {
 }
 
 fn target(base_from_tcp: Iso3) -> ResolvedTarget {
-    ResolvedTarget { base_from_tcp, profiles: 0, speed_mm_s: None, tool: None }
+    ResolvedTarget { base_from_tcp, profiles: 0, speed_mm_s: None, tool: None, circ_aux_mm: None }
 }
 
 #[test]
@@ -197,7 +197,7 @@ fn the_tool_and_the_robot_base_enter_the_flange_pose() {
     let base_from_robot = Iso3::translation(500.0, 0.0, 0.0);
     let base_from_tcp = base_from_robot * robot_from_flange * flange_from_tcp;
     let tool = swath_plan::ResolvedTool { name: "scanner".into(), flange_from_tcp, mass_kg: None };
-    let t = ResolvedTarget { base_from_tcp, profiles: 0, speed_mm_s: None, tool: Some(tool) };
+    let t = ResolvedTarget { base_from_tcp, profiles: 0, speed_mm_s: None, tool: Some(tool), circ_aux_mm: None };
     let options = ReachOptions { base_from_robot, ..ReachOptions::default() };
     let report = check_plan(&kr, &[t], &options);
     let got = report.targets[0].joints_deg.expect("reachable");

@@ -1,15 +1,16 @@
-//! The collision check of a plan: every target, and the move into every target sampled as a
-//! LIN move does it (TCP translation linear, rotation by slerp) at steps of at most `step_mm`
-//! and `step_rad`. A carried body closer to an obstacle than the margin (or meeting it) is a
+//! The collision check of a plan: every target, and the move into every target sampled as the
+//! robot runs it (TCP rotation by slerp; translation linear for a LIN move, along the circle
+//! through the auxiliary point for a CIRC move) at steps of at most `step_mm` and `step_rad`. A carried body closer to an obstacle than the margin (or meeting it) is a
 //! collision, reported like an unreachable target: at a target with its index, between targets
 //! with the later index and the pair.
 
 use serde::Serialize;
 use swath_geom::interpolate::interpolate;
-use swath_geom::Iso3;
+use swath_geom::{Iso3, Point3, UnitQuat, Vector3};
 
 use super::obb::{Contact, Obb};
 use super::{Attach, Body, Obstacle, Shape};
+use crate::families::arc::circle_through;
 use crate::plan::ResolvedTarget;
 use crate::robot::reach::{CollisionAt, Unreachable, UnreachableTarget};
 
@@ -108,13 +109,22 @@ fn check_move(
     note: &mut dyn FnMut(&Worst),
 ) -> Option<(f64, (usize, usize, Contact))> {
     let (pa, pb) = (&a.base_from_tcp, &b.base_from_tcp);
-    let distance = (pb.translation.vector - pa.translation.vector).norm();
+    let arc = b.circ_aux_mm.and_then(|aux| {
+        let p = |v: &Vector3| Point3::from(*v);
+        circle_through(&p(&pa.translation.vector), &Point3::from(aux), &p(&pb.translation.vector))
+    });
+    let distance = arc.map_or((pb.translation.vector - pa.translation.vector).norm(), |c| c.radius_mm * c.sweep_rad);
     let angle = pa.rotation.angle_to(&pb.rotation);
     let steps = (distance / options.step_mm.max(1e-3)).max(angle / options.step_rad.max(1e-6)).ceil().clamp(1.0, 1e6) as usize;
     let mut worst: Option<(f64, (usize, usize, Contact))> = None;
     for k in 1..steps {
         let fraction = k as f64 / steps as f64;
-        let pose = interpolate(pa, pb, fraction);
+        let mut pose = interpolate(pa, pb, fraction);
+        if let Some(c) = &arc {
+            // A CIRC move: the position on the circle, the same share of the sweep.
+            let turn = UnitQuat::from_scaled_axis(c.axis * (c.sweep_rad * fraction));
+            pose.translation.vector = c.centre.coords + turn * (pa.translation.vector - c.centre.coords);
+        }
         let here = check_pose(bodies, obstacles, &pose, tool_of(b), radius);
         note(&here);
         if let Some(hit) = here {

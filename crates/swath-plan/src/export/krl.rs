@@ -1,4 +1,5 @@
-//! KUKA KRL: `swath_plan.src` (the moves) and `swath_plan.dat` (the frames). Positions X Y Z
+//! KUKA KRL: `swath_plan.src` (the moves: `LIN XPi`, or `CIRC XAi, XPi` for a target reached
+//! by a circular move through its auxiliary point) and `swath_plan.dat` (the frames). Positions X Y Z
 //! in mm, orientations A B C in degrees (R = Rz(A)·Ry(B)·Rx(C)), speeds `$VEL.CP` in m/s.
 //! `BAS(#INITMOV, 0)` sets the controller's default accelerations, then `$BASE` is the robot
 //! base (the plan's frame) and `$TOOL` the plan's `flange_from_tcp`.
@@ -35,7 +36,10 @@ fn src(moves: &Moves) -> String {
             speed = m.speed_mm_s;
             let _ = writeln!(s, "  $VEL.CP = {:.6} ; m/s ({speed} mm/s)", speed / 1000.0);
         }
-        let _ = writeln!(s, "  LIN XP{} ; profiles {}", i + 1, m.target.profiles);
+        match m.target.circ_aux_mm {
+            Some(_) => _ = writeln!(s, "  CIRC XA{0}, XP{0} ; profiles {1}", i + 1, m.target.profiles),
+            None => _ = writeln!(s, "  LIN XP{} ; profiles {}", i + 1, m.target.profiles),
+        }
     }
     let _ = writeln!(s, "END");
     s
@@ -49,6 +53,12 @@ fn dat(moves: &Moves) -> String {
         let _ = writeln!(s, "  DECL FRAME TOOL_{}={} ; {}", k + 1, frame(&tool.flange_from_tcp), tool.name);
     }
     for (i, m) in moves.moves.iter().enumerate() {
+        if let Some([x, y, z]) = m.target.circ_aux_mm {
+            // CIRC takes the auxiliary point's position only; it is written with the end's
+            // orientation.
+            let aux = Iso3::from_parts(nalgebra::Translation3::new(x, y, z), m.target.base_from_tcp.rotation);
+            let _ = writeln!(s, "  DECL FRAME XA{}={} ; CIRC auxiliary point", i + 1, frame(&aux));
+        }
         let _ = writeln!(s, "  DECL FRAME XP{}={}", i + 1, frame(&m.target.base_from_tcp));
     }
     let _ = writeln!(s, "ENDDAT");

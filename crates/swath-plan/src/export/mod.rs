@@ -3,7 +3,7 @@
 //!
 //! | [`Robot`] | files | moves | pose | tool |
 //! |---|---|---|---|---|
-//! | `krl` | `swath_plan.src` + `.dat` | `LIN` to `FRAME`s, `$VEL.CP` (m/s) | X Y Z mm, A B C deg | `$TOOL` frame, `$BASE` = robot base |
+//! | `krl` | `swath_plan.src` + `.dat` | `LIN` (or `CIRC` through the aux point) to `FRAME`s, `$VEL.CP` (m/s) | X Y Z mm, A B C deg | `$TOOL` frame, `$BASE` = robot base |
 //! | `rapid` | `swath_plan.mod` | `MoveL` to `robtarget`s, `speeddata`, `fine` | mm, quaternion q1 = w | `tooldata` (needs the mass) |
 //! | `urscript` | `swath_plan.script` | `movel(p[…], a=1.2, v=…)` (m/s, UR's default a) | metres, rotation vector | `set_tcp(p[…])` |
 //! | `fanuc` | `swath_plan.ls` | `L P[i] …mm/sec FINE` | X Y Z mm, W P R deg | `UTOOL_NUM`, the frame in a remark |

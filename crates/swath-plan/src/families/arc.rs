@@ -5,8 +5,10 @@
 //! within [`CHORD_TOLERANCE_MM`] of the circle. At every way-point the view is perpendicular
 //! to the circle; on the straight move along a chord it is within half the chord's turn of
 //! perpendicular to the chord (exactly at its middle): 1.1° for a 120° arc of 250 mm in 53
-//! chords; give `segments K` for finer. P2 and P3 may be full poses (their orientations must
-//! then agree with the carried one) or positions.
+//! chords; give `segments K` for finer. Each chord's end carries the circle's point halfway
+//! along it, so a robot language with circular moves (KRL's CIRC) follows the circle itself.
+//! P2 and P3 may be full poses (their orientations must then agree with the carried one) or
+//! positions.
 
 use swath_geom::{Iso3, Point3, UnitQuat, Vector3};
 
@@ -83,7 +85,9 @@ pub fn arc_waypoints(
         .map(|j| {
             let angle = circle.sweep_rad * j as f64 / k as f64;
             let profiles = if j == 0 { 0 } else { share(j) - share(j - 1) };
-            Waypoint { base_from_tcp: Iso3::from_parts(point(angle).into(), carried(angle)), profiles }
+            let middle = point(circle.sweep_rad * (j as f64 - 0.5) / k as f64);
+            let aux_mm = (j > 0).then(|| [middle.x, middle.y, middle.z]);
+            Waypoint { base_from_tcp: Iso3::from_parts(point(angle).into(), carried(angle)), profiles, aux_mm }
         })
         .collect())
 }

@@ -43,5 +43,8 @@ pub fn line_waypoints(from: &Iso3, to: &PoseOrPosition, profiles: ProfileCount) 
         ));
     }
     let end = Iso3::from_parts(end_position.into(), from.rotation);
-    Ok([Waypoint { base_from_tcp: *from, profiles: 0 }, Waypoint { base_from_tcp: end, profiles: profiles.over(length_mm) }])
+    Ok([
+        Waypoint { base_from_tcp: *from, profiles: 0, aux_mm: None },
+        Waypoint { base_from_tcp: end, profiles: profiles.over(length_mm), aux_mm: None },
+    ])
 }

@@ -22,6 +22,9 @@ pub struct Waypoint {
     pub base_from_tcp: Iso3,
     /// Profiles taken on the move into this way-point (0 on the approach to a sweep's start).
     pub profiles: u64,
+    /// For a way-point reached along a circle (an arc's chord end): the circle's point halfway
+    /// along the move (mm), the auxiliary point of a circular move; `None` for a straight move.
+    pub aux_mm: Option<[f64; 3]>,
 }
 
 /// Why a family could not be expanded: which of the command's words is at fault (0 = the

@@ -36,8 +36,8 @@ pub fn spherical_waypoints(family: &SphericalFamily, profiles: ProfileCount) -> 
     for &phi in &family.phi_rad {
         for &theta in &family.theta_rad {
             let [start, end] = sweep(family, phi, theta);
-            out.push(Waypoint { base_from_tcp: start, profiles: 0 });
-            out.push(Waypoint { base_from_tcp: end, profiles: profiles.over(family.sweep_mm) });
+            out.push(Waypoint { base_from_tcp: start, profiles: 0, aux_mm: None });
+            out.push(Waypoint { base_from_tcp: end, profiles: profiles.over(family.sweep_mm), aux_mm: None });
         }
     }
     out
