@@ -6,7 +6,7 @@
 //!
 //! [`Raycaster`] is our own exact f64 BVH over a mesh ([`bvh`]; parry3d's f32 ray test leaves
 //! holes on shared edges): watertight ray casting and occlusion ([`raycast`]), closest points
-//! ([`closest`]), signed distances by angle-weighted pseudo-normals ([`signed`]) and parallel point-to-surface distances with their statistics ([`distance`]).
+//! ([`closest`]), the triangles near a box ([`overlap`], a collision check's broad phase), signed distances by angle-weighted pseudo-normals ([`signed`]) and parallel point-to-surface distances with their statistics ([`distance`]).
 //! [`topology`] counts boundary, non-manifold and misoriented edges (manifold / orientation checks).
 //! [`creases`] finds the crease and boundary edges and measures the distance of points to them.
 //! Registration to CAD, deviation, analysis, planning and the twin's simulated sensors query

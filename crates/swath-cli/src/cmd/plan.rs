@@ -67,7 +67,7 @@ pub struct ScriptArgs {
 /// Robot languages of `swath plan export --to`.
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
 pub enum RobotArg {
-    /// KUKA KRL: .src + .dat, LIN, $VEL.CP, BASE/TOOL frames, A B C degrees.
+    /// KUKA KRL: .src + .dat, LIN (CIRC for a plan's "circ" targets), $VEL.CP, BASE/TOOL frames, A B C degrees.
     Krl,
     /// ABB RAPID: MoveL to robtargets (quaternion q1 = w), tooldata.
     Rapid,

@@ -52,7 +52,8 @@ pub fn run(args: &CheckArgs, json: bool) -> Result<()> {
             );
         }
         if let Some(c) = &verdict.collision {
-            let least = c.min_clearance_mm.map_or(format!("> {} mm", 25), |d| format!("{d:.2} mm"));
+            let within = swath::plan::collision::CollisionOptions::default().report_within_mm.max(c.margin_mm);
+            let least = c.min_clearance_mm.map_or(format!("> {within} mm"), |d| format!("{d:.2} mm"));
             println!(
                 "collisions: {} against {} over {} poses; least clearance {least}",
                 c.bodies.join(", "),
