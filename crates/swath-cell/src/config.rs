@@ -10,6 +10,7 @@ use swath_geom::Iso3;
 use crate::calibration::Calibration;
 use crate::error::{Error, Result};
 use crate::kind::{parse_error, FileKind};
+use crate::sensor_model::{SensorModel, SensorToml};
 use crate::transform::TransformToml;
 
 /// A part (workpiece) placed in the cell.
@@ -50,6 +51,8 @@ pub struct CellConfig {
     pub sensor_model: String,
     /// Collision bodies: what the robot carries and the static obstacles (`[collision]`).
     pub collision: crate::collision_bodies::CollisionBodies,
+    /// The profiler's geometry for scan coverage (`[sensor]`; default the twin's profiler).
+    pub sensor: SensorModel,
 }
 
 impl Default for CellConfig {
@@ -71,6 +74,7 @@ impl Default for CellConfig {
             pose_rate_hz: 50.0,
             sensor_model: "twin-profiler".to_string(),
             collision: crate::collision_bodies::CollisionBodies::twin_default(),
+            sensor: SensorModel::default(),
         }
     }
 }
@@ -111,6 +115,7 @@ struct CellToml {
     parts: Option<Vec<PartToml>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     collision: Option<crate::collision_bodies::CollisionToml>,
+    sensor: Option<SensorToml>,
 }
 
 fn parse_convention(name: Option<&str>, default: Convention) -> Result<Convention> {
@@ -155,6 +160,7 @@ impl CellConfig {
             pose_rate_hz: raw.pose_rate_hz.unwrap_or(d.pose_rate_hz),
             sensor_model: raw.sensor_model.unwrap_or(d.sensor_model),
             collision: raw.collision.as_ref().map_or(Ok(d.collision), |c| c.to_bodies())?,
+            sensor: raw.sensor.as_ref().map_or(Ok(d.sensor), SensorToml::to_model)?,
         };
         config.validate()?;
         Ok(config)
@@ -168,7 +174,7 @@ impl CellConfig {
         if !self.time_offset_ms.is_finite() {
             return Err(Error::bad_value("time_offset_ms", self.time_offset_ms, "must be a finite number of ms"));
         }
-        Ok(())
+        self.sensor.validate()
     }
 
     /// The configuration as TOML text (every key written, transforms as `xyz_mm` + `rpy_deg`).
@@ -191,6 +197,7 @@ impl CellConfig {
                     .collect(),
             ),
             collision: Some(crate::collision_bodies::CollisionToml::from_bodies(&self.collision)),
+            sensor: Some(SensorToml::from_model(&self.sensor)),
         };
         toml::to_string(&raw).map_err(|e| Error::Serialize(e.to_string()))
     }

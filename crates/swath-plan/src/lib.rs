@@ -16,6 +16,8 @@
 //!   gives every point a tool frame (z into the surface, serpentine order, misses reported).
 //! * [`collision`] checks the carried tool and sensor boxes against the part mesh and the cell's
 //!   obstacles at every target and along every move (reported like unreachable targets).
+//! * [`coverage`] judges which of a part's surface a plan measures (stand-off window, fan,
+//!   incidence, camera, occlusion, point density) and [`coverage::auto`] picks sweeps to cover it.
 //! * [`preview`] builds a picture's geometry: a dot at every scanner position, an arrow where it
 //!   looks.
 //!
@@ -33,6 +35,7 @@
 //! ```
 
 pub mod collision;
+pub mod coverage;
 pub mod error;
 pub mod expand;
 pub mod export;
