@@ -55,6 +55,8 @@ pub struct CellConfig {
     pub pose_rate_hz: f64,
     /// Name of the sensor model (e.g. the twin's `twin-profiler`).
     pub sensor_model: String,
+    /// Collision bodies: what the robot carries and the static obstacles (`[collision]`).
+    pub collision: crate::collision_bodies::CollisionBodies,
     /// The profiler's geometry for scan coverage (`[sensor]`; default the twin's profiler).
     pub sensor: SensorModel,
 }
@@ -81,6 +83,7 @@ impl Default for CellConfig {
             robot_convention: Convention::Kuka,
             pose_rate_hz: 50.0,
             sensor_model: "twin-profiler".to_string(),
+            collision: crate::collision_bodies::CollisionBodies::twin_default(),
             sensor: SensorModel::default(),
         }
     }
@@ -123,6 +126,7 @@ struct CellToml {
     #[serde(skip_serializing_if = "Option::is_none")]
     parts: Option<Vec<PartToml>>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    collision: Option<crate::collision_bodies::CollisionToml>,
     sensor: Option<SensorToml>,
 }
 
@@ -168,6 +172,7 @@ impl CellConfig {
             robot_convention: parse_convention(raw.robot_convention.as_deref(), d.robot_convention)?,
             pose_rate_hz: raw.pose_rate_hz.unwrap_or(d.pose_rate_hz),
             sensor_model: raw.sensor_model.unwrap_or(d.sensor_model),
+            collision: raw.collision.as_ref().map_or(Ok(d.collision), |c| c.to_bodies())?,
             sensor: raw.sensor.as_ref().map_or(Ok(d.sensor), SensorToml::to_model)?,
         };
         config.validate()?;
@@ -205,6 +210,7 @@ impl CellConfig {
                     .map(|p| PartToml { name: p.name.clone(), base_from_part: TransformToml::from_iso(&p.base_from_part) })
                     .collect(),
             ),
+            collision: Some(crate::collision_bodies::CollisionToml::from_bodies(&self.collision)),
             sensor: Some(SensorToml::from_model(&self.sensor)),
         };
         toml::to_string(&raw).map_err(|e| Error::Serialize(e.to_string()))

@@ -168,8 +168,12 @@ fn doc_toml_blocks() -> Vec<String> {
 
 #[test]
 fn examples_in_docs_parse() {
-    let blocks: Vec<String> = doc_toml_blocks().into_iter().filter(|b| !b.starts_with("[sensor]")).collect();
+    let (collision, blocks): (Vec<String>, Vec<String>) =
+        doc_toml_blocks().into_iter().filter(|b| !b.starts_with("[sensor]")).partition(|b| b.starts_with("# Carried boxes"));
     assert_eq!(blocks.len(), 3, "example cell, default cell, calibration");
+    let bodies = CellConfig::from_toml_str(&collision[0], "docs collision").unwrap().collision;
+    assert_eq!((bodies.carried.len(), bodies.obstacles.len()), (2, 2));
+    assert_eq!(bodies.carried, CellConfig::default().collision.carried, "the documented bodies are the defaults");
     let example = CellConfig::from_toml_str(&blocks[0], "docs example").unwrap();
     assert_eq!(example.parts.len(), 2);
     assert_eq!(example.time_offset_nanos(), 4_500_000);
