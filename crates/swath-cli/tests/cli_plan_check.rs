@@ -47,7 +47,7 @@ fn a_reachable_plan_exits_0_and_its_joints_reproduce_every_pose() {
         let poses = python_fk(robot, &q);
         let file = dir.path().join(format!("{robot}.json"));
         std::fs::write(&file, plan(&poses).to_string()).expect("write plan");
-        let (code, stdout, stderr) = swath_code(&["plan", "check", s(&file), "--robot", robot, "--json"]);
+        let (code, stdout, stderr) = swath_code(&["plan", "check", s(&file), "--robot", robot, "--base-from-robot", "0,0,0,0,0,0", "--json"]);
         assert_eq!(code, Some(0), "{robot}: {stderr}");
         let report = json(&stdout);
         assert_eq!(report["all_reachable"], true);
@@ -70,7 +70,8 @@ fn unreachable_targets_are_listed_with_the_reason_and_exit_3() {
     far[0][3] = 3000.0; // 3 m out: past the 2033 mm reach
     let file = dir.path().join("plan.json");
     std::fs::write(&file, plan(&[home, far, home]).to_string()).expect("write plan");
-    let (code, stdout, stderr) = swath_code(&["plan", "check", s(&file), "--json"]);
+    // The poses are in the robot's own frame: the robot stands at the plan's origin.
+    let (code, stdout, stderr) = swath_code(&["plan", "check", s(&file), "--base-from-robot", "0,0,0,0,0,0", "--json"]);
     assert_eq!(code, Some(3), "{stderr}");
     let report = json(&stdout);
     assert_eq!(report["all_reachable"], false);

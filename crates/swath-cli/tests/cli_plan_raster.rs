@@ -36,10 +36,14 @@ fn pose(target: &serde_json::Value) -> Vec<Vec<f64>> {
 
 #[test]
 fn plane_raster_is_plan_json() {
-    // 2z − 20 = 0 is the plane z = 10; the centre projects to (800, 5, 10).
+    // 2z − 20 = 0 is the plane z = 10; the centre projects to (800, 5, 10). The robot stands at
+    // the plan's origin (from the cell's place, −600 mm, the tool pointing down here is within
+    // the wrist margin).
     let plan = run_json(&[
         "plan",
         "raster",
+        "--base-from-robot",
+        "0,0,0,0,0,0",
         "--plane",
         "0,0,2,-20",
         "--center",
@@ -157,9 +161,12 @@ fn thickness_map_reads_at_the_raster() {
     let dir = tempfile::tempdir().expect("tempdir");
     // Over the NDE plate's slot: x 661 … 941 (71 points 4 mm apart), y −28 … 28 (15 lines),
     // stand-off 20 mm; no reading on the slot's edges (x = 700, 900; y = ±10).
+    // The NDE plate's robot stands at the scene's origin.
     let plan = run_json(&[
         "plan",
         "raster",
+        "--base-from-robot",
+        "0,0,0,0,0,0",
         "--mesh",
         "nde-plate",
         "--center",
