@@ -91,6 +91,9 @@ enum Command {
     /// Modbus TCP for the ceramic cell: `serve` the latest part measurement to the robot.
     #[command(subcommand)]
     Modbus(cmd::modbus::ModbusCommand),
+    /// Fake sensors on their own protocols, backed by the twin: `hokuyo` (SCIP 2.0 over TCP).
+    #[command(subcommand)]
+    Fake(cmd::fake::FakeCommand),
 }
 
 fn main() -> ExitCode {
@@ -142,6 +145,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::Serve(args) => cmd::serve::run(&args, json),
         Command::RobotSim(args) => cmd::robot_sim::run(&args, json),
         Command::Modbus(command) => cmd::modbus::run(&command, json),
+        Command::Fake(command) => cmd::fake::run(&command, json),
     }
 }
 

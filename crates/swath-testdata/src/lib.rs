@@ -18,9 +18,11 @@ use std::path::PathBuf;
 
 pub mod background;
 pub mod cell;
+pub mod hokuyolx;
 pub mod mosquitto;
 pub mod paho;
 pub mod proxy;
+pub mod python_client;
 pub mod pymodbus;
 pub mod tls;
 

@@ -7,10 +7,10 @@
 //! ```
 
 use std::path::PathBuf;
-use std::process::Command;
 
 use serde_json::Value;
 
+use crate::python_client::PythonClient;
 use crate::SupportError;
 
 /// The pip command that installs the client's one dependency.
@@ -27,30 +27,12 @@ pub fn script() -> PathBuf {
 /// `SWATH_PYTHON` unset, pymodbus missing, a non-zero exit (with what it printed) or output that
 /// is not one line of JSON.
 pub fn run(args: &[&str]) -> Result<Value, SupportError> {
-    let python = match std::env::var("SWATH_PYTHON") {
-        Ok(p) if !p.is_empty() => p,
-        _ => {
-            return Err(SupportError::new(format!(
-                "SWATH_PYTHON is not set: the Modbus tests read Swath's registers with pymodbus, an independent client; run \
-                 ./scripts/test or set SWATH_PYTHON to a python with pymodbus 3.x ({PIP_HINT})"
-            )))
-        }
+    let script = script();
+    let client = PythonClient {
+        script: &script,
+        module: "pymodbus",
+        pip_hint: PIP_HINT,
+        purpose: "the Modbus tests read Swath's registers with pymodbus, an independent client",
     };
-    let out =
-        Command::new(&python).arg(script()).args(args).output().map_err(|e| SupportError::new(format!("cannot run {python}: {e}")))?;
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    if stderr.contains("No module named 'pymodbus'") {
-        return Err(SupportError::new(format!("pymodbus is not installed in {python}: {PIP_HINT}")));
-    }
-    if !out.status.success() {
-        return Err(SupportError::new(format!(
-            "pymodbus_client.py {} failed ({}): stdout: {stdout}; stderr: {stderr}",
-            args.join(" "),
-            out.status
-        )));
-    }
-    serde_json::from_str(stdout.trim()).map_err(|e| {
-        SupportError::new(format!("pymodbus_client.py {} printed no JSON ({e}); stdout: {stdout}; stderr: {stderr}", args.join(" ")))
-    })
+    client.run(args)
 }

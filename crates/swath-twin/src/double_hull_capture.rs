@@ -75,6 +75,26 @@ pub struct DoubleHullCapture {
     pub recording: RotaryRecording,
 }
 
+/// The rotary stage of the nominal capture: its axis vertical through [`NOMINAL_LIDAR_MM`],
+/// 0.25 rad/s, starting with the scan plane across the block (along y).
+pub fn nominal_stage() -> RotaryStage {
+    let [x, y, z] = NOMINAL_LIDAR_MM;
+    RotaryStage {
+        base_from_stage_zero: Iso3::translation(x, y, z - MOUNT_HEIGHT_MM),
+        speed_rad_s: 0.25,
+        start_angle_rad: FRAC_PI_2, // the scan plane across the block
+        ..RotaryStage::default()
+    }
+}
+
+/// The LiDAR's pose where the nominal capture starts, `base_from_sensor` (mm): at
+/// [`NOMINAL_LIDAR_MM`], its scan plane vertical and across the block — where the sensors
+/// issue's Hokuyo fake stands by default.
+pub fn nominal_base_from_lidar() -> Iso3 {
+    let stage = nominal_stage();
+    stage.base_from_stage(stage.start_angle_rad) * vertical_scan_mount(MOUNT_HEIGHT_MM)
+}
+
 /// Captures the default double hull from [`NOMINAL_LIDAR_MM`] with `noise_mm` range noise
 /// (σ, mm; 0 for noise-free ranges); `seed` sets every random draw.
 pub fn double_hull_cloud(noise_mm: f64, seed: u64) -> Result<DoubleHullCapture> {
@@ -82,14 +102,8 @@ pub fn double_hull_cloud(noise_mm: f64, seed: u64) -> Result<DoubleHullCapture> 
     let raycaster = scene.raycaster()?;
     let surface = Surface::from_scene(&raycaster, &scene)?;
     let lidar = LidarModel { range_noise_mm: noise_mm, ..LidarModel::hokuyo_uhg08lx().with_seed(seed) };
-    let [x, y, z] = NOMINAL_LIDAR_MM;
     let config = RotarySweepConfig {
-        stage: RotaryStage {
-            base_from_stage_zero: Iso3::translation(x, y, z - MOUNT_HEIGHT_MM),
-            speed_rad_s: 0.25,
-            start_angle_rad: FRAC_PI_2, // the scan plane across the block
-            ..RotaryStage::default()
-        },
+        stage: nominal_stage(),
         stage_from_sensor: vertical_scan_mount(MOUNT_HEIGHT_MM),
         sweep_rad: TAU,
         profile_stamping: Stamping::SensorClock,

@@ -46,7 +46,7 @@ pub mod sweep;
 
 pub use conveyor::{simulate_conveyor, ConveyorModel, ConveyorRecording, ConveyorSweepConfig};
 pub use distance::{distances_to_surface, stats, DistanceStats};
-pub use double_hull_capture::{double_hull_cloud, DoubleHullCapture, ObstacleTruth, NOMINAL_LIDAR_MM};
+pub use double_hull_capture::{double_hull_cloud, nominal_base_from_lidar, DoubleHullCapture, ObstacleTruth, NOMINAL_LIDAR_MM};
 pub use error::{Error, Result};
 pub use lidar::LidarModel;
 pub use motion::{spherical_sweeps, steel_node_sweeps, ArcOrientation, ArcPath, LinearPath, MotionProfile, Path, Trajectory};

@@ -16,6 +16,7 @@ pub mod measure_lms400;
 pub mod mesh;
 pub mod mesh_delaunay;
 pub mod mesh_tsdf;
+pub mod fake;
 pub mod modbus;
 pub mod normals;
 pub mod obstacles;

@@ -87,7 +87,7 @@ fn options(args: &CheckArgs) -> Result<ReachOptions> {
 }
 
 /// `X,Y,Z,A,B,C` (mm, degrees) as a pose.
-fn kuka_pose(text: &str) -> Result<swath::geom::Iso3> {
+pub(crate) fn kuka_pose(text: &str) -> Result<swath::geom::Iso3> {
     let values: Vec<f64> = text
         .split(',')
         .enumerate()
