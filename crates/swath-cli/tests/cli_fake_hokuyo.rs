@@ -58,11 +58,17 @@ fn hokuyolx_reads_the_twins_ranges_exactly_without_noise() {
     assert!(listening_after < Duration::from_secs(2), "listening after {listening_after:?}, the issue asks for 2 s");
     let out = hokuyolx::run(&["--port", &port, "--scans", "4"]).unwrap_or_else(|e| panic!("{e}\n{}", fake.report()));
     let p = &out["params"];
-    assert_eq!((p["model"].as_str().unwrap(), p["ares"].as_u64(), p["amin"].as_u64(), p["amax"].as_u64(), p["aforw"].as_u64()), ("UHG-08LX", Some(1000), Some(0), Some(750), Some(375)));
+    assert_eq!(
+        (p["model"].as_str().unwrap(), p["ares"].as_u64(), p["amin"].as_u64(), p["amax"].as_u64(), p["aforw"].as_u64()),
+        ("UHG-08LX", Some(1000), Some(0), Some(750), Some(375))
+    );
     assert_eq!((p["dmin"].as_u64(), p["dmax"].as_u64()), (Some(100), Some(8000)));
     let angles = out["angles"].as_array().unwrap();
     assert_eq!(angles.len(), 751);
-    assert!((angles[0].as_f64().unwrap() + 135f64.to_radians()).abs() < 1e-12 && (angles[750].as_f64().unwrap() - 135f64.to_radians()).abs() < 1e-12);
+    assert!(
+        (angles[0].as_f64().unwrap() + 135f64.to_radians()).abs() < 1e-12
+            && (angles[750].as_f64().unwrap() - 135f64.to_radians()).abs() < 1e-12
+    );
     let stream = out["stream"].as_array().unwrap();
     assert_eq!(stream.iter().map(|s| s["pending"].as_u64().unwrap()).collect::<Vec<_>>(), vec![3, 2, 1, 0]);
     let mut compared = 0;

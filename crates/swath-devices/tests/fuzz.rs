@@ -12,7 +12,16 @@ use swath_devices::hokuyo::request::parse;
 use swath_devices::hokuyo::scan::{decode_scan, encode_scan, Scan};
 
 fn params() -> SensorParameters {
-    SensorParameters { model: "UHG-08LX".into(), dmin_mm: 100, dmax_mm: 8000, steps_per_turn: 1000, first_step: 0, last_step: 750, front_step: 375, scan_rpm: 896 }
+    SensorParameters {
+        model: "UHG-08LX".into(),
+        dmin_mm: 100,
+        dmax_mm: 8000,
+        steps_per_turn: 1000,
+        first_step: 0,
+        last_step: 750,
+        front_step: 375,
+        scan_rpm: 896,
+    }
 }
 
 /// A valid streamed scan reply with 751 values (and intensities).
@@ -63,19 +72,25 @@ fn read_all(bytes: &[u8], chunk: usize) {
     }
 }
 
-fn run(cases: u32) {
-    let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
+/// Runs every parser's property over `cases` cases each; returns how many cases ran in all.
+fn run(cases: u32) -> u32 {
+    let ran = std::sync::atomic::AtomicU32::new(0);
+    let count = || ran.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    // A fresh runner per property: one runner counts its cases across runs.
+    let runner = || TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
     // Requests: any bytes parse to a request or a refusal, and the echo is the line itself.
-    runner
+    runner()
         .run(&prop::collection::vec(any::<u8>(), 0..40), |line| {
+            count();
             let p = parse(&line);
             prop_assert_eq!(p.echo, line);
             Ok(())
         })
         .unwrap();
     // Request lines out of a stream of arbitrary bytes: never more than was given.
-    runner
+    runner()
         .run(&prop::collection::vec(any::<u8>(), 0..200), |mut bytes| {
+            count();
             let total = bytes.len();
             let mut taken = 0;
             while let Some(line) = take_request_line(&mut bytes) {
@@ -86,13 +101,17 @@ fn run(cases: u32) {
         })
         .unwrap();
     // Replies: arbitrary bytes, and valid scan replies mutated, fed in arbitrary chunks.
-    runner.run(&(prop::collection::vec(any::<u8>(), 0..400), 1usize..64), |(bytes, chunk)| {
-        read_all(&bytes, chunk);
-        Ok(())
-    }).unwrap();
+    runner()
+        .run(&(prop::collection::vec(any::<u8>(), 0..400), 1usize..64), |(bytes, chunk)| {
+            count();
+            read_all(&bytes, chunk);
+            Ok(())
+        })
+        .unwrap();
     for intensity in [false, true] {
-        runner
+        runner()
             .run(&(any::<u32>().prop_flat_map(move |seed| mutated(valid_scan_reply(intensity, seed))), 1usize..512), |(bytes, chunk)| {
+                count();
                 read_all(&bytes, chunk);
                 Ok(())
             })
@@ -100,8 +119,9 @@ fn run(cases: u32) {
     }
     // PP lines: valid ones mutated parse to parameters or to an error.
     let valid_pp: Vec<u8> = params().to_lines().join(&b'\n');
-    runner
+    runner()
         .run(&mutated(valid_pp), |bytes| {
+            count();
             let lines: Vec<Vec<u8>> = bytes.split(|&b| b == b'\n').map(<[u8]>::to_vec).collect();
             if let Ok(pairs) = key_values(&lines) {
                 let _ = SensorParameters::from_pairs(&pairs);
@@ -109,17 +129,21 @@ fn run(cases: u32) {
             Ok(())
         })
         .unwrap();
+    ran.load(std::sync::atomic::Ordering::Relaxed)
 }
+
+/// The six properties above.
+const PROPERTIES: u32 = 6;
 
 #[test]
 fn parsers_survive_two_thousand_mutations_each() {
-    run(2_000);
+    assert_eq!(run(2_000), PROPERTIES * 2_000);
 }
 
 #[test]
 #[ignore = "100 000 cases per parser: run in release by ./scripts/test"]
 fn parsers_survive_a_hundred_thousand_mutations_each() {
-    run(100_000);
+    assert_eq!(run(100_000), PROPERTIES * 100_000);
 }
 
 #[test]

@@ -19,7 +19,16 @@ impl Scans for Ramp {
 }
 
 fn params() -> SensorParameters {
-    SensorParameters { model: "UHG-08LX".into(), dmin_mm: 100, dmax_mm: 8000, steps_per_turn: 1000, first_step: 0, last_step: 750, front_step: 375, scan_rpm: 900 }
+    SensorParameters {
+        model: "UHG-08LX".into(),
+        dmin_mm: 100,
+        dmax_mm: 8000,
+        steps_per_turn: 1000,
+        first_step: 0,
+        last_step: 750,
+        front_step: 375,
+        scan_rpm: 900,
+    }
 }
 
 fn ask(session: &mut Session, clock: &mut DeviceClock, line: &str) -> Reply {
@@ -82,7 +91,10 @@ fn a_counted_stream_sends_its_scans_then_ends() {
     let period = 60_000.0 / 900.0;
     let first_ms = s.next_stream_ms().unwrap();
     let k = first_ms / period;
-    assert!((k - k.round()).abs() < 1e-9 && first_ms >= before && first_ms < c.elapsed_ms() + period, "the first scan after the request: {first_ms} ms");
+    assert!(
+        (k - k.round()).abs() < 1e-9 && first_ms >= before && first_ms < c.elapsed_ms() + period,
+        "the first scan after the request: {first_ms} ms"
+    );
     let mut remaining = Vec::new();
     while s.next_stream_ms().is_some() {
         let bytes = s.stream_reply(&Ramp).unwrap();
@@ -94,7 +106,11 @@ fn a_counted_stream_sends_its_scans_then_ends() {
         assert!(echo.starts_with("MD00000750011") && echo.ends_with(";abc"), "{echo}");
         remaining.push(echo[13..15].to_string());
         let scan = decode_scan(&r.data_lines().unwrap(), 751, false).unwrap();
-        assert_eq!(scan.device_ms, ((first_ms + period * 2.0 * (remaining.len() - 1) as f64) as u64 % (1 << 24)) as u32, "one skipped between two sent");
+        assert_eq!(
+            scan.device_ms,
+            ((first_ms + period * 2.0 * (remaining.len() - 1) as f64) as u64 % (1 << 24)) as u32,
+            "one skipped between two sent"
+        );
     }
     assert_eq!(remaining, vec!["01", "00"]);
     assert_eq!(s.state(), State::Measuring, "the laser stays on after a counted stream");

@@ -22,8 +22,8 @@ pub mod hokuyolx;
 pub mod mosquitto;
 pub mod paho;
 pub mod proxy;
-pub mod python_client;
 pub mod pymodbus;
+pub mod python_client;
 pub mod tls;
 
 pub use mosquitto::{Mosquitto, MosquittoConfig, MosquittoTls};

@@ -48,7 +48,11 @@ impl PythonClient<'_> {
             return Err(SupportError::new(format!("{} is not installed in {python}: {}", self.module, self.pip_hint)));
         }
         if !out.status.success() {
-            return Err(SupportError::new(format!("{name} {} failed ({}): stdout: {stdout}; stderr: {stderr}", args.join(" "), out.status)));
+            return Err(SupportError::new(format!(
+                "{name} {} failed ({}): stdout: {stdout}; stderr: {stderr}",
+                args.join(" "),
+                out.status
+            )));
         }
         serde_json::from_str(stdout.trim())
             .map_err(|e| SupportError::new(format!("{name} {} printed no JSON ({e}); stdout: {stdout}; stderr: {stderr}", args.join(" "))))

@@ -32,10 +32,10 @@ pub struct HokuyoArgs {
     /// The sensor's pose in the scene, `base_from_sensor` as KUKA X,Y,Z,A,B,C (mm, degrees;
     /// sensor Z straight ahead, X left, Y up). Default on the double hull: its centre, 800 mm
     /// above the floor, the scan plane vertical across the block.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub pose: Option<String>,
     /// σ of the range noise, mm (the UHG-08LX model's 10 mm by default; 0 for exact ranges).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub noise_mm: Option<f64>,
     /// Seed of every random draw of the twin.
     #[arg(long, default_value_t = 1)]
@@ -73,7 +73,12 @@ fn hokuyo(args: &HokuyoArgs, json: bool) -> Result<()> {
     let line = if json {
         serde_json::json!({"event": "listening", "device": "hokuyo", "addr": addr.to_string(), "port": addr.port(), "model": params.model, "steps": params.last_step - params.first_step + 1}).to_string()
     } else {
-        format!("swath fake hokuyo: SCIP 2.0 on {addr} ({}, {} steps, scene {})", params.model, params.last_step - params.first_step + 1, args.scene)
+        format!(
+            "swath fake hokuyo: SCIP 2.0 on {addr} ({}, {} steps, scene {})",
+            params.model,
+            params.last_step - params.first_step + 1,
+            args.scene
+        )
     };
     crate::output::emit(&format!("{line}\n"));
     let fake = FakeHokuyo { params, scans: Arc::new(scans), clock: DeviceClock::new(args.clock_start_ms) };

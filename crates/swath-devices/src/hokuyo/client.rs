@@ -80,7 +80,11 @@ impl Client<TcpStream> {
     /// Connects over TCP (`host:port`; Hokuyo's default port is 10940) within `timeout`.
     pub fn connect_tcp(address: &str, timeout: Duration) -> Result<Self> {
         let io = |source| Error::Io { context: format!("connecting to {address}"), source };
-        let addr = address.to_socket_addrs().map_err(io)?.next().ok_or_else(|| Error::malformed("address", format!("'{address}' resolves to nothing")))?;
+        let addr = address
+            .to_socket_addrs()
+            .map_err(io)?
+            .next()
+            .ok_or_else(|| Error::malformed("address", format!("'{address}' resolves to nothing")))?;
         let stream = TcpStream::connect_timeout(&addr, timeout).map_err(io)?;
         stream.set_nodelay(true).map_err(io)?;
         Client::new(stream, timeout)
@@ -90,7 +94,9 @@ impl Client<TcpStream> {
 impl<T: Transport> Client<T> {
     /// A client over an open transport; each reply must come within `timeout`.
     pub fn new(mut transport: T, timeout: Duration) -> Result<Self> {
-        transport.set_timeout(Duration::from_millis(50)).map_err(|source| Error::Io { context: "setting the read timeout".into(), source })?;
+        transport
+            .set_timeout(Duration::from_millis(50))
+            .map_err(|source| Error::Io { context: "setting the read timeout".into(), source })?;
         Ok(Self { transport, reader: ReplyReader::new(), timeout, params: None, clock: None, unwrapper: Unwrapper::new(24), stream: None })
     }
 
@@ -211,7 +217,9 @@ impl<T: Transport> Client<T> {
     fn send(&mut self, request: &Request) -> Result<()> {
         let mut line = format(request);
         line.push(b'\n');
-        self.transport.write_all(&line).map_err(|source| Error::Io { context: format!("sending {}", String::from_utf8_lossy(&line[..line.len() - 1])), source })
+        self.transport
+            .write_all(&line)
+            .map_err(|source| Error::Io { context: format!("sending {}", String::from_utf8_lossy(&line[..line.len() - 1])), source })
     }
 
     /// The next reply whose echo starts with `prefix`; others (stale stream data) are skipped.
@@ -225,12 +233,21 @@ impl<T: Transport> Client<T> {
                 }
             }
             if Instant::now() > deadline {
-                return Err(Error::Timeout { seconds: self.timeout.as_secs_f64(), what: format!("the reply to {}", String::from_utf8_lossy(prefix)) });
+                return Err(Error::Timeout {
+                    seconds: self.timeout.as_secs_f64(),
+                    what: format!("the reply to {}", String::from_utf8_lossy(prefix)),
+                });
             }
             match self.transport.read(&mut buf) {
-                Ok(0) => return Err(Error::Io { context: "reading from the device".into(), source: std::io::ErrorKind::UnexpectedEof.into() }),
+                Ok(0) => {
+                    return Err(Error::Io { context: "reading from the device".into(), source: std::io::ErrorKind::UnexpectedEof.into() })
+                }
                 Ok(n) => self.reader.feed(&buf[..n]),
-                Err(e) if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted) => {}
+                Err(e)
+                    if matches!(
+                        e.kind(),
+                        std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut | std::io::ErrorKind::Interrupted
+                    ) => {}
                 Err(source) => return Err(Error::Io { context: "reading from the device".into(), source }),
             }
         }
@@ -239,5 +256,9 @@ impl<T: Transport> Client<T> {
 
 fn refused(reply: &Reply) -> Error {
     let status = Status::from_code(reply.status);
-    Error::Status { command: String::from_utf8_lossy(&reply.echo).into_owned(), status: String::from_utf8_lossy(&reply.status).into_owned(), meaning: status.meaning().into() }
+    Error::Status {
+        command: String::from_utf8_lossy(&reply.echo).into_owned(),
+        status: String::from_utf8_lossy(&reply.status).into_owned(),
+        meaning: status.meaning().into(),
+    }
 }

@@ -76,7 +76,11 @@ impl Reply {
     /// The data lines without their checksums, each verified (`data` + checksum of `data`).
     pub fn data_lines(&self) -> Result<Vec<&[u8]>> {
         let echo = String::from_utf8_lossy(&self.echo);
-        self.raw_lines.iter().enumerate().map(|(i, line)| strip_checksum(line, &format!("data line {} of the reply to '{echo}'", i + 1))).collect()
+        self.raw_lines
+            .iter()
+            .enumerate()
+            .map(|(i, line)| strip_checksum(line, &format!("data line {} of the reply to '{echo}'", i + 1)))
+            .collect()
     }
 }
 
@@ -108,7 +112,10 @@ impl ReplyReader {
         let Some(end) = self.buffer.windows(2).position(|w| w == b"\n\n") else {
             if self.buffer.len() > MAX_REPLY_BYTES {
                 self.buffer.clear();
-                return Err(Error::malformed("SCIP reply", format!("more than {MAX_REPLY_BYTES} bytes without the empty line that ends a reply")));
+                return Err(Error::malformed(
+                    "SCIP reply",
+                    format!("more than {MAX_REPLY_BYTES} bytes without the empty line that ends a reply"),
+                ));
             }
             return Ok(None);
         };

@@ -58,7 +58,11 @@ impl SensorParameters {
     /// Parameters from `PP` data lines as [`key_values`] reads them; every key is required.
     pub fn from_pairs(pairs: &[(String, String)]) -> Result<Self> {
         let get = |key: &str| {
-            pairs.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str()).ok_or_else(|| Error::malformed("PP reply", format!("no {key} line")))
+            pairs
+                .iter()
+                .find(|(k, _)| k == key)
+                .map(|(_, v)| v.as_str())
+                .ok_or_else(|| Error::malformed("PP reply", format!("no {key} line")))
         };
         let number = |key: &str| -> Result<u32> {
             let text = get(key)?;
@@ -75,7 +79,13 @@ impl SensorParameters {
             scan_rpm: number("SCAN")?,
         };
         if p.steps_per_turn == 0 || p.scan_rpm == 0 || p.first_step > p.last_step {
-            return Err(Error::malformed("PP reply", format!("ARES {} / SCAN {} must be positive and AMIN {} ≤ AMAX {}", p.steps_per_turn, p.scan_rpm, p.first_step, p.last_step)));
+            return Err(Error::malformed(
+                "PP reply",
+                format!(
+                    "ARES {} / SCAN {} must be positive and AMIN {} ≤ AMAX {}",
+                    p.steps_per_turn, p.scan_rpm, p.first_step, p.last_step
+                ),
+            ));
         }
         Ok(p)
     }

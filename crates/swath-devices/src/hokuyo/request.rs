@@ -105,7 +105,8 @@ pub fn parse(line: &[u8]) -> Parsed {
 }
 
 fn parse_command(command: &[u8]) -> Result<Request, Refusal> {
-    let (code, params) = if command.first() == Some(&b'%') { command.split_at(command.len().min(3)) } else { command.split_at(command.len().min(2)) };
+    let (code, params) =
+        if command.first() == Some(&b'%') { command.split_at(command.len().min(3)) } else { command.split_at(command.len().min(2)) };
     let simple = |request: Request| if params.is_empty() { Ok(request) } else { Err(Refusal(Status::CommandTooLong)) };
     match code {
         b"%ST" => simple(Request::State),
@@ -231,7 +232,12 @@ mod tests {
     #[test]
     fn format_writes_what_parse_reads() {
         let range = StepRange { start: 10, end: 740, grouping: 3 };
-        for r in [Request::State, Request::Time(2), Request::Multi { intensity: true, range, skips: 2, scans: 5 }, Request::Single { intensity: false, range }] {
+        for r in [
+            Request::State,
+            Request::Time(2),
+            Request::Multi { intensity: true, range, skips: 2, scans: 5 },
+            Request::Single { intensity: false, range },
+        ] {
             assert_eq!(parse(&format(&r)).request, Ok(r));
         }
     }

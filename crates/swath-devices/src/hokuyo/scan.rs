@@ -72,14 +72,16 @@ pub fn decode_scan(lines: &[&[u8]], values: usize, intensity: bool) -> Result<Sc
 /// of its steps. Intensities are clamped to u16.
 pub fn scan_to_profile(scan: &Scan, params: &SensorParameters, range: &StepRange, stamp_nanos: i64, seq: u64) -> Result<Profile> {
     let group = range.group() as f64;
-    let angles: Vec<f32> =
-        (0..scan.ranges_mm.len()).map(|k| params.step_angle_rad(range.start as f64 + k as f64 * group + (group - 1.0) / 2.0) as f32).collect();
+    let angles: Vec<f32> = (0..scan.ranges_mm.len())
+        .map(|k| params.step_angle_rad(range.start as f64 + k as f64 * group + (group - 1.0) / 2.0) as f32)
+        .collect();
     let valid = |r: u32| (params.dmin_mm..=params.dmax_mm).contains(&r);
     let ranges: Vec<f32> = scan.ranges_mm.iter().map(|&r| if valid(r) { r as f32 } else { f32::NAN }).collect();
     let mut profile = Profile::from_polar(stamp_nanos, seq, &ranges, &angles).map_err(|e| Error::malformed("scan", e.to_string()))?;
-    profile.intensity = scan.intensity.as_ref().map(|i| {
-        i.iter().zip(&scan.ranges_mm).map(|(&v, &r)| if valid(r) { v.min(u16::MAX as u32) as u16 } else { 0 }).collect()
-    });
+    profile.intensity = scan
+        .intensity
+        .as_ref()
+        .map(|i| i.iter().zip(&scan.ranges_mm).map(|(&v, &r)| if valid(r) { v.min(u16::MAX as u32) as u16 } else { 0 }).collect());
     Ok(profile)
 }
 
@@ -88,12 +90,25 @@ mod tests {
     use super::*;
 
     fn params() -> SensorParameters {
-        SensorParameters { model: "T".into(), dmin_mm: 100, dmax_mm: 8000, steps_per_turn: 1000, first_step: 0, last_step: 750, front_step: 375, scan_rpm: 900 }
+        SensorParameters {
+            model: "T".into(),
+            dmin_mm: 100,
+            dmax_mm: 8000,
+            steps_per_turn: 1000,
+            first_step: 0,
+            last_step: 750,
+            front_step: 375,
+            scan_rpm: 900,
+        }
     }
 
     #[test]
     fn a_scan_round_trips_through_its_lines() {
-        let scan = Scan { device_ms: 0xAB_CDEF, ranges_mm: (0..751).map(|i| 100 + 7 * i).collect(), intensity: Some((0..751).map(|i| 3 * i).collect()) };
+        let scan = Scan {
+            device_ms: 0xAB_CDEF,
+            ranges_mm: (0..751).map(|i| 100 + 7 * i).collect(),
+            intensity: Some((0..751).map(|i| 3 * i).collect()),
+        };
         let lines = encode_scan(&scan);
         assert_eq!(lines.len(), 1 + (751 * 6usize).div_ceil(64));
         assert!(lines[1..].iter().all(|l| l.len() <= 64));
