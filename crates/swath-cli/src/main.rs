@@ -93,6 +93,9 @@ enum Command {
     Modbus(cmd::modbus::ModbusCommand),
     /// Look at clouds, meshes, seams, boxes and plans in the browser (a local page).
     View(cmd::view::Args),
+    /// Fake sensors on their own protocols, backed by the twin: `hokuyo` (SCIP 2.0 over TCP).
+    #[command(subcommand)]
+    Fake(cmd::fake::FakeCommand),
 }
 
 fn main() -> ExitCode {
@@ -145,6 +148,7 @@ fn run(command: Command, json: bool) -> anyhow::Result<()> {
         Command::RobotSim(args) => cmd::robot_sim::run(&args, json),
         Command::Modbus(command) => cmd::modbus::run(&command, json),
         Command::View(args) => cmd::view::run(&args, json),
+        Command::Fake(command) => cmd::fake::run(&command, json),
     }
 }
 

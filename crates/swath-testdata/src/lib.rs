@@ -18,10 +18,12 @@ use std::path::PathBuf;
 
 pub mod background;
 pub mod cell;
+pub mod hokuyolx;
 pub mod mosquitto;
 pub mod paho;
 pub mod proxy;
 pub mod pymodbus;
+pub mod python_client;
 pub mod tls;
 
 pub use mosquitto::{Mosquitto, MosquittoConfig, MosquittoTls};

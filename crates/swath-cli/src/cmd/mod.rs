@@ -9,6 +9,7 @@ pub mod demo;
 pub mod demo_seams;
 pub mod demo_weld;
 pub mod deviation;
+pub mod fake;
 pub mod filter;
 pub mod info;
 pub mod inputs;
