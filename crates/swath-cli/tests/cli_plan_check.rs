@@ -47,7 +47,8 @@ fn a_reachable_plan_exits_0_and_its_joints_reproduce_every_pose() {
         let poses = python_fk(robot, &q);
         let file = dir.path().join(format!("{robot}.json"));
         std::fs::write(&file, plan(&poses).to_string()).expect("write plan");
-        let (code, stdout, stderr) = swath_code(&["plan", "check", s(&file), "--robot", robot, "--base-from-robot", "0,0,0,0,0,0", "--json"]);
+        let (code, stdout, stderr) =
+            swath_code(&["plan", "check", s(&file), "--robot", robot, "--base-from-robot", "0,0,0,0,0,0", "--json"]);
         assert_eq!(code, Some(0), "{robot}: {stderr}");
         let report = json(&stdout);
         assert_eq!(report["all_reachable"], true);
