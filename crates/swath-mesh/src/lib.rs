@@ -19,6 +19,7 @@ pub mod distance;
 pub mod error;
 pub mod overlap;
 mod primitives;
+pub use primitives::closest_on_triangle;
 pub mod raycast;
 pub mod signed;
 mod split_clip;

@@ -42,9 +42,11 @@ pub(crate) fn f32_up(x: f64) -> f32 {
     }
 }
 
-/// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, §5.1.5).
+/// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, §5.1.5), in the
+/// frame and units of the inputs (f64, mm throughout Swath); a degenerate triangle gives a point
+/// of it still.
 #[inline(always)]
-pub(crate) fn closest_on_triangle(p: [f64; 3], a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> [f64; 3] {
+pub fn closest_on_triangle(p: [f64; 3], a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> [f64; 3] {
     let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
     let (d1, d2) = (dot(ab, ap), dot(ac, ap));
     if d1 <= 0.0 && d2 <= 0.0 {

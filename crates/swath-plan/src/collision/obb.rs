@@ -177,42 +177,9 @@ fn box_edges(c: &[[f64; 3]; 8]) -> Vec<([f64; 3], [f64; 3])> {
     (0..8).flat_map(|i| (0..3).filter(move |k| i >> k & 1 == 0).map(move |k| (c[i], c[i | 1 << k]))).collect()
 }
 
-/// The point of triangle `t` closest to `p` (Ericson, Real-Time Collision Detection §5.1.5).
+/// The point of triangle `t` closest to `p` (swath-mesh's, Ericson §5.1.5).
 fn closest_on_triangle(p: [f64; 3], t: &[[f64; 3]; 3]) -> [f64; 3] {
-    let [a, b, c] = *t;
-    let (ab, ac, ap) = (sub(b, a), sub(c, a), sub(p, a));
-    let (d1, d2) = (dot(ab, ap), dot(ac, ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return a;
-    }
-    let bp = sub(p, b);
-    let (d3, d4) = (dot(ab, bp), dot(ac, bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return b;
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return along(a, ab, d1 / (d1 - d3));
-    }
-    let cp = sub(p, c);
-    let (d5, d6) = (dot(ab, cp), dot(ac, cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return c;
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return along(a, ac, d2 / (d2 - d6));
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
-        return along(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
-    }
-    let denom = va + vb + vc;
-    if denom.abs() < f64::MIN_POSITIVE {
-        return a; // a degenerate triangle: its corners and edges were tried above
-    }
-    let (v, w) = (vb / denom, vc / denom);
-    [0, 1, 2].map(|k| a[k] + ab[k] * v + ac[k] * w)
+    swath_mesh::closest_on_triangle(p, t[0], t[1], t[2])
 }
 
 /// The closest points of segments p1–q1 and p2–q2 (Ericson §5.1.9).
