@@ -45,7 +45,9 @@ fn a_sweep_straight_down_covers_the_top_and_nothing_else() {
 fn auto_reaches_what_the_box_allows_and_says_why_not_beyond() {
     let dir = tempfile::tempdir().expect("tempdir");
     let part = write_box(dir.path());
-    let common = ["--spacing", "2", "--profile-step", "0.5"];
+    // The robot 900 mm behind the box reaches every candidate (from the cell's −600 mm some of the
+    // ±60° views are past its joint limits: `auto_plans_are_checked_before_they_are_written`).
+    let common = ["--spacing", "2", "--profile-step", "0.5", "--base-from-robot=-900,0,0,0,0,0"];
     let mut args = vec!["plan", "auto", s(&part), "--coverage", "0.6"];
     args.extend(common);
     let auto = run_json(&args);
@@ -94,4 +96,24 @@ fn bad_input_is_refused_clearly() {
     assert!(err.contains("coverage") && err.contains("(0, 1]"), "{err}");
     let err = failure(&["plan", "auto", s(&part), "--phi", "40..-40"]);
     assert!(err.contains("--phi"), "{err}");
+}
+
+#[test]
+fn auto_plans_are_checked_before_they_are_written() {
+    // From the cell's robot place (−600, 0, 0) the greedy choice includes a view past the KR
+    // 30-3's joint limits: the plan is printed with it listed, and the command exits 3.
+    let dir = tempfile::tempdir().expect("tempdir");
+    let part = write_box(dir.path());
+    let (code, out, err) =
+        swath_code(&["plan", "auto", s(&part), "--coverage", "0.6", "--spacing", "2", "--profile-step", "0.5", "--json"]);
+    assert_eq!(code, Some(3), "{out}\n{err}");
+    let plan: serde_json::Value = serde_json::from_str(&out).expect("the plan is printed");
+    assert_eq!(plan["reached"].as_bool(), Some(true), "the coverage is reached; the robot is what fails");
+    let unreachable = plan["unreachable"].as_array().expect("unreachable listed");
+    assert!(
+        !unreachable.is_empty() && unreachable.iter().all(|u| u["reason"].as_str().is_some_and(|r| r.starts_with("joint limit"))),
+        "{unreachable:?}"
+    );
+    assert_eq!(plan["check"]["robot"].as_str(), Some("kr30-3"));
+    assert!(err.contains("unreachable or colliding on the kr30-3"), "{err}");
 }

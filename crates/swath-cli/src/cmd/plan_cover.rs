@@ -99,6 +99,10 @@ pub struct AutoArgs {
     /// The tool's mass, kg (RAPID needs it).
     #[arg(long)]
     tool_mass: Option<f64>,
+    /// The check of the chosen plan: reachability, and collisions with the part and the cell's
+    /// obstacles (the cell is `--cell`'s).
+    #[command(flatten)]
+    gate: crate::cmd::plan_gate::GateCore,
 }
 
 /// Runs `swath plan cover`.
@@ -122,10 +126,15 @@ pub fn run_auto(args: &AutoArgs, json: bool) -> Result<()> {
     let options = auto_options(args, &mesh, &cell)?;
     let result = auto_plan(&mesh, &cell, &cover_options, &options).with_context(|| args.common.part.clone())?;
     write_out(&args.common, &mesh, &result.coverage)?;
+    let targets = result.plan.resolve()?;
+    let verdict = args.gate.check(&targets, Some(&args.common.part), args.common.cell.as_deref())?;
     if json {
-        print_json(&auto_json(&result, options.target_share)?);
+        let mut value = auto_json(&result, options.target_share)?;
+        crate::cmd::plan_gate::annotate(&mut value, verdict.as_ref())?;
+        print_json(&value);
     } else {
         print_auto(&result);
+        crate::cmd::plan_gate::print_failures(verdict.as_ref());
     }
     if !result.reached {
         let r = &result.coverage.report;
@@ -145,8 +154,10 @@ pub fn run_auto(args: &AutoArgs, json: bool) -> Result<()> {
             r.uncovered.camera_mm2,
             r.uncovered.low_density_mm2
         );
+        crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
         std::process::exit(NOT_REACHED_EXIT);
     }
+    crate::cmd::plan_gate::exit_if_failed(verdict.as_ref(), targets.len());
     Ok(())
 }
 

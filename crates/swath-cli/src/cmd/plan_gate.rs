@@ -20,9 +20,10 @@ use crate::cmd::inputs::{load_cell, load_scene};
 /// Exit code of a plan command when some target is unreachable or collides.
 pub const UNREACHABLE_EXIT: i32 = 3;
 
-/// The robot, its place and the collision settings of the check.
+/// The robot, its place and the collision settings of the check, without the cell file (for
+/// commands that read the cell for their own work too, as `swath plan auto` does).
 #[derive(Debug, clap::Args)]
-pub struct GateArgs {
+pub struct GateCore {
     /// The robot (its geometry, limits and sources: docs/reachability.md).
     #[arg(long, default_value = "kr30-3", value_parser = robot_names())]
     robot: String,
@@ -37,10 +38,6 @@ pub struct GateArgs {
     /// A joint moving more than this between two targets is reported as a flip, degrees.
     #[arg(long, default_value_t = 90.0)]
     max_jump_deg: f64,
-    /// Cell configuration (TOML, docs/cell.md): the carried collision bodies, the static
-    /// obstacles and `flange_from_sensor` (default: the built-in twin cell).
-    #[arg(long)]
-    cell: Option<PathBuf>,
     /// A carried body nearer than this to the part or an obstacle collides, mm.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     clearance: f64,
@@ -53,6 +50,27 @@ pub struct GateArgs {
     /// Write the plan without checking reachability or collisions.
     #[arg(long)]
     no_check: bool,
+}
+
+/// The check's settings and the cell file whose bodies, obstacles and robot place it uses.
+#[derive(Debug, clap::Args)]
+pub struct GateArgs {
+    #[command(flatten)]
+    core: GateCore,
+    /// Cell configuration (TOML, docs/cell.md): the carried collision bodies, the static
+    /// obstacles and `flange_from_sensor` (default: the built-in twin cell).
+    #[arg(long)]
+    cell: Option<PathBuf>,
+}
+
+impl GateArgs {
+    /// Checks `targets` (None with `--no-check`); see [`GateCore::check`].
+    ///
+    /// # Errors
+    /// As [`GateCore::check`].
+    pub fn check(&self, targets: &[ResolvedTarget], part: Option<&str>) -> Result<Option<Verdict>> {
+        self.core.check(targets, part, self.cell.as_deref())
+    }
 }
 
 fn robot_names() -> clap::builder::PossibleValuesParser {
@@ -91,26 +109,27 @@ impl Verdict {
     }
 }
 
-impl GateArgs {
-    /// Checks `targets` (None with `--no-check`). `part` is the part mesh spec (a file or a
-    /// built-in scene, base frame), collided with as `part`.
+impl GateCore {
+    /// Checks `targets` (None with `--no-check`) with the cell file `cell_path` (None: the
+    /// built-in twin cell). `part` is the part mesh spec (a file or a built-in scene, base
+    /// frame), collided with as `part`.
     ///
     /// # Errors
     /// Bad options, an unreadable cell, part or obstacle mesh, a bad collision body.
-    pub fn check(&self, targets: &[ResolvedTarget], part: Option<&str>) -> Result<Option<Verdict>> {
+    pub fn check(&self, targets: &[ResolvedTarget], part: Option<&str>, cell_path: Option<&Path>) -> Result<Option<Verdict>> {
         if self.no_check {
             return Ok(None);
         }
         let arm = Arm::named(&self.robot).map_err(anyhow::Error::msg)?;
         let collision_options = self.collision_options()?;
-        let cell = load_cell(self.cell.as_deref())?;
+        let cell = load_cell(cell_path)?;
         let reach = check_plan(&arm, targets, &self.reach_options(&cell)?);
         let mut obstacles = Vec::new();
         if let Some(spec) = part {
             let mesh = load_scene(spec).with_context(|| format!("--part {spec}"))?.mesh;
             obstacles.push(Obstacle::mesh("part", &mesh)?);
         }
-        obstacles.extend(cell_obstacles(&cell, self.cell.as_deref())?);
+        obstacles.extend(cell_obstacles(&cell, cell_path)?);
         let collision = if obstacles.is_empty() {
             None
         } else {
