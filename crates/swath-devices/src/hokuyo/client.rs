@@ -54,7 +54,8 @@ pub struct StampedScan {
     /// When it arrived, ns since the Unix epoch.
     pub arrival_ns: i64,
     /// The device clock disagreed with the mapping (reset or jump): `host_ns` is the arrival
-    /// time instead, and the client has resynchronised at the next opportunity.
+    /// time instead; the caller resynchronises ([`Client::stop`], [`Client::time_sync`]) when it
+    /// sees this.
     pub clock_jump: bool,
     /// Scans the device said remain (0 in an endless stream).
     pub remaining: u8,
@@ -178,9 +179,12 @@ impl<T: Transport> Client<T> {
         let lines = reply.data_lines()?;
         let scan = decode_scan(&lines, range.values(), intensity)?;
         let device = self.unwrapper.unwrap(scan.device_ms);
-        let mapped = self.clock.map(|c| c.host_ns(device));
-        let clock_jump = mapped.is_none_or(|m| self.clock.is_some_and(|c| c.is_jump(m, arrival_ns)));
-        let host_ns = if clock_jump { arrival_ns } else { mapped.unwrap_or(arrival_ns) };
+        // Without a clock mapping, or with a stamp that disagrees with it, the arrival time stands in.
+        let mapped = self.clock.map(|c| (c.host_ns(device), c.is_jump(c.host_ns(device), arrival_ns)));
+        let (host_ns, clock_jump) = match mapped {
+            Some((host_ns, false)) => (host_ns, false),
+            _ => (arrival_ns, true),
+        };
         Ok(StampedScan { scan, host_ns, arrival_ns, clock_jump, remaining })
     }
 
